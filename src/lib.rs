@@ -1,0 +1,1 @@
+//! Shearbox: a 2D bonded-particle DEM engine for numerical direct shear tests on rock joints.
