@@ -1,1 +1,3 @@
 //! Shearbox: a 2D bonded-particle DEM engine for numerical direct shear tests on rock joints.
+
+pub mod rng;
