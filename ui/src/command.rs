@@ -1,0 +1,34 @@
+//! What the interface asks the binary to do. The binary executes; the interface never
+//! touches the engine.
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+use crate::params::ParamValues;
+
+/// A validated request to start a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRequest {
+    /// The preset the form started from, if any.
+    pub preset: Option<String>,
+    /// Every enabled field's value, already range-checked.
+    pub values: ParamValues,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Command {
+    Pause,
+    Resume,
+    /// Advance one step; only sent while paused.
+    Step,
+    /// Write a PNG of the particles and the plots now.
+    ExportFrame,
+    SaveCheckpoint,
+    StartRun(RunRequest),
+    /// Show a past run from its output folder; the binary answers with telemetry holding the
+    /// full history (`history_start = 0`) and status `Finished`.
+    OpenRun(PathBuf),
+    /// The interface is closing; stop the engine.
+    Quit,
+}

@@ -1,0 +1,235 @@
+//! Keys to state changes and commands: a pure state machine, no terminal involved.
+//!
+//! Ctrl-C arrives as a key in raw mode and quits at once from anywhere, since it is the
+//! key a user presses when everything else failed. `q` asks first when a run would be lost.
+
+use crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+use crate::app::{App, HomeFocus, Mode, Overlay};
+use crate::command::{Command, RunRequest};
+use crate::telemetry::RunStatus;
+
+/// Handles any terminal event. Resizes need no state change (the next draw adapts); mouse
+/// events are not used.
+pub fn handle_event(app: &mut App, event: &Event) -> Option<Command> {
+    match event {
+        Event::Key(key) => handle_key(app, *key),
+        _ => None,
+    }
+}
+
+/// Handles one key press; releases and repeats-as-release (Windows) are ignored.
+pub fn handle_key(app: &mut App, key: KeyEvent) -> Option<Command> {
+    if key.kind == KeyEventKind::Release {
+        return None;
+    }
+    if key.modifiers.contains(KeyModifiers::CONTROL) && key.code == KeyCode::Char('c') {
+        return quit(app);
+    }
+    match app.overlay {
+        Some(Overlay::Help) => {
+            if matches!(
+                key.code,
+                KeyCode::Esc | KeyCode::Char('?') | KeyCode::Char('q') | KeyCode::F(1)
+            ) {
+                app.overlay = None;
+            }
+            None
+        }
+        Some(Overlay::ConfirmQuit) => match key.code {
+            KeyCode::Char('y') | KeyCode::Char('Y') | KeyCode::Enter => quit(app),
+            KeyCode::Char('n') | KeyCode::Char('N') | KeyCode::Esc | KeyCode::Char('q') => {
+                app.overlay = None;
+                None
+            }
+            _ => None,
+        },
+        None => match app.mode {
+            Mode::Home => home_key(app, key),
+            Mode::Params => params_key(app, key),
+            Mode::Run => run_key(app, key),
+        },
+    }
+}
+
+fn quit(app: &mut App) -> Option<Command> {
+    app.overlay = None;
+    app.should_quit = true;
+    Some(Command::Quit)
+}
+
+/// `q` outside the form: confirm first when a run would be lost.
+fn request_quit(app: &mut App) -> Option<Command> {
+    if app.run_in_progress() {
+        app.overlay = Some(Overlay::ConfirmQuit);
+        None
+    } else {
+        quit(app)
+    }
+}
+
+fn home_key(app: &mut App, key: KeyEvent) -> Option<Command> {
+    let home = &mut app.home;
+    match key.code {
+        KeyCode::Char('q') => return request_quit(app),
+        KeyCode::Char('?') | KeyCode::F(1) => app.overlay = Some(Overlay::Help),
+        KeyCode::Tab | KeyCode::BackTab | KeyCode::Left | KeyCode::Right => {
+            home.focus = match home.focus {
+                HomeFocus::Presets if !home.recent_runs.is_empty() => HomeFocus::Recent,
+                HomeFocus::Recent if !home.presets.is_empty() => HomeFocus::Presets,
+                same => same,
+            };
+        }
+        KeyCode::Up | KeyCode::Char('k') => match home.focus {
+            HomeFocus::Presets => home.preset_index = home.preset_index.saturating_sub(1),
+            HomeFocus::Recent => home.recent_index = home.recent_index.saturating_sub(1),
+        },
+        KeyCode::Down | KeyCode::Char('j') => match home.focus {
+            HomeFocus::Presets => {
+                home.preset_index =
+                    (home.preset_index + 1).min(home.presets.len().saturating_sub(1))
+            }
+            HomeFocus::Recent => {
+                home.recent_index =
+                    (home.recent_index + 1).min(home.recent_runs.len().saturating_sub(1))
+            }
+        },
+        KeyCode::Enter => match home.focus {
+            HomeFocus::Presets => {
+                let preset = home.presets.get(home.preset_index).cloned();
+                app.open_params(preset.as_ref());
+            }
+            HomeFocus::Recent => {
+                let run = home.recent_runs.get(home.recent_index)?;
+                let path = run.out_dir.clone();
+                app.show_run(path.display().to_string(), 0.0);
+                app.run.status = RunStatus::Finished;
+                return Some(Command::OpenRun(path));
+            }
+        },
+        _ => {}
+    }
+    None
+}
+
+/// In the form, printable keys type into the focused number field, so `q` and `?` act only
+/// on a choice field or the start button; F1 opens help everywhere.
+fn params_key(app: &mut App, key: KeyEvent) -> Option<Command> {
+    let form = &mut app.params.form;
+    let text_focused = form.focused_is_text();
+    match key.code {
+        KeyCode::Esc => {
+            app.mode = Mode::Home;
+            return None;
+        }
+        KeyCode::F(1) => app.overlay = Some(Overlay::Help),
+        KeyCode::Char(c) if text_focused => {
+            form.type_char(c);
+            app.params.notice = None;
+        }
+        KeyCode::Backspace => {
+            form.backspace();
+            app.params.notice = None;
+        }
+        KeyCode::Delete => {
+            form.clear_focused();
+            app.params.notice = None;
+        }
+        KeyCode::Char('q') => return request_quit(app),
+        KeyCode::Char('?') => app.overlay = Some(Overlay::Help),
+        KeyCode::Up | KeyCode::BackTab => form.focus_prev(),
+        KeyCode::Down | KeyCode::Tab => form.focus_next(),
+        KeyCode::Left => form.cycle_choice(-1),
+        KeyCode::Right | KeyCode::Char(' ') => form.cycle_choice(1),
+        KeyCode::Enter if form.focus == form.start_row() => return start_run(app),
+        KeyCode::Enter => form.focus_next(),
+        _ => {}
+    }
+    None
+}
+
+/// Starts the run if every field is valid; otherwise says why and focuses the first error.
+fn start_run(app: &mut App) -> Option<Command> {
+    match app.params.form.values() {
+        Ok(values) => {
+            let title = run_title(app.params.preset.as_deref(), &values);
+            let max_disp = values.float("max_shear_disp_mm").unwrap_or(0.0);
+            app.show_run(title, max_disp);
+            Some(Command::StartRun(RunRequest {
+                preset: app.params.preset.clone(),
+                values,
+            }))
+        }
+        Err(errors) => {
+            let n = errors.len();
+            let first = &errors[0].1;
+            app.params.notice = Some(if n == 1 {
+                format!("Cannot start: {first}")
+            } else {
+                format!("Cannot start: {n} fields invalid; first: {first}")
+            });
+            app.params.form.focus_first_error();
+            None
+        }
+    }
+}
+
+fn run_title(preset: Option<&str>, values: &crate::params::ParamValues) -> String {
+    let mut parts = Vec::new();
+    parts.push(preset.unwrap_or("custom").to_string());
+    if let Some(p) = values.choice("profile") {
+        parts.push(p.to_string());
+    }
+    if let Some(m) = values.choice("joint_method") {
+        parts.push(m.to_string());
+    }
+    if let Some(s) = values.float("normal_stress_mpa") {
+        let boundary = values.choice("boundary").unwrap_or("σn");
+        parts.push(format!("{boundary} {s} MPa"));
+    }
+    parts.join(" · ")
+}
+
+fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
+    let status = app.run.status.clone();
+    let live = status.in_progress() && !app.engine_gone;
+    match key.code {
+        KeyCode::Char('q') => return request_quit(app),
+        KeyCode::Char('?') | KeyCode::F(1) => app.overlay = Some(Overlay::Help),
+        KeyCode::Esc => {
+            if live {
+                app.notice = Some("run in progress: space pauses, q quits".into());
+            } else {
+                app.mode = Mode::Home;
+            }
+        }
+        // The status flips at once so a second space resumes even before the engine's
+        // next message confirms the pause.
+        KeyCode::Char(' ') if live => {
+            if status == RunStatus::Paused {
+                app.run.status = RunStatus::Running;
+                app.notice = None;
+                return Some(Command::Resume);
+            }
+            app.run.status = RunStatus::Paused;
+            app.notice = Some("paused: s steps once, space resumes".into());
+            return Some(Command::Pause);
+        }
+        KeyCode::Char('s') | KeyCode::Char('n') if live => {
+            if status == RunStatus::Paused {
+                return Some(Command::Step);
+            }
+            app.notice = Some("single step works when paused (space)".into());
+        }
+        KeyCode::Char('e') => {
+            app.notice = Some("exporting frame and plots".into());
+            return Some(Command::ExportFrame);
+        }
+        KeyCode::Char('c') if live => {
+            app.notice = Some("saving checkpoint".into());
+            return Some(Command::SaveCheckpoint);
+        }
+        _ => {}
+    }
+    None
+}

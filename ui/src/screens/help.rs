@@ -1,0 +1,73 @@
+//! The help overlay: every key, the current screen's section first.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Widget};
+
+use super::centered;
+use crate::app::Mode;
+
+const EVERYWHERE: &[(&str, &str)] = &[
+    ("? / F1", "this help; esc closes it"),
+    ("q", "quit (asks while a run is in progress)"),
+    ("Ctrl-C", "quit at once"),
+];
+const HOME: &[(&str, &str)] = &[
+    ("↑↓ tab", "choose a preset or a recent run"),
+    ("enter", "edit the preset / open the run"),
+];
+const PARAMS: &[(&str, &str)] = &[
+    ("↑↓ tab", "move between fields"),
+    ("←→ space", "change a choice"),
+    ("type ⌫ del", "edit a number; del clears it"),
+    ("enter", "next field; on Start run: start"),
+    ("esc", "back to home"),
+];
+const RUN: &[(&str, &str)] = &[
+    ("space", "pause / resume"),
+    ("s / n", "one step (when paused)"),
+    ("e", "export PNG frame and plots now"),
+    ("c", "save a checkpoint"),
+    ("esc", "back to home once the run is over"),
+];
+
+fn section(lines: &mut Vec<Line<'static>>, title: &str, keys: &[(&str, &str)]) {
+    lines.push(Line::styled(
+        title.to_string(),
+        Style::default().add_modifier(Modifier::BOLD),
+    ));
+    for (k, what) in keys {
+        lines.push(Line::from(vec![
+            Span::styled(format!("  {k:<11}"), Style::default().fg(Color::Cyan)),
+            Span::raw(what.to_string()),
+        ]));
+    }
+}
+
+pub(super) fn render(mode: Mode, area: Rect, buf: &mut Buffer) {
+    let mut sections = vec![("Home", HOME), ("Parameters", PARAMS), ("Run", RUN)];
+    let current = match mode {
+        Mode::Home => 0,
+        Mode::Params => 1,
+        Mode::Run => 2,
+    };
+    let first = sections.remove(current);
+    sections.insert(0, first);
+    let mut lines = Vec::new();
+    for (title, keys) in sections {
+        section(&mut lines, title, keys);
+    }
+    section(&mut lines, "Everywhere", EVERYWHERE);
+    let height = lines.len() as u16 + 2;
+    let popup = centered(area, 56, height);
+    Clear.render(popup, buf);
+    Paragraph::new(lines)
+        .block(
+            Block::bordered()
+                .title(" Keys ")
+                .border_style(Style::default().fg(Color::Cyan)),
+        )
+        .render(popup, buf);
+}

@@ -1,0 +1,41 @@
+//! Asks before quitting would lose a run in progress.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Widget, Wrap};
+
+use super::centered;
+use crate::run_view::RunView;
+
+pub(super) fn render(run: &RunView, area: Rect, buf: &mut Buffer) {
+    let key = Style::default()
+        .fg(Color::Cyan)
+        .add_modifier(Modifier::BOLD);
+    let lines = vec![
+        Line::raw(format!(
+            "The run is at {:.0}% (step {}). Quitting stops it and loses what is not saved.",
+            run.progress * 100.0,
+            run.step
+        )),
+        Line::raw("To keep it: n, then c saves a checkpoint."),
+        Line::raw(""),
+        Line::from(vec![
+            Span::styled("y", key),
+            Span::raw(" quit   "),
+            Span::styled("n", key),
+            Span::raw(" / esc keep running"),
+        ]),
+    ];
+    let popup = centered(area, 54, 8);
+    Clear.render(popup, buf);
+    Paragraph::new(lines)
+        .wrap(Wrap { trim: true })
+        .block(
+            Block::bordered()
+                .title(" Quit? ")
+                .border_style(Style::default().fg(Color::Yellow)),
+        )
+        .render(popup, buf);
+}
