@@ -169,7 +169,7 @@ impl App {
         }
         self.engine_gone = true;
         if self.mode == Mode::Run && self.run.status.in_progress() {
-            self.run.status = RunStatus::Failed("the engine stopped sending telemetry".into());
+            self.run.status = RunStatus::Failed("the engine thread ended".into());
         }
     }
 

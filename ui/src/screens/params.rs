@@ -110,14 +110,14 @@ fn field_line(form: &Form, i: usize, label_width: usize) -> Line<'static> {
             .map(|c| {
                 let by = form.spec.fields.iter().find(|f| f.key == c.key);
                 let by = by.map_or(c.key.as_str(), |f| f.label.as_str());
-                format!("used only when {by} is {}", c.equals)
+                format!("only when {by} is {}", c.equals)
             })
             .unwrap_or_default();
         let dim = Style::default().fg(Color::DarkGray);
         return Line::from(vec![
             Span::styled(label, dim),
             Span::styled(format!("{:<VALUE_WIDTH$}", "—"), dim),
-            Span::styled(format!(" {cond}"), dim),
+            Span::styled(format!("  {cond}"), dim),
         ]);
     }
     let label_style = if focused {

@@ -1,0 +1,161 @@
+//! Shared test helpers: a sample configuration, rendering to `TestBackend`, and snapshot
+//! files under `tests/snapshots/` (regenerate with `SHEARBOX_UPDATE_SNAPSHOTS=1`).
+#![allow(dead_code)]
+
+pub mod synthetic;
+
+use std::path::PathBuf;
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use shearbox_ui::{App, AppConfig, Command, ParamValue, ParamValues, Preset, RecentRun, draw};
+
+pub fn presets() -> Vec<Preset> {
+    vec![
+        Preset {
+            name: "planar-genesis".into(),
+            description: "Planar joint, shear box genesis, CNL 1 MPa (paper Fig. 13)".into(),
+            values: ParamValues::new()
+                .with("profile", ParamValue::Choice("planar".into()))
+                .with("joint_method", ParamValue::Choice("genesis".into())),
+        },
+        Preset {
+            name: "sawtooth-15-removal".into(),
+            description: "Saw-tooth 15°, bond removal: shows fake cohesion (Fig. 6)".into(),
+            values: ParamValues::new()
+                .with("profile", ParamValue::Choice("sawtooth-15".into()))
+                .with("joint_method", ParamValue::Choice("bond-removal".into()))
+                .with("normal_stress_mpa", ParamValue::Float(2.0)),
+        },
+        Preset {
+            name: "jrc-18-20-4mpa".into(),
+            description: "JRC 18–20 at 4 MPa: cracks from peak to residual (Fig. 22)".into(),
+            values: ParamValues::new()
+                .with("profile", ParamValue::Choice("jrc-18-20".into()))
+                .with("normal_stress_mpa", ParamValue::Float(4.0)),
+        },
+    ]
+}
+
+pub fn recent_runs() -> Vec<RecentRun> {
+    vec![
+        RecentRun {
+            out_dir: PathBuf::from("out/planar-genesis-1mpa"),
+            date: "2026-03-02 14:21".into(),
+            peak_shear_stress_mpa: Some(2.314),
+        },
+        RecentRun {
+            out_dir: PathBuf::from("out/jrc-18-20-4mpa"),
+            date: "2026-03-01 09:05".into(),
+            peak_shear_stress_mpa: None,
+        },
+    ]
+}
+
+pub fn sample_app() -> App {
+    App::new(AppConfig {
+        presets: presets(),
+        recent_runs: recent_runs(),
+        ..AppConfig::default()
+    })
+}
+
+pub fn key(code: KeyCode) -> KeyEvent {
+    KeyEvent::new(code, KeyModifiers::NONE)
+}
+
+pub fn ctrl_c() -> KeyEvent {
+    KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)
+}
+
+/// Presses keys in order and returns every command produced.
+pub fn press(app: &mut App, codes: &[KeyCode]) -> Vec<Command> {
+    codes
+        .iter()
+        .filter_map(|&c| shearbox_ui::handle_key(app, key(c)))
+        .collect()
+}
+
+/// Types a string, one key per character.
+pub fn type_text(app: &mut App, text: &str) {
+    for c in text.chars() {
+        shearbox_ui::handle_key(app, key(KeyCode::Char(c)));
+    }
+}
+
+/// Feeds messages `0..count` of a synthetic run of `total` points, 20 per message.
+pub fn feed(app: &mut App, count: usize, total: usize) {
+    for m in 0..count {
+        app.apply_telemetry(synthetic::message(m, total, 20));
+    }
+}
+
+pub fn render(app: &App, width: u16, height: u16) -> Buffer {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|frame| draw(app, frame)).unwrap();
+    terminal.backend().buffer().clone()
+}
+
+/// The buffer's symbols, one line per row, trailing spaces trimmed.
+pub fn text(buffer: &Buffer) -> String {
+    let area = buffer.area;
+    let mut out = String::new();
+    for y in area.top()..area.bottom() {
+        let mut line = String::new();
+        for x in area.left()..area.right() {
+            line.push_str(buffer[(x, y)].symbol());
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn snapshot_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(format!("{name}.txt"))
+}
+
+/// Compares `actual` with the stored snapshot; with `SHEARBOX_UPDATE_SNAPSHOTS=1` it
+/// writes the snapshot instead. A mismatch panics with the differing lines.
+#[track_caller]
+pub fn assert_snapshot(name: &str, actual: &str) {
+    let path = snapshot_path(name);
+    if std::env::var("SHEARBOX_UPDATE_SNAPSHOTS").as_deref() == Ok("1") {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, actual).unwrap();
+        return;
+    }
+    let expected = match std::fs::read_to_string(&path) {
+        Ok(s) => s,
+        Err(_) => panic!(
+            "snapshot {} is missing; run with SHEARBOX_UPDATE_SNAPSHOTS=1 to create it.\n\
+             actual:\n{actual}",
+            path.display()
+        ),
+    };
+    if expected == actual {
+        return;
+    }
+    let (exp, act): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
+    let mut diff = String::new();
+    for i in 0..exp.len().max(act.len()) {
+        let (e, a) = (exp.get(i).copied(), act.get(i).copied());
+        if e != a {
+            diff.push_str(&format!(
+                "line {:>3}\n  - {}\n  + {}\n",
+                i + 1,
+                e.unwrap_or("<none>"),
+                a.unwrap_or("<none>")
+            ));
+        }
+    }
+    panic!(
+        "snapshot {} differs (SHEARBOX_UPDATE_SNAPSHOTS=1 accepts the new one):\n{diff}\n\
+         full actual:\n{actual}",
+        path.display()
+    );
+}
