@@ -1,0 +1,267 @@
+//! The smooth-joint model (paper.md §2; Bahaaddini et al. 2013 eqs. 10–16): a slip
+//! surface of fixed orientation at a contact. Relative displacement is split along the
+//! joint normal and tangent; F_n += k̄_nj A ΔU_n, F_s' = F_s − k̄_sj A ΔU_s, capped at μ_j F_n.
+//! The contact lives while the two circles overlap, so disks slide through each other
+//! along the joint instead of riding over one another.
+
+use serde::{Deserialize, Serialize};
+
+use super::{PairForce, PairKinematics, coulomb_slip};
+use crate::state::THICKNESS_M;
+use crate::state::contacts::SmoothJointState;
+
+/// Smooth-joint properties: stiffnesses per unit area (Pa/m), friction coefficient, and
+/// the radius multiplier λ̄ of the joint cross-section R̄ = λ̄ min(R_A, R_B).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SmoothJointProps {
+    pub kn_per_area: f64,
+    pub ks_per_area: f64,
+    pub friction: f64,
+    pub radius_multiplier: f64,
+}
+
+impl SmoothJointProps {
+    /// From the study's units: MPa/mm stiffnesses (Table 3: 200 and 50 MPa/mm).
+    pub fn from_mpa_per_mm(kn: f64, ks: f64, friction: f64) -> Self {
+        SmoothJointProps {
+            kn_per_area: kn * 1e9,
+            ks_per_area: ks * 1e9,
+            friction,
+            radius_multiplier: 1.0,
+        }
+    }
+
+    pub fn area(&self, ri: f64, rj: f64) -> f64 {
+        2.0 * self.radius_multiplier * ri.min(rj) * THICKNESS_M
+    }
+}
+
+/// Updates the joint state and returns the force on j, applied at the contact point.
+#[inline]
+pub fn force(
+    props: &SmoothJointProps,
+    ri: f64,
+    rj: f64,
+    k: &PairKinematics,
+    s: &mut SmoothJointState,
+) -> PairForce {
+    let area = props.area(ri, rj);
+    let m = s.normal;
+    let tm = [-m[1], m[0]];
+    // Approach along the oriented normal is overlap.
+    s.un -= k.du[0] * m[0] + k.du[1] * m[1];
+    let du_s = k.du[0] * tm[0] + k.du[1] * tm[1];
+    if s.un <= 0.0 {
+        s.fs = 0.0;
+        return PairForce::default();
+    }
+    let ksa = props.ks_per_area * area;
+    let fn_ = props.kn_per_area * area * s.un;
+    let (fs_new, dissipated) =
+        coulomb_slip(s.fs, s.fs - ksa * du_s, props.friction * fn_, ksa, du_s);
+    s.fs = fs_new;
+    let f = [fn_ * m[0] + fs_new * tm[0], fn_ * m[1] + fs_new * tm[1]];
+    let mut out = PairForce::at_contact(k, f);
+    out.dissipated = dissipated;
+    out
+}
+
+pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJointState) -> f64 {
+    if s.un <= 0.0 {
+        return 0.0;
+    }
+    let area = props.area(ri, rj);
+    let kn = props.kn_per_area * area;
+    let ks = props.ks_per_area * area;
+    let fn_ = kn * s.un;
+    0.5 * fn_ * fn_ / kn + 0.5 * s.fs * s.fs / ks
+}
+
+/// Which new contacts become smooth joints. Evaluated once, when a pair starts to touch
+/// (PFC checks new contacts as they form): that timing is what makes the joint-plane
+/// method lock up beyond Dmin (paper.md §1, method 2), and what the block-interface rule
+/// of shear box genesis avoids.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum JointRule {
+    /// Contacts whose two centres lie on opposite sides of a plane through `point` with
+    /// unit normal `normal` (pointing into surface 2).
+    Plane {
+        point: [f64; 2],
+        normal: [f64; 2],
+        joint: u16,
+    },
+    /// Every contact between a particle of group `upper` and one of group `lower`, oriented
+    /// along the segment of `profile` (x increasing, attached to the lower block) under the
+    /// contact point.
+    BlockInterface {
+        upper: u16,
+        lower: u16,
+        profile: Vec<[f64; 2]>,
+        joint: u16,
+    },
+}
+
+impl JointRule {
+    /// The smooth-joint state a new contact between i and j gets, if this rule applies.
+    pub fn assign(
+        &self,
+        pi: [f64; 2],
+        pj: [f64; 2],
+        gi: u16,
+        gj: u16,
+        contact_point: [f64; 2],
+    ) -> Option<SmoothJointState> {
+        let (normal_up, j_on_top) = match self {
+            JointRule::Plane { point, normal, .. } => {
+                let si = (pi[0] - point[0]) * normal[0] + (pi[1] - point[1]) * normal[1];
+                let sj = (pj[0] - point[0]) * normal[0] + (pj[1] - point[1]) * normal[1];
+                if (si >= 0.0) == (sj >= 0.0) {
+                    return None;
+                }
+                (*normal, sj >= 0.0)
+            }
+            JointRule::BlockInterface {
+                upper,
+                lower,
+                profile,
+                ..
+            } => {
+                let j_on_top = if gi == *lower && gj == *upper {
+                    true
+                } else if gi == *upper && gj == *lower {
+                    false
+                } else {
+                    return None;
+                };
+                (profile_normal(profile, contact_point[0]), j_on_top)
+            }
+        };
+        let joint = match self {
+            JointRule::Plane { joint, .. } | JointRule::BlockInterface { joint, .. } => *joint,
+        };
+        let normal = if j_on_top {
+            normal_up
+        } else {
+            [-normal_up[0], -normal_up[1]]
+        };
+        Some(SmoothJointState {
+            joint,
+            normal,
+            un: 0.0,
+            fs: 0.0,
+        })
+    }
+}
+
+/// Upward unit normal of the profile segment under abscissa `x` (the end segments extend
+/// beyond the profile's ends).
+pub fn profile_normal(profile: &[[f64; 2]], x: f64) -> [f64; 2] {
+    if profile.len() < 2 {
+        return [0.0, 1.0];
+    }
+    let k = profile
+        .partition_point(|p| p[0] <= x)
+        .clamp(1, profile.len() - 1);
+    let a = profile[k - 1];
+    let b = profile[k];
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len = (dx * dx + dy * dy).sqrt();
+    if len == 0.0 {
+        return [0.0, 1.0];
+    }
+    [-dy / len, dx / len]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plane_rule_needs_opposite_sides_and_orients_towards_j() {
+        let rule = JointRule::Plane {
+            point: [0.0, 0.0],
+            normal: [0.0, 1.0],
+            joint: 0,
+        };
+        assert!(
+            rule.assign([0.0, 1.0], [1.0, 2.0], 0, 0, [0.5, 1.5])
+                .is_none()
+        );
+        let s = rule
+            .assign([0.0, -1.0], [0.0, 1.0], 0, 0, [0.0, 0.0])
+            .unwrap();
+        assert_eq!(s.normal, [0.0, 1.0]);
+        let s = rule
+            .assign([0.0, 1.0], [0.0, -1.0], 0, 0, [0.0, 0.0])
+            .unwrap();
+        assert_eq!(s.normal, [0.0, -1.0]);
+    }
+
+    #[test]
+    fn block_rule_takes_the_segment_under_the_contact() {
+        // A 45° tooth rising from x = 0 to 1, then falling to 2.
+        let rule = JointRule::BlockInterface {
+            upper: 1,
+            lower: 0,
+            profile: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]],
+            joint: 0,
+        };
+        let s = rule
+            .assign([0.5, 0.0], [0.5, 1.0], 0, 1, [0.5, 0.5])
+            .unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((s.normal[0] + h).abs() < 1e-12 && (s.normal[1] - h).abs() < 1e-12);
+        let s = rule
+            .assign([1.5, 1.0], [1.5, 0.0], 1, 0, [1.5, 0.5])
+            .unwrap();
+        assert!((s.normal[0] + h).abs() < 1e-12 && (s.normal[1] + h).abs() < 1e-12);
+        assert!(rule.assign([0.0; 2], [1.0; 2], 0, 0, [0.5; 2]).is_none());
+    }
+
+    #[test]
+    fn sliding_along_the_joint_caps_at_mu_fn_and_separation_frees_it() {
+        let props = SmoothJointProps::from_mpa_per_mm(200.0, 50.0, 0.78);
+        let mut s = SmoothJointState {
+            joint: 0,
+            normal: [0.0, 1.0],
+            un: 0.0,
+            fs: 0.0,
+        };
+        // j above i, pressed down by 1 µm and sheared sideways by 0.1 mm in one step.
+        let k = PairKinematics::new(
+            [0.0, 0.0],
+            [0.0, 0.19e-3],
+            1e-4,
+            1e-4,
+            [0.0, 0.0],
+            [0.1, -1e-3],
+            0.0,
+            0.0,
+            1e-3,
+        );
+        let f = force(&props, 1e-4, 1e-4, &k, &mut s);
+        let area = 2.0e-4;
+        let fn_ = 200e9 * area * 1e-6; // k̄_n A U_n = 40 N
+        assert!((s.un - 1e-6).abs() < 1e-15);
+        assert!((f.f[1] - fn_).abs() < 1e-9);
+        assert!(
+            (f.f[0] + 0.78 * fn_).abs() < 1e-9,
+            "slides at μF_n against +x motion"
+        );
+        // Pulled apart past the overlap: no force, no memory of shear.
+        let k = PairKinematics::new(
+            [0.0, 0.0],
+            [0.0, 0.19e-3],
+            1e-4,
+            1e-4,
+            [0.0, 0.0],
+            [0.0, 2e-3],
+            0.0,
+            0.0,
+            1e-3,
+        );
+        let f = force(&props, 1e-4, 1e-4, &k, &mut s);
+        assert_eq!(f.f, [0.0, 0.0]);
+        assert_eq!(s.fs, 0.0);
+    }
+}

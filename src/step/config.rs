@@ -1,0 +1,51 @@
+//! What a run models. Everything a scene does not ask for is switched off and costs
+//! nothing in the step (no gravity, damping, energy ledger or rotation unless asked).
+
+use serde::{Deserialize, Serialize};
+
+use crate::laws::{JointRule, SmoothJointProps};
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum TimeStep {
+    /// A fixed step (s); refused if it exceeds the critical step of the current contacts.
+    Fixed(f64),
+    /// `safety` × the critical step, re-estimated at every neighbour rebuild.
+    Auto { safety: f64 },
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StepConfig {
+    pub timestep: TimeStep,
+    /// Local non-viscous damping coefficient α (PFC's default is 0.7; 0 switches it off).
+    pub damping: f64,
+    pub gravity: Option<[f64; 2]>,
+    pub rotation: bool,
+    pub energy: bool,
+    /// Verlet skin (m): pairs closer than R_i + R_j + skin are tracked; the list is rebuilt
+    /// once some particle has moved half of it.
+    pub skin: f64,
+    /// Re-sort particles spatially every this many rebuilds (0: never).
+    pub resort_every: u32,
+    /// Density scaling: inertial masses raised so that every particle's critical step is
+    /// at least this step divided by the safety factor (s). Weight keeps the true mass.
+    pub density_scaling: Option<f64>,
+    pub joints: Vec<SmoothJointProps>,
+    pub joint_rules: Vec<JointRule>,
+}
+
+impl Default for StepConfig {
+    fn default() -> Self {
+        StepConfig {
+            timestep: TimeStep::Auto { safety: 0.8 },
+            damping: 0.0,
+            gravity: None,
+            rotation: true,
+            energy: false,
+            skin: 0.0,
+            resort_every: 20,
+            density_scaling: None,
+            joints: Vec::new(),
+            joint_rules: Vec::new(),
+        }
+    }
+}

@@ -1,0 +1,188 @@
+//! Gather and integrate: each particle sums its pair forces in a fixed order (see
+//! `PairIndex`), adds walls and gravity, applies local non-viscous damping and advances by
+//! explicit central differences (velocities at half steps, positions at whole steps).
+
+use rayon::prelude::*;
+
+use super::forces::PairOut;
+use super::pair_index::PairIndex;
+use crate::state::ParticleSet;
+
+const CHUNK: usize = 2048;
+
+pub struct IntegrateInputs<'a> {
+    pub contacts: &'a PairIndex,
+    pub contact_out: &'a [PairOut],
+    pub bonds: &'a PairIndex,
+    pub bond_out: &'a [PairOut],
+    pub ext_f: &'a [[f64; 2]],
+    pub ext_m: &'a [f64],
+    pub pos_ref: &'a [[f64; 2]],
+    pub dt: f64,
+    pub damping: f64,
+    pub gravity: Option<[f64; 2]>,
+    pub rotation: bool,
+    pub energy: bool,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+pub struct IntegrateSums {
+    /// Largest squared displacement since the last neighbour rebuild.
+    pub max_disp2: f64,
+    /// ½ m v(t−Δt/2)·v(t+Δt/2): the kinetic energy that makes leapfrog's energy balance
+    /// exact for linear springs.
+    pub kinetic: f64,
+    pub damping_work: f64,
+    pub gravity_work: f64,
+    /// First particle whose new state is not finite, if any.
+    pub non_finite: Option<usize>,
+}
+
+impl IntegrateSums {
+    fn add(mut self, o: IntegrateSums) -> Self {
+        self.max_disp2 = self.max_disp2.max(o.max_disp2);
+        self.kinetic += o.kinetic;
+        self.damping_work += o.damping_work;
+        self.gravity_work += o.gravity_work;
+        self.non_finite = self.non_finite.or(o.non_finite);
+        self
+    }
+}
+
+#[inline]
+fn damped(f: f64, v: f64, alpha: f64) -> f64 {
+    // F − α|F| sign(v); sign(0) = 0 so a particle at rest feels no damping.
+    if v > 0.0 {
+        f - alpha * f.abs()
+    } else if v < 0.0 {
+        f + alpha * f.abs()
+    } else {
+        f
+    }
+}
+
+pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
+    let n = p.len();
+    let ParticleSet {
+        pos,
+        vel,
+        omega,
+        force,
+        moment,
+        inv_mass,
+        inv_inertia,
+        mass,
+        ..
+    } = p;
+    let (inv_mass, inv_inertia, mass) = (&*inv_mass, &*inv_inertia, &*mass);
+    let parts: Vec<IntegrateSums> = pos
+        .par_chunks_mut(CHUNK)
+        .zip(vel.par_chunks_mut(CHUNK))
+        .zip(omega.par_chunks_mut(CHUNK))
+        .zip(force.par_chunks_mut(CHUNK))
+        .zip(moment.par_chunks_mut(CHUNK))
+        .enumerate()
+        .map(|(c, ((((xs, vs), ws), fs), ms))| {
+            let mut s = IntegrateSums::default();
+            let base = c * CHUNK;
+            for k in 0..xs.len() {
+                let q = base + k;
+                let mut f = inp.ext_f[q];
+                let mut m = inp.ext_m[q];
+                for ci in inp.contacts.as_i(q) {
+                    let o = &inp.contact_out[ci];
+                    f[0] -= o.f[0];
+                    f[1] -= o.f[1];
+                    m += o.mi;
+                }
+                for &cj in inp.contacts.as_j(q) {
+                    let o = &inp.contact_out[cj as usize];
+                    f[0] += o.f[0];
+                    f[1] += o.f[1];
+                    m += o.mj;
+                }
+                for bi in inp.bonds.as_i(q) {
+                    let o = &inp.bond_out[bi];
+                    f[0] -= o.f[0];
+                    f[1] -= o.f[1];
+                    m += o.mi;
+                }
+                for &bj in inp.bonds.as_j(q) {
+                    let o = &inp.bond_out[bj as usize];
+                    f[0] += o.f[0];
+                    f[1] += o.f[1];
+                    m += o.mj;
+                }
+                if let Some(g) = inp.gravity {
+                    f[0] += mass[q] * g[0];
+                    f[1] += mass[q] * g[1];
+                }
+                fs[k] = f;
+                ms[k] = m;
+                let im = inv_mass[q];
+                let v_old = vs[k];
+                let fd = if inp.damping > 0.0 {
+                    [
+                        damped(f[0], v_old[0], inp.damping),
+                        damped(f[1], v_old[1], inp.damping),
+                    ]
+                } else {
+                    f
+                };
+                let v_new = [
+                    v_old[0] + fd[0] * im * inp.dt,
+                    v_old[1] + fd[1] * im * inp.dt,
+                ];
+                vs[k] = v_new;
+                let x = &mut xs[k];
+                x[0] += v_new[0] * inp.dt;
+                x[1] += v_new[1] * inp.dt;
+                let r = inp.pos_ref[q];
+                let d2 = (x[0] - r[0]).powi(2) + (x[1] - r[1]).powi(2);
+                s.max_disp2 = s.max_disp2.max(d2);
+                if !(x[0].is_finite()
+                    && x[1].is_finite()
+                    && v_new[0].is_finite()
+                    && v_new[1].is_finite())
+                    && s.non_finite.is_none()
+                {
+                    s.non_finite = Some(q);
+                }
+                let (mut w_new, mut w_old, mut md) = (0.0, 0.0, 0.0);
+                if inp.rotation {
+                    w_old = ws[k];
+                    md = if inp.damping > 0.0 {
+                        damped(m, w_old, inp.damping)
+                    } else {
+                        m
+                    };
+                    w_new = w_old + md * inv_inertia[q] * inp.dt;
+                    ws[k] = w_new;
+                    if !w_new.is_finite() && s.non_finite.is_none() {
+                        s.non_finite = Some(q);
+                    }
+                }
+                if inp.energy && im > 0.0 {
+                    let vm = [0.5 * (v_old[0] + v_new[0]), 0.5 * (v_old[1] + v_new[1])];
+                    s.kinetic += 0.5 / im * (v_old[0] * v_new[0] + v_old[1] * v_new[1]);
+                    s.damping_work += ((fd[0] - f[0]) * vm[0] + (fd[1] - f[1]) * vm[1]) * inp.dt;
+                    if let Some(g) = inp.gravity {
+                        s.gravity_work += mass[q] * (g[0] * vm[0] + g[1] * vm[1]) * inp.dt;
+                    }
+                    if inp.rotation && inv_inertia[q] > 0.0 {
+                        s.kinetic += 0.5 / inv_inertia[q] * w_old * w_new;
+                        s.damping_work += (md - m) * 0.5 * (w_old + w_new) * inp.dt;
+                    }
+                }
+            }
+            s
+        })
+        .collect();
+    debug_assert_eq!(
+        n.div_ceil(CHUNK).max(usize::from(n == 0)) >= parts.len(),
+        true
+    );
+    parts
+        .into_iter()
+        .fold(IntegrateSums::default(), IntegrateSums::add)
+}
