@@ -99,8 +99,11 @@ mod tests {
         }
     }
 
-    fn kin(vj: [f64; 2], wj: f64, dt: f64) -> PairKinematics {
-        PairKinematics::new([0.0; 2], [2e-4, 0.0], 1e-4, 1e-4, [0.0; 2], vj, 0.0, wj, dt)
+    /// j moves by `vj`·dt and the pair bends by `dtheta`, split evenly between the two
+    /// disks in opposite senses so the bend alone does not shear the contact point.
+    fn kin(vj: [f64; 2], dtheta: f64, dt: f64) -> PairKinematics {
+        let w = 0.5 * dtheta / dt;
+        PairKinematics::new([0.0; 2], [2e-4, 0.0], 1e-4, 1e-4, [0.0; 2], vj, -w, w, dt)
     }
 
     #[test]
@@ -152,6 +155,7 @@ mod tests {
         // |M̄| = 20e6 × 6.667e-13 / 1e-4 = 0.13333 N·m, i.e. Δθ = 0.0142857 rad.
         let f = force(&mut b, &kin([0.0; 2], 0.0142, 1.0));
         assert!(!b.broken);
+        assert!(b.fs.abs() < 1e-9, "a symmetric bend does not shear");
         assert!((b.moment + 9.3333333 * 0.0142).abs() < 1e-6);
         // The bond resists j's anticlockwise rotation: the moment on j is clockwise, the
         // one on i anticlockwise.

@@ -158,7 +158,10 @@ impl App {
     }
 
     /// Feeds one telemetry message to the run view.
-    pub fn apply_telemetry(&mut self, telemetry: Telemetry) {
+    pub fn apply_telemetry(&mut self, mut telemetry: Telemetry) {
+        if let Some(notice) = telemetry.notice.take() {
+            self.notice = Some(notice);
+        }
         self.run.apply(telemetry);
     }
 

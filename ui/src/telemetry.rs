@@ -90,7 +90,7 @@ impl RunStatus {
 /// equals its length, truncates first when it is smaller (a checkpoint was reloaded, or the
 /// binary resends the full history with `history_start = 0`), and ignores a message whose
 /// points would leave a gap. All other fields replace the previous values, except
-/// `particles` and `energy`, which keep the last picture or balance when `None`.
+/// `particles`, `energy` and `notice`, which keep the last value when `None`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Telemetry {
     pub history_start: usize,
@@ -106,4 +106,6 @@ pub struct Telemetry {
     pub energy: Option<EnergyBalance>,
     pub particles: Option<ParticlePicture>,
     pub status: RunStatus,
+    /// A one-off line for the status bar, e.g. where a frame or checkpoint was written.
+    pub notice: Option<String>,
 }

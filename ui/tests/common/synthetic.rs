@@ -122,11 +122,12 @@ pub fn message(m: usize, total: usize, per_message: usize) -> Telemetry {
             boundary_work_j: work,
             relative_error: 0.004,
         }),
-        particles: (m % 5 == 0).then(|| picture(x)),
+        particles: m.is_multiple_of(5).then(|| picture(x)),
         status: if end == total {
             RunStatus::Finished
         } else {
             RunStatus::Running
         },
+        notice: None,
     }
 }
