@@ -6,7 +6,8 @@
 use std::path::PathBuf;
 
 use crate::defaults::default_form_spec;
-use crate::form::{Form, FormSpec};
+use crate::field::FormSpec;
+use crate::form::Form;
 use crate::params::ParamValues;
 use crate::run_view::RunView;
 use crate::telemetry::{RunStatus, Telemetry};

@@ -3,7 +3,7 @@
 //! Ranges bracket the study's conditions (paper.md §5: σn 0.5–5 MPa, 0.1 m/s, Dmin 0.28 mm,
 //! Dmax 0.42 mm) with room to explore; the binary may replace the whole spec.
 
-use crate::form::{EnabledWhen, FieldKind, FieldSpec, FormSpec, OrderRule};
+use crate::field::{EnabledWhen, FieldKind, FieldSpec, FormSpec, OrderRule};
 use crate::params::ParamValue;
 
 fn choice(key: &str, label: &str, options: &[&str], default: &str) -> FieldSpec {

@@ -21,6 +21,7 @@ pub mod command;
 pub mod defaults;
 pub mod error;
 pub mod event_loop;
+pub mod field;
 pub mod form;
 pub mod keys;
 pub mod params;
@@ -37,7 +38,8 @@ pub use error::UiError;
 pub use event_loop::{
     CrosstermEvents, DEFAULT_TICK, EventSource, drain_telemetry, run_app, run_app_with,
 };
-pub use form::{EnabledWhen, FieldError, FieldKind, FieldSpec, Form, FormSpec, OrderRule};
+pub use field::{EnabledWhen, FieldError, FieldKind, FieldSpec, FormSpec, OrderRule};
+pub use form::Form;
 pub use keys::{handle_event, handle_key};
 pub use params::{ParamValue, ParamValues};
 pub use run_view::RunView;

@@ -7,7 +7,8 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use crate::app::ParamsState;
-use crate::form::{FieldKind, Form};
+use crate::field::FieldKind;
+use crate::form::Form;
 
 const VALUE_WIDTH: usize = 18;
 

@@ -1,0 +1,164 @@
+//! Form fields as data (supplied by the binary) and the validation of one field's text.
+//!
+//! Every error message names the field, the value and what is allowed, so it reads on its
+//! own in the error list under the form.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::params::ParamValue;
+
+/// What a field accepts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum FieldKind {
+    /// A real number within `[min, max]`.
+    Float { min: f64, max: f64 },
+    /// A whole number within `[min, max]`.
+    Integer { min: i64, max: i64 },
+    /// One of a fixed list, cycled with ←/→.
+    Choice { options: Vec<String> },
+}
+
+/// A field is enabled only while another (choice) field has a given value, e.g. the CNS
+/// stiffness only under CNS.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnabledWhen {
+    pub key: String,
+    pub equals: String,
+}
+
+/// One form field.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FieldSpec {
+    /// Key in [`ParamValues`](crate::params::ParamValues), with its unit: `normal_stress_mpa`.
+    pub key: String,
+    /// What the user reads (`normal stress`).
+    pub label: String,
+    /// Unit shown after the value and in error messages; empty for none.
+    pub unit: String,
+    pub kind: FieldKind,
+    pub default: ParamValue,
+    pub enabled_when: Option<EnabledWhen>,
+}
+
+/// Two float fields that must be ordered (Dmin ≤ Dmax).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderRule {
+    pub lower: String,
+    pub upper: String,
+}
+
+/// The whole form as data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FormSpec {
+    pub fields: Vec<FieldSpec>,
+    pub order_rules: Vec<OrderRule>,
+}
+
+/// Why a field's text is not an allowed value. Every message names the field, the value and
+/// what is allowed, so it can be shown on its own.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum FieldError {
+    #[error("{label}: a value is required (allowed {allowed})")]
+    Empty { label: String, allowed: String },
+    #[error("{label}: \"{text}\" is not a number (allowed {allowed})")]
+    NotNumber {
+        label: String,
+        text: String,
+        allowed: String,
+    },
+    #[error("{label}: \"{text}\" is not a whole number (allowed {allowed})")]
+    NotInteger {
+        label: String,
+        text: String,
+        allowed: String,
+    },
+    #[error("{label}: {text} is outside the allowed range {allowed}")]
+    OutOfRange {
+        label: String,
+        text: String,
+        allowed: String,
+    },
+    #[error("{label}: \"{text}\" is not one of {allowed}")]
+    UnknownChoice {
+        label: String,
+        text: String,
+        allowed: String,
+    },
+    #[error("{label}: {text} is less than {other_label} {other_text} (must be at least that)")]
+    OutOfOrder {
+        label: String,
+        text: String,
+        other_label: String,
+        other_text: String,
+    },
+}
+
+pub(crate) fn with_unit(text: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        text.to_string()
+    } else {
+        format!("{text} {unit}")
+    }
+}
+
+impl FieldSpec {
+    /// The allowed values as text: `0.05–20 MPa`, or the options joined by `/`.
+    pub fn allowed(&self) -> String {
+        match &self.kind {
+            FieldKind::Float { min, max } => with_unit(&format!("{min}–{max}"), &self.unit),
+            FieldKind::Integer { min, max } => with_unit(&format!("{min}–{max}"), &self.unit),
+            FieldKind::Choice { options } => options.join("/"),
+        }
+    }
+
+    /// Parses and range-checks one field's text.
+    pub fn validate(&self, text: &str) -> Result<ParamValue, FieldError> {
+        let label = self.label.clone();
+        let allowed = self.allowed();
+        let trimmed = text.trim();
+        if trimmed.is_empty() {
+            return Err(FieldError::Empty { label, allowed });
+        }
+        let out_of_range = || FieldError::OutOfRange {
+            label: self.label.clone(),
+            text: with_unit(trimmed, &self.unit),
+            allowed: self.allowed(),
+        };
+        match &self.kind {
+            FieldKind::Float { min, max } => {
+                let v: f64 = trimmed.parse().ok().filter(|v: &f64| v.is_finite()).ok_or(
+                    FieldError::NotNumber {
+                        label,
+                        text: trimmed.to_string(),
+                        allowed,
+                    },
+                )?;
+                if v < *min || v > *max {
+                    return Err(out_of_range());
+                }
+                Ok(ParamValue::Float(v))
+            }
+            FieldKind::Integer { min, max } => {
+                let v: i64 = trimmed.parse().map_err(|_| FieldError::NotInteger {
+                    label,
+                    text: trimmed.to_string(),
+                    allowed,
+                })?;
+                if v < *min || v > *max {
+                    return Err(out_of_range());
+                }
+                Ok(ParamValue::Int(v))
+            }
+            FieldKind::Choice { options } => options
+                .iter()
+                .find(|o| o.as_str() == trimmed)
+                .map(|o| ParamValue::Choice(o.clone()))
+                .ok_or(FieldError::UnknownChoice {
+                    label,
+                    text: trimmed.to_string(),
+                    allowed,
+                }),
+        }
+    }
+}
