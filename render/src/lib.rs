@@ -10,6 +10,7 @@ mod color;
 mod error;
 mod frame;
 mod image;
+mod plot;
 mod png;
 mod raster;
 mod text;
@@ -22,4 +23,7 @@ pub use frame::{
     ModelFrame, PixelRect, PointMm, Segment, ViewWindow, WorldToPixel,
 };
 pub use image::Image;
+pub use plot::{
+    Axis, AxisMap, Dash, LegendPlacement, LineStyle, Marker, MarkerShape, Plot, PlotLayout, Series,
+};
 pub use png::write_atomic;
