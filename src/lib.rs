@@ -3,6 +3,7 @@
 //! Layers, each importing only those above it in this list: `state` (plain data) →
 //! `laws` (contact and bond laws) → `step` (the pipeline).
 
+pub mod bench;
 pub mod laws;
 pub mod rng;
 pub mod state;

@@ -34,7 +34,7 @@ pub struct PairKinematics {
 impl PairKinematics {
     /// Geometry and relative motion of two disks over one time step `dt`.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub fn new(
         pi: [f64; 2],
         pj: [f64; 2],

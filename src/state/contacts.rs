@@ -1,7 +1,8 @@
 //! Persistent contacts. The ball–ball list holds every pair closer than the Verlet skin,
 //! sorted by pair key; a pair that does not touch is `Open` and costs one distance test.
-//! The state a contact law needs (incremental shear force, smooth-joint frame, contact
-//! bond) lives in `LawState`, so a new law is a new variant, not a new loop.
+//! Each record is 24 bytes because the force stage streams the whole list every step:
+//! the common law (linear) keeps its one scalar inline, the rarer laws (smooth joints at
+//! a joint, contact bonds) keep their state in side tables reached through `slot`.
 
 use serde::{Deserialize, Serialize};
 
@@ -24,57 +25,63 @@ pub struct ContactBondState {
     pub shear_strength_n: f64,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum LawState {
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(u8)]
+pub enum Law {
     /// Within the skin but not touching: no force, no memory.
     Open,
-    /// Linear spring with Coulomb slip; `fs` is the shear force on j along the tangent.
-    Linear {
-        fs: f64,
-    },
-    SmoothJoint(SmoothJointState),
-    ContactBond(ContactBondState),
-}
-
-impl LawState {
-    /// Must this contact survive a neighbour rebuild even when the pair left the skin?
-    pub fn is_persistent(&self) -> bool {
-        matches!(self, LawState::ContactBond(_))
-    }
-
-    /// Physical state under i ↔ j: scalars along (n, t) are symmetric because both axes
-    /// flip; the smooth joint's oriented normal flips.
-    pub fn swapped(self) -> Self {
-        match self {
-            LawState::SmoothJoint(mut s) => {
-                s.normal = [-s.normal[0], -s.normal[1]];
-                LawState::SmoothJoint(s)
-            }
-            other => other,
-        }
-    }
+    /// Linear spring with Coulomb slip; `Contact::fs` is the shear force on j along t.
+    Linear,
+    /// State in `ContactSet::smooth_joints[slot]`.
+    SmoothJoint,
+    /// State in `ContactSet::contact_bonds[slot]`; survives leaving the skin.
+    ContactBond,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Contact {
     pub i: u32,
     pub j: u32,
-    /// Pair stiffnesses (the two balls in series) and friction (the smaller of the two).
-    pub kn: f64,
-    pub ks: f64,
-    pub friction: f64,
-    pub law: LawState,
+    pub fs: f64,
+    pub law: Law,
+    /// Index into `ContactSet::pair_props` (the two balls' materials).
+    pub class: u16,
+    pub slot: u32,
 }
 
 impl Contact {
     pub fn key(&self) -> u64 {
         super::pair_key(self.i, self.j)
     }
+
+    pub fn is_persistent(&self) -> bool {
+        self.law == Law::ContactBond
+    }
+}
+
+/// Stiffnesses of a pair of balls in series and the smaller of their frictions.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PairProps {
+    pub kn: f64,
+    pub ks: f64,
+    pub friction: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SideEntry<S> {
+    pub key: u64,
+    pub contact: u32,
+    pub alive: bool,
+    pub state: S,
 }
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct ContactSet {
     pub contacts: Vec<Contact>,
+    /// Material-pair table: entry `a * materials + b`.
+    pub pair_props: Vec<PairProps>,
+    pub smooth_joints: Vec<SideEntry<SmoothJointState>>,
+    pub contact_bonds: Vec<SideEntry<ContactBondState>>,
 }
 
 impl ContactSet {
@@ -86,12 +93,22 @@ impl ContactSet {
         self.contacts.is_empty()
     }
 
-    /// Number of pairs that touch (carry a law other than `Open`).
+    /// Number of pairs that touch (or are held by a contact bond).
     pub fn touching(&self) -> usize {
-        self.contacts
-            .iter()
-            .filter(|c| !matches!(c.law, LawState::Open))
-            .count()
+        self.contacts.iter().filter(|c| c.law != Law::Open).count()
+    }
+
+    pub fn count(&self, law: Law) -> usize {
+        self.contacts.iter().filter(|c| c.law == law).count()
+    }
+
+    pub fn props(&self, c: &Contact) -> PairProps {
+        self.pair_props[c.class as usize]
+    }
+
+    /// Smooth-joint state of a contact, if it is one.
+    pub fn smooth_joint(&self, c: &Contact) -> Option<&SmoothJointState> {
+        (c.law == Law::SmoothJoint).then(|| &self.smooth_joints[c.slot as usize].state)
     }
 }
 

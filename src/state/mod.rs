@@ -8,7 +8,7 @@ pub mod particles;
 pub mod walls;
 
 pub use bonds::{BondSet, ParallelBond};
-pub use contacts::{Contact, ContactSet, LawState, WallContact};
+pub use contacts::{Contact, ContactSet, Law, PairProps, WallContact};
 pub use cracks::{Crack, CrackKind, CrackLog};
 pub use particles::{BallMaterial, ParticleSet};
 pub use walls::{Wall, WallSet};

@@ -4,8 +4,9 @@
 
 use rayon::prelude::*;
 
-use crate::laws::{self, Breakage, JointRule, PairForce, PairKinematics, SmoothJointProps};
-use crate::state::{BondSet, ContactSet, LawState, ParticleSet, WallContact, WallSet};
+use crate::laws::{self, Breakage, JointRule, PairKinematics, SmoothJointProps};
+use crate::state::contacts::SideEntry;
+use crate::state::{BondSet, ContactSet, Law, ParticleSet, WallContact, WallSet};
 
 pub const CHUNK: usize = 2048;
 
@@ -17,20 +18,24 @@ pub struct PairOut {
     pub mj: f64,
 }
 
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct ChunkSums {
     pub dissipated: f64,
     pub strain: f64,
-    pub events: u32,
     pub touching: u32,
+    /// Pairs (by index in their list) that broke in this step.
+    pub events: Vec<(u32, Breakage)>,
+    /// Open contacts that started to touch and that a joint rule makes smooth joints.
+    pub new_joints: Vec<u32>,
 }
 
 impl ChunkSums {
-    fn add(mut self, o: ChunkSums) -> Self {
+    fn add(mut self, mut o: ChunkSums) -> Self {
         self.dissipated += o.dissipated;
         self.strain += o.strain;
-        self.events += o.events;
         self.touching += o.touching;
+        self.events.append(&mut o.events);
+        self.new_joints.append(&mut o.new_joints);
         self
     }
 }
@@ -47,88 +52,73 @@ pub struct ContactInputs<'a> {
     pub energy: bool,
 }
 
-/// Ball–ball contacts. A pair that starts to touch gets its law from the joint rules
-/// (first that applies) or the linear model; a pair that stops touching forgets its state.
-pub fn contacts(
-    cs: &mut ContactSet,
-    out: &mut Vec<PairOut>,
-    events: &mut Vec<Breakage>,
-    inp: &ContactInputs,
-) -> ChunkSums {
+#[inline(always)]
+fn kinematics(p: &ParticleSet, i: usize, j: usize, dt: f64) -> PairKinematics {
+    PairKinematics::new(
+        p.pos[i],
+        p.pos[j],
+        p.radius[i],
+        p.radius[j],
+        p.vel[i],
+        p.vel[j],
+        p.omega[i],
+        p.omega[j],
+        dt,
+    )
+}
+
+#[inline(always)]
+fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
+    let (pi, pj) = (p.pos[i], p.pos[j]);
+    let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
+    let reach = p.radius[i] + p.radius[j];
+    dx * dx + dy * dy >= reach * reach
+}
+
+/// Ball–ball contacts under the linear law, the hot loop. Smooth joints and contact
+/// bonds are left to `side_laws`; pairs that start to touch and that a joint rule claims
+/// are handed to it too.
+pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
-    events.resize(cs.len(), Breakage::None);
+    let props = &cs.pair_props;
+    let p = inp.p;
     let parts: Vec<ChunkSums> = cs
         .contacts
         .par_chunks_mut(CHUNK)
         .zip(out.par_chunks_mut(CHUNK))
-        .zip(events.par_chunks_mut(CHUNK))
-        .map(|((cc, oo), ee)| {
+        .enumerate()
+        .map(|(chunk, (cc, oo))| {
             let mut sums = ChunkSums::default();
-            for ((c, o), e) in cc.iter_mut().zip(oo.iter_mut()).zip(ee.iter_mut()) {
-                *e = Breakage::None;
+            for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
+                *o = PairOut::default();
                 let (i, j) = (c.i as usize, c.j as usize);
-                let p = inp.p;
-                let (pi, pj) = (p.pos[i], p.pos[j]);
-                let (ri, rj) = (p.radius[i], p.radius[j]);
-                let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
-                let reach = ri + rj;
-                let apart = dx * dx + dy * dy >= reach * reach;
-                if apart && !c.law.is_persistent() {
-                    c.law = LawState::Open;
-                    *o = PairOut::default();
+                match c.law {
+                    Law::SmoothJoint | Law::ContactBond => continue,
+                    Law::Open | Law::Linear => {}
+                }
+                if apart(p, i, j) {
+                    if c.law != Law::Open {
+                        c.law = Law::Open;
+                        c.fs = 0.0;
+                    }
                     continue;
                 }
-                let k = PairKinematics::new(
-                    pi, pj, ri, rj, p.vel[i], p.vel[j], p.omega[i], p.omega[j], inp.dt,
-                );
-                if matches!(c.law, LawState::Open) {
-                    c.law = new_law(inp.rules, p, i, j, &k);
+                let kin = kinematics(p, i, j, inp.dt);
+                if c.law == Law::Open {
+                    if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
+                        sums.new_joints.push((chunk * CHUNK + k) as u32);
+                        continue;
+                    }
+                    c.law = Law::Linear;
+                    c.fs = 0.0;
                 }
-                let r = match &mut c.law {
-                    LawState::Linear { fs } => {
-                        let r = laws::linear::force(c.kn, c.ks, c.friction, &k, fs);
-                        if inp.energy {
-                            sums.strain += laws::linear::strain_energy(c.kn, c.ks, k.overlap, *fs);
-                        }
-                        r
-                    }
-                    LawState::SmoothJoint(s) => {
-                        let props = &inp.joints[s.joint as usize];
-                        let r = laws::smooth_joint::force(props, ri, rj, &k, s);
-                        if inp.energy {
-                            sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, s);
-                        }
-                        r
-                    }
-                    LawState::ContactBond(s) => {
-                        let r = laws::contact_bond::force(c.kn, c.ks, &k, s);
-                        if r.event != Breakage::None {
-                            // The bond is gone; the contact carries on as a frictional one
-                            // from the next step (or opens if the disks are apart).
-                            c.law = if apart {
-                                LawState::Open
-                            } else {
-                                LawState::Linear {
-                                    fs: s.fs.clamp(
-                                        -c.friction * c.kn * k.overlap,
-                                        c.friction * c.kn * k.overlap,
-                                    ),
-                                }
-                            };
-                        } else if inp.energy {
-                            sums.strain +=
-                                0.5 * (c.kn * k.overlap).powi(2) / c.kn + 0.5 * s.fs * s.fs / c.ks;
-                        }
-                        r
-                    }
-                    LawState::Open => PairForce::default(),
-                };
+                let pp = &props[c.class as usize];
+                let r = laws::linear::force(pp.kn, pp.ks, pp.friction, &kin, &mut c.fs);
+                if inp.energy {
+                    sums.strain += laws::linear::strain_energy(pp.kn, pp.ks, kin.overlap, c.fs);
+                }
                 sums.touching += 1;
                 sums.dissipated += r.dissipated;
-                if r.event != Breakage::None {
-                    *e = r.event;
-                    sums.events += 1;
-                }
                 *o = PairOut {
                     f: r.f,
                     mi: r.mi,
@@ -141,65 +131,132 @@ pub fn contacts(
     sum_in_order(parts)
 }
 
-fn new_law(
+/// The smooth-joint state the first applicable rule gives a pair that starts to touch.
+fn claims(
     rules: &[JointRule],
     p: &ParticleSet,
     i: usize,
     j: usize,
     k: &PairKinematics,
-) -> LawState {
-    if !rules.is_empty() {
-        let pi = p.pos[i];
-        let c = [pi[0] + k.n[0] * k.arm_i, pi[1] + k.n[1] * k.arm_i];
-        for rule in rules {
-            if let Some(s) = rule.assign(pi, p.pos[j], p.group[i], p.group[j], c) {
-                return LawState::SmoothJoint(s);
-            }
+) -> Option<crate::state::contacts::SmoothJointState> {
+    let pi = p.pos[i];
+    let c = [pi[0] + k.n[0] * k.arm_i, pi[1] + k.n[1] * k.arm_i];
+    rules
+        .iter()
+        .find_map(|r| r.assign(pi, p.pos[j], p.group[i], p.group[j], c))
+}
+
+/// Smooth joints and contact bonds, from their side tables, in table order. They are few
+/// (the contacts across one joint) or, for a contact-bonded sample, a model chosen for
+/// simplicity over speed; a sequential pass keeps this simple and exact.
+pub fn side_laws(
+    cs: &mut ContactSet,
+    out: &mut [PairOut],
+    new_joints: &[u32],
+    inp: &ContactInputs,
+) -> ChunkSums {
+    let p = inp.p;
+    let mut sums = ChunkSums::default();
+    for &c in new_joints {
+        let ct = &mut cs.contacts[c as usize];
+        let (i, j) = (ct.i as usize, ct.j as usize);
+        let kin = kinematics(p, i, j, inp.dt);
+        if let Some(state) = claims(inp.rules, p, i, j, &kin) {
+            cs.smooth_joints.push(SideEntry {
+                key: ct.key(),
+                contact: c,
+                alive: true,
+                state,
+            });
+            ct.law = Law::SmoothJoint;
+            ct.fs = 0.0;
+            ct.slot = (cs.smooth_joints.len() - 1) as u32;
         }
     }
-    LawState::Linear { fs: 0.0 }
+    for e in cs.smooth_joints.iter_mut().filter(|e| e.alive) {
+        let ct = &mut cs.contacts[e.contact as usize];
+        let (i, j) = (ct.i as usize, ct.j as usize);
+        if apart(p, i, j) {
+            e.alive = false;
+            ct.law = Law::Open;
+            ct.fs = 0.0;
+            continue;
+        }
+        let kin = kinematics(p, i, j, inp.dt);
+        let props = &inp.joints[e.state.joint as usize];
+        let (ri, rj) = (p.radius[i], p.radius[j]);
+        let r = laws::smooth_joint::force(props, ri, rj, &kin, &mut e.state);
+        if inp.energy {
+            sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, &e.state);
+        }
+        sums.touching += 1;
+        sums.dissipated += r.dissipated;
+        out[e.contact as usize] = PairOut {
+            f: r.f,
+            mi: r.mi,
+            mj: r.mj,
+        };
+    }
+    for e in cs.contact_bonds.iter_mut().filter(|e| e.alive) {
+        let ct = &mut cs.contacts[e.contact as usize];
+        let (i, j) = (ct.i as usize, ct.j as usize);
+        let kin = kinematics(p, i, j, inp.dt);
+        let pp = cs.pair_props[ct.class as usize];
+        let r = laws::contact_bond::force(pp.kn, pp.ks, &kin, &mut e.state);
+        if r.event != Breakage::None {
+            // The bond is gone; the contact carries on as a frictional one from the next
+            // step, or opens if the disks are apart.
+            e.alive = false;
+            sums.events.push((e.contact, r.event));
+            if kin.overlap > 0.0 {
+                let limit = pp.friction * pp.kn * kin.overlap;
+                ct.law = Law::Linear;
+                ct.fs = e.state.fs.clamp(-limit, limit);
+            } else {
+                ct.law = Law::Open;
+                ct.fs = 0.0;
+            }
+            continue;
+        }
+        if inp.energy {
+            sums.strain +=
+                0.5 * (pp.kn * kin.overlap).powi(2) / pp.kn + 0.5 * e.state.fs.powi(2) / pp.ks;
+        }
+        sums.touching += 1;
+        out[e.contact as usize] = PairOut {
+            f: r.f,
+            mi: r.mi,
+            mj: r.mj,
+        };
+    }
+    sums
 }
 
 /// Parallel bonds.
 pub fn bonds(
     bs: &mut BondSet,
     out: &mut Vec<PairOut>,
-    events: &mut Vec<Breakage>,
     p: &ParticleSet,
     dt: f64,
     energy: bool,
 ) -> ChunkSums {
     out.resize(bs.len(), PairOut::default());
-    events.resize(bs.len(), Breakage::None);
     let parts: Vec<ChunkSums> = bs
         .bonds
         .par_chunks_mut(CHUNK)
         .zip(out.par_chunks_mut(CHUNK))
-        .zip(events.par_chunks_mut(CHUNK))
-        .map(|((bb, oo), ee)| {
+        .enumerate()
+        .map(|(chunk, (bb, oo))| {
             let mut sums = ChunkSums::default();
-            for ((b, o), e) in bb.iter_mut().zip(oo.iter_mut()).zip(ee.iter_mut()) {
-                *e = Breakage::None;
+            for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
+                *o = PairOut::default();
                 if b.broken {
-                    *o = PairOut::default();
                     continue;
                 }
-                let (i, j) = (b.i as usize, b.j as usize);
-                let k = PairKinematics::new(
-                    p.pos[i],
-                    p.pos[j],
-                    p.radius[i],
-                    p.radius[j],
-                    p.vel[i],
-                    p.vel[j],
-                    p.omega[i],
-                    p.omega[j],
-                    dt,
-                );
-                let r = laws::parallel_bond::force(b, &k);
+                let kin = kinematics(p, b.i as usize, b.j as usize, dt);
+                let r = laws::parallel_bond::force(b, &kin);
                 if r.event != Breakage::None {
-                    *e = r.event;
-                    sums.events += 1;
+                    sums.events.push(((chunk * CHUNK + k) as u32, r.event));
                 } else if energy {
                     sums.strain += laws::parallel_bond::strain_energy(b);
                 }

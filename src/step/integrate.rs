@@ -75,6 +75,7 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
         ..
     } = p;
     let (inv_mass, inv_inertia, mass) = (&*inv_mass, &*inv_inertia, &*mass);
+    let has_bonds = !inp.bond_out.is_empty();
     let parts: Vec<IntegrateSums> = pos
         .par_chunks_mut(CHUNK)
         .zip(vel.par_chunks_mut(CHUNK))
@@ -101,17 +102,19 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
                     f[1] += o.f[1];
                     m += o.mj;
                 }
-                for bi in inp.bonds.as_i(q) {
-                    let o = &inp.bond_out[bi];
-                    f[0] -= o.f[0];
-                    f[1] -= o.f[1];
-                    m += o.mi;
-                }
-                for &bj in inp.bonds.as_j(q) {
-                    let o = &inp.bond_out[bj as usize];
-                    f[0] += o.f[0];
-                    f[1] += o.f[1];
-                    m += o.mj;
+                if has_bonds {
+                    for bi in inp.bonds.as_i(q) {
+                        let o = &inp.bond_out[bi];
+                        f[0] -= o.f[0];
+                        f[1] -= o.f[1];
+                        m += o.mi;
+                    }
+                    for &bj in inp.bonds.as_j(q) {
+                        let o = &inp.bond_out[bj as usize];
+                        f[0] += o.f[0];
+                        f[1] += o.f[1];
+                        m += o.mj;
+                    }
                 }
                 if let Some(g) = inp.gravity {
                     f[0] += mass[q] * g[0];

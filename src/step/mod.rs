@@ -21,9 +21,7 @@ pub use energy::EnergyLedger;
 
 use crate::laws::Breakage;
 use crate::state::cracks::BondKind;
-use crate::state::{
-    BondSet, ContactSet, Crack, CrackLog, LawState, ParticleSet, WallContact, WallSet,
-};
+use crate::state::{BondSet, ContactSet, Crack, CrackLog, ParticleSet, WallContact, WallSet};
 use forces::PairOut;
 use grid::CellGrid;
 use pair_index::PairIndex;
@@ -82,8 +80,6 @@ struct Pipeline {
     bond_index: PairIndex,
     contact_out: Vec<PairOut>,
     bond_out: Vec<PairOut>,
-    contact_events: Vec<Breakage>,
-    bond_events: Vec<Breakage>,
     ext_f: Vec<[f64; 2]>,
     ext_m: Vec<f64>,
     indexed: bool,
@@ -329,19 +325,24 @@ impl Simulation {
             rules: &self.config.joint_rules,
             energy,
         };
-        let csum = forces::contacts(
+        let mut csum = forces::contacts(&mut self.contacts, &mut self.pipe.contact_out, &inputs);
+        let new_joints = std::mem::take(&mut csum.new_joints);
+        let side = forces::side_laws(
             &mut self.contacts,
             &mut self.pipe.contact_out,
-            &mut self.pipe.contact_events,
+            &new_joints,
             &inputs,
         );
+        csum.dissipated += side.dissipated;
+        csum.strain += side.strain;
+        csum.touching += side.touching;
+        let contact_events = side.events;
         self.pipe.times.contacts += t.elapsed();
 
         let t = Instant::now();
-        let bsum = forces::bonds(
+        let mut bsum = forces::bonds(
             &mut self.bonds,
             &mut self.pipe.bond_out,
-            &mut self.pipe.bond_events,
             &self.particles,
             dt,
             energy,
@@ -349,10 +350,14 @@ impl Simulation {
         self.pipe.times.bonds += t.elapsed();
 
         let t = Instant::now();
-        self.pipe.ext_f.clear();
-        self.pipe.ext_f.resize(n, [0.0; 2]);
-        self.pipe.ext_m.clear();
-        self.pipe.ext_m.resize(n, 0.0);
+        // The external-force arrays stay zero except where the wall stage writes, and are
+        // cleaned there after use: clearing them whole would cost a pass over memory.
+        if self.pipe.ext_f.len() != n {
+            self.pipe.ext_f.clear();
+            self.pipe.ext_f.resize(n, [0.0; 2]);
+            self.pipe.ext_m.clear();
+            self.pipe.ext_m.resize(n, 0.0);
+        }
         let wsum = forces::walls(
             &mut self.wall_contacts,
             &mut self.walls,
@@ -382,6 +387,10 @@ impl Simulation {
                 energy,
             },
         );
+        for wc in &self.wall_contacts {
+            self.pipe.ext_f[wc.ball as usize] = [0.0; 2];
+            self.pipe.ext_m[wc.ball as usize] = 0.0;
+        }
         self.pipe.times.integrate += t.elapsed();
         if let Some(q) = isum.non_finite {
             let p = &self.particles;
@@ -409,8 +418,9 @@ impl Simulation {
                 w.translate(d);
             }
         }
-        if csum.events + bsum.events > 0 {
-            self.record_cracks();
+        if !contact_events.is_empty() || !bsum.events.is_empty() {
+            let bond_events = std::mem::take(&mut bsum.events);
+            self.record_cracks(&contact_events, &bond_events);
         }
         if energy {
             let e = &mut self.energy;
@@ -443,11 +453,15 @@ impl Simulation {
         Ok(())
     }
 
-    fn record_cracks(&mut self) {
+    fn record_cracks(
+        &mut self,
+        contact_events: &[(u32, Breakage)],
+        bond_events: &[(u32, Breakage)],
+    ) {
         let p = &self.particles;
-        for (c, e) in self.pipe.contact_events.iter().enumerate() {
-            if let Some(kind) = Crack::kind_of(*e) {
-                let ct = &self.contacts.contacts[c];
+        for &(c, e) in contact_events {
+            if let Some(kind) = Crack::kind_of(e) {
+                let ct = &self.contacts.contacts[c as usize];
                 let (i, j) = (ct.i as usize, ct.j as usize);
                 let r = p.radius[i].min(p.radius[j]);
                 self.cracks.push(crack_at(
@@ -463,9 +477,9 @@ impl Simulation {
                 ));
             }
         }
-        for (b, e) in self.pipe.bond_events.iter().enumerate() {
-            if let Some(kind) = Crack::kind_of(*e) {
-                let bd = &self.bonds.bonds[b];
+        for &(b, e) in bond_events {
+            if let Some(kind) = Crack::kind_of(e) {
+                let bd = &self.bonds.bonds[b as usize];
                 let (i, j) = (bd.i as usize, bd.j as usize);
                 self.cracks.push(crack_at(
                     p,
@@ -513,14 +527,6 @@ impl Simulation {
     pub fn bonds_mut(&mut self) -> &mut BondSet {
         self.needs_rebuild = true;
         &mut self.bonds
-    }
-
-    pub fn touching_law_count(&self, pred: impl Fn(&LawState) -> bool) -> usize {
-        self.contacts
-            .contacts
-            .iter()
-            .filter(|c| pred(&c.law))
-            .count()
     }
 }
 

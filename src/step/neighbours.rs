@@ -5,7 +5,10 @@ use rayon::prelude::*;
 
 use super::grid::CellGrid;
 use crate::laws::linear::series;
-use crate::state::{Contact, ContactSet, LawState, ParticleSet, WallContact, WallSet, pair_key};
+use crate::state::contacts::SideEntry;
+use crate::state::{
+    Contact, ContactSet, Law, PairProps, ParticleSet, WallContact, WallSet, pair_key,
+};
 
 const CHUNK: usize = 1024;
 
@@ -46,41 +49,90 @@ pub fn ball_pairs(grid: &CellGrid, p: &ParticleSet, skin: f64) -> Vec<(u32, u32)
     chunks.concat()
 }
 
-/// The contact list for the new candidate pairs: state carried over by key, persistent
-/// contacts (bonded ones) kept even when they left the skin.
-pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -> ContactSet {
-    let make = |i: u32, j: u32| {
-        let a = &p.materials[p.material[i as usize] as usize];
-        let b = &p.materials[p.material[j as usize] as usize];
-        Contact {
-            i,
-            j,
-            kn: series(a.kn, b.kn),
-            ks: series(a.ks, b.ks),
-            friction: a.friction.min(b.friction),
-            law: LawState::Open,
+/// The material-pair table: stiffnesses in series, the smaller friction (PFC2D rules).
+pub fn pair_table(p: &ParticleSet) -> Vec<PairProps> {
+    let nm = p.materials.len();
+    let mut t = Vec::with_capacity(nm * nm);
+    for a in &p.materials {
+        for b in &p.materials {
+            t.push(PairProps {
+                kn: series(a.kn, b.kn),
+                ks: series(a.ks, b.ks),
+                friction: a.friction.min(b.friction),
+            });
         }
+    }
+    t
+}
+
+/// The contact list for the new candidate pairs: state carried over by key, persistent
+/// contacts (bonded ones) kept even when they left the skin, side tables compacted.
+pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -> ContactSet {
+    let nm = p.materials.len();
+    let class = |i: u32, j: u32| {
+        (p.material[i as usize] as usize * nm + p.material[j as usize] as usize) as u16
+    };
+    let make = |i: u32, j: u32| Contact {
+        i,
+        j,
+        fs: 0.0,
+        law: Law::Open,
+        class: class(i, j),
+        slot: 0,
     };
     let mut out = Vec::with_capacity(pairs.len() + 16);
-    let old = &old.contacts;
+    let oc = &old.contacts;
     let mut k = 0;
     for &(i, j) in pairs {
         let key = pair_key(i, j);
-        while k < old.len() && old[k].key() < key {
-            if old[k].law.is_persistent() {
-                out.push(old[k]);
+        while k < oc.len() && oc[k].key() < key {
+            if oc[k].is_persistent() {
+                out.push(oc[k]);
             }
             k += 1;
         }
-        if k < old.len() && old[k].key() == key {
-            out.push(old[k]);
+        if k < oc.len() && oc[k].key() == key {
+            out.push(oc[k]);
             k += 1;
         } else {
             out.push(make(i, j));
         }
     }
-    out.extend(old[k..].iter().filter(|c| c.law.is_persistent()).copied());
-    ContactSet { contacts: out }
+    out.extend(oc[k..].iter().filter(|c| c.is_persistent()).copied());
+    let mut cs = ContactSet {
+        contacts: out,
+        pair_props: pair_table(p),
+        smooth_joints: Vec::new(),
+        contact_bonds: Vec::new(),
+    };
+    for (idx, c) in cs.contacts.iter_mut().enumerate() {
+        // Materials may have changed since the contact formed (a joint band's friction).
+        c.class = class(c.i, c.j);
+        match c.law {
+            Law::SmoothJoint => relink(&old.smooth_joints, &mut cs.smooth_joints, c, idx),
+            Law::ContactBond => relink(&old.contact_bonds, &mut cs.contact_bonds, c, idx),
+            Law::Open | Law::Linear => {}
+        }
+    }
+    cs
+}
+
+/// Moves a live side-table entry to the new table (in contact order) and points the
+/// contact at it; a contact whose entry died reverts to open.
+fn relink<S: Copy>(old: &[SideEntry<S>], new: &mut Vec<SideEntry<S>>, c: &mut Contact, idx: usize) {
+    let e = &old[c.slot as usize];
+    if e.alive {
+        new.push(SideEntry {
+            key: c.key(),
+            contact: idx as u32,
+            alive: true,
+            state: e.state,
+        });
+        c.slot = (new.len() - 1) as u32;
+    } else {
+        c.law = Law::Open;
+        c.fs = 0.0;
+    }
 }
 
 /// Ball–segment pairs within R + skin of a segment, merged with the old wall contacts.
@@ -166,7 +218,8 @@ pub fn spatial_order(grid: &CellGrid) -> Vec<u32> {
 }
 
 /// Renames the particles of every pair after a permutation (`new_of_old`), keeping i < j
-/// and the lists sorted.
+/// (a swapped smooth joint flips its oriented normal; the scalars along (n, t) are
+/// symmetric because both axes flip) and the list sorted.
 pub fn remap_contacts(c: &mut ContactSet, new_of_old: &[u32]) {
     for ct in &mut c.contacts {
         let (a, b) = (new_of_old[ct.i as usize], new_of_old[ct.j as usize]);
@@ -176,8 +229,27 @@ pub fn remap_contacts(c: &mut ContactSet, new_of_old: &[u32]) {
         } else {
             ct.i = b;
             ct.j = a;
-            ct.law = ct.law.swapped();
+            if ct.law == Law::SmoothJoint {
+                let s = &mut c.smooth_joints[ct.slot as usize].state;
+                s.normal = [-s.normal[0], -s.normal[1]];
+            }
         }
     }
     c.contacts.sort_unstable_by_key(|x| x.key());
+    for (idx, ct) in c.contacts.iter().enumerate() {
+        let key = ct.key();
+        match ct.law {
+            Law::SmoothJoint => {
+                let e = &mut c.smooth_joints[ct.slot as usize];
+                e.contact = idx as u32;
+                e.key = key;
+            }
+            Law::ContactBond => {
+                let e = &mut c.contact_bonds[ct.slot as usize];
+                e.contact = idx as u32;
+                e.key = key;
+            }
+            Law::Open | Law::Linear => {}
+        }
+    }
 }

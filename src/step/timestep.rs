@@ -21,11 +21,12 @@ pub fn stiffness_sums(
     let mut kr = vec![0.0; n];
     for c in &cs.contacts {
         let (i, j) = (c.i as usize, c.j as usize);
-        let k = c.kn.max(c.ks);
+        let pp = cs.props(c);
+        let k = pp.kn.max(pp.ks);
         kt[i] += k;
         kt[j] += k;
-        kr[i] += c.ks * p.radius[i] * p.radius[i];
-        kr[j] += c.ks * p.radius[j] * p.radius[j];
+        kr[i] += pp.ks * p.radius[i] * p.radius[i];
+        kr[j] += pp.ks * p.radius[j] * p.radius[j];
     }
     for b in bs.bonds.iter().filter(|b| !b.broken) {
         let (i, j) = (b.i as usize, b.j as usize);
