@@ -8,11 +8,14 @@
 use std::path::PathBuf;
 
 use shearbox::joints::builtin::{
-    builtin_path, builtin_roughness_table, roughness_table, builtin_text, generate_builtin, generated_builtin_text,
+    builtin_path, builtin_roughness_table, builtin_text, generate_builtin, generated_builtin_text,
+    roughness_table,
 };
 use shearbox::joints::jrc::{JRC_CLASSES, jrc_class};
 use shearbox::joints::roughness::{z2_band, z2_of_points};
-use shearbox::joints::{builtin, builtin_names, parse_profile, z2, z2_from_jrc_jang, z2_from_jrc_tse_cruden};
+use shearbox::joints::{
+    builtin, builtin_names, parse_profile, z2, z2_from_jrc_jang, z2_from_jrc_tse_cruden,
+};
 
 fn regen() -> bool {
     std::env::var("SHEARBOX_REGEN_PROFILES").is_ok_and(|v| v == "1")
@@ -81,8 +84,13 @@ fn readme_table_matches_the_profiles() {
     }
     let path = profiles_dir().join("README.md");
     let readme = std::fs::read_to_string(&path).unwrap();
-    let start = readme.find(TABLE_START).expect("README lacks the table start marker") + TABLE_START.len();
-    let end = readme.find(TABLE_END).expect("README lacks the table end marker");
+    let start = readme
+        .find(TABLE_START)
+        .expect("README lacks the table start marker")
+        + TABLE_START.len();
+    let end = readme
+        .find(TABLE_END)
+        .expect("README lacks the table end marker");
     if readme[start..end] != table {
         if regen() {
             let updated = format!("{}{}{}", &readme[..start], table, &readme[end..]);
@@ -103,10 +111,21 @@ fn jrc_profiles_have_z2_in_the_allowed_band() {
         let p = builtin(class.name).unwrap_or_else(|| class.profile().unwrap());
         let z = z2(&p).unwrap();
         let (lo, hi) = class.z2_band();
-        assert!(lo <= z && z <= hi, "{}: Z2 {z} outside [{lo}, {hi}]", class.name);
+        assert!(
+            lo <= z && z <= hi,
+            "{}: Z2 {z} outside [{lo}, {hi}]",
+            class.name
+        );
         // The 1 nm rounding of the heights moves Z2 by well under 1e-4.
-        assert!((z - class.z2_target()).abs() < 1e-4, "{}: Z2 {z}", class.name);
-        assert!(p.source.contains("NOT Barton & Choubey's digitised profile"));
+        assert!(
+            (z - class.z2_target()).abs() < 1e-4,
+            "{}: Z2 {z}",
+            class.name
+        );
+        assert!(
+            p.source
+                .contains("NOT Barton & Choubey's digitised profile")
+        );
         assert!(p.source.contains(&format!("seed {}", class.seed)));
         // Detrended, mean height about zero: no overall inclination of the joint.
         assert!(p.mean_height_mm().abs() < 1e-3, "{}", class.name);
@@ -132,7 +151,10 @@ fn band_matches_the_targets_table() {
     ];
     for (name, tc, jang) in table {
         let c = jrc_class(name).unwrap();
-        assert!((z2_from_jrc_tse_cruden(c.jrc) - tc).abs() < 0.0006, "{name}");
+        assert!(
+            (z2_from_jrc_tse_cruden(c.jrc) - tc).abs() < 0.0006,
+            "{name}"
+        );
         assert!((z2_from_jrc_jang(c.jrc) - jang).abs() < 0.0006, "{name}");
         let (lo, hi) = z2_band(c.jrc);
         assert!((lo - 0.95 * tc.min(jang)).abs() < 0.001);
@@ -153,7 +175,11 @@ fn jrc_profiles_are_distinct_shapes() {
         .collect();
     for i in 0..shapes.len() {
         for j in i + 1..shapes.len() {
-            let d: f64 = shapes[i].iter().zip(&shapes[j]).map(|(a, b)| (a - b).abs()).sum();
+            let d: f64 = shapes[i]
+                .iter()
+                .zip(&shapes[j])
+                .map(|(a, b)| (a - b).abs())
+                .sum();
             assert!(d > 1.0, "classes {i} and {j} share a shape");
         }
     }

@@ -25,8 +25,16 @@ fn height_slope_normal_by_segment() {
     assert_eq!(p.height_at(1.0), 1.0);
     assert_eq!(p.slope_at(0.5), 1.0);
     assert_eq!(p.slope_at(2.0), -0.5);
-    assert_eq!(p.slope_at(1.0), -0.5, "a vertex belongs to the segment on its right");
-    assert_eq!(p.slope_at(3.0), -0.5, "the last point belongs to the last segment");
+    assert_eq!(
+        p.slope_at(1.0),
+        -0.5,
+        "a vertex belongs to the segment on its right"
+    );
+    assert_eq!(
+        p.slope_at(3.0),
+        -0.5,
+        "the last point belongs to the last segment"
+    );
     assert_eq!(p.segment_at(1.0), Some(1));
     assert_eq!(p.segment_at(3.0), Some(1));
     let (nx, ny) = p.unit_normal_at(0.5);
@@ -158,7 +166,10 @@ fn sawtooth_tips_off_grid_within_sampling_error() {
         .count();
     assert_eq!(k, 9);
     let lower = tan * (1.0 - k as f64 / 200.0).sqrt();
-    assert!(lower <= z && z <= tan + 1e-5, "Z2 {z} not in [{lower}, {tan}]");
+    assert!(
+        lower <= z && z <= tan + 1e-5,
+        "Z2 {z} not in [{lower}, {tan}]"
+    );
     assert!(z < tan - 1e-3, "the cut tips must show: {z}");
 }
 
@@ -238,7 +249,11 @@ fn jrc_correlations_and_inverses() {
     assert!(close(z2_from_jrc_tse_cruden(10.0), 0.207153, 1e-6));
     assert!(close(z2_from_jrc_jang(10.0), 0.194397, 1e-6));
     for jrc in [0.4, 2.8, 6.7, 12.8, 18.7] {
-        assert!(close(jrc_tse_cruden(z2_from_jrc_tse_cruden(jrc)), jrc, 1e-10));
+        assert!(close(
+            jrc_tse_cruden(z2_from_jrc_tse_cruden(jrc)),
+            jrc,
+            1e-10
+        ));
         assert!(close(jrc_jang(z2_from_jrc_jang(jrc)), jrc, 1e-10));
     }
     assert_eq!(jrc_tse_cruden(0.0), f64::NEG_INFINITY);

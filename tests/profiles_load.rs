@@ -62,8 +62,10 @@ fn nan_and_infinity_are_refused_with_field() {
     );
     assert!(msg.contains("a finite number"));
     let (err, _) = bad("infinite.csv");
-    assert!(matches!(err, ProfileError::NotFinite { line: 4, ref field, ref value, .. }
-        if field == "x_mm" && value == "inf"));
+    assert!(
+        matches!(err, ProfileError::NotFinite { line: 4, ref field, ref value, .. }
+        if field == "x_mm" && value == "inf")
+    );
 }
 
 #[test]
@@ -92,7 +94,10 @@ fn too_short_says_how_far_it_reaches() {
         } => assert_eq!((length_mm, reaches_mm, short_mm), (100.0, 50.0, 50.0)),
         other => panic!("wrong error {other:?}"),
     }
-    assert!(msg.contains("[0, 100]") && msg.contains("reaches only x = 50 mm"), "{msg}");
+    assert!(
+        msg.contains("[0, 100]") && msg.contains("reaches only x = 50 mm"),
+        "{msg}"
+    );
     // The in-memory check names the profile instead of a file.
     let e = p.validate_span(100.0).unwrap_err().to_string();
     assert!(e.contains("<profile half a specimen>"), "{e}");
@@ -101,23 +106,41 @@ fn too_short_says_how_far_it_reaches() {
 #[test]
 fn malformed_fields_and_headers() {
     let (err, msg) = bad("not_a_number.csv");
-    assert!(matches!(err, ProfileError::NotANumber { line: 3, ref field, ref value, .. }
-        if field == "y_mm" && value == "abc"));
+    assert!(
+        matches!(err, ProfileError::NotANumber { line: 3, ref field, ref value, .. }
+        if field == "y_mm" && value == "abc")
+    );
     assert!(msg.contains("allowed: a decimal number"));
 
     let (err, _) = bad("three_columns.csv");
-    assert!(matches!(err, ProfileError::FieldCount { line: 2, found: 3, .. }));
+    assert!(matches!(
+        err,
+        ProfileError::FieldCount {
+            line: 2,
+            found: 3,
+            ..
+        }
+    ));
 
     let (err, msg) = bad("bad_sampling.csv");
-    assert!(matches!(err, ProfileError::BadHeader { line: 1, ref field, ref value, .. }
-        if field == "sampling_mm" && value == "-0.5"));
+    assert!(
+        matches!(err, ProfileError::BadHeader { line: 1, ref field, ref value, .. }
+        if field == "sampling_mm" && value == "-0.5")
+    );
     assert!(msg.contains("> 0"), "{msg}");
 
     let (err, _) = bad("duplicate_name.csv");
     assert!(matches!(err, ProfileError::BadHeader { line: 2, ref field, .. } if field == "name"));
 
     let (err, _) = bad("not_utf8.csv");
-    assert!(matches!(err, ProfileError::NotUtf8 { line: 1, byte: 0, .. }));
+    assert!(matches!(
+        err,
+        ProfileError::NotUtf8 {
+            line: 1,
+            byte: 0,
+            ..
+        }
+    ));
 }
 
 #[test]

@@ -135,6 +135,8 @@ proptest! {
 /// Monotone rows of finite numbers always parse: the fuzz above is not just rejecting all.
 #[test]
 fn well_formed_rows_parse() {
-    let text: String = (0..50).map(|i| format!("{},{}\n", i as f64 * 0.5, (i % 7) as f64)).collect();
+    let text: String = (0..50)
+        .map(|i| format!("{},{}\n", i as f64 * 0.5, (i % 7) as f64))
+        .collect();
     assert_eq!(parse_profile(&text, "ok").unwrap().points.len(), 50);
 }

@@ -5,7 +5,9 @@
 //! S_R = σc·((√(1 + n) − 1)/n)·(1 + n·σn/σc)^½ with n = σc/σt.
 //!
 //! For σn ≥ σT the joint is as strong as intact rock: a_s = 1, v̇ = 0, τ = S_R.
-//! At σn = 0, a_s = 0 and τ = 0; for small σn, τ → σn·tan(φμ + i), Patton's sliding line.
+//! At σn = 0, a_s = 0 and τ = 0. The initial slope is not Patton's tan(φμ + i): a_s grows
+//! as k1·σn/σT, so dτ/dσn at 0 = tan(φμ + i) + k1·S_R(0)/(σT·(1 − tan i·tan φμ)); the
+//! sheared-area term vanishes only when S_R/σT is small.
 
 use serde::{Deserialize, Serialize};
 
@@ -50,14 +52,15 @@ pub fn fairhurst_intact_strength_mpa(
     positive(NAME, "n", n)?;
     super::finite(NAME, "sigma_n_mpa", sigma_n_mpa)?;
     let radicand = 1.0 + n * sigma_n_mpa / sigma_c_mpa;
-    if radicand < 0.0 {
+    // The allowance lets σn = −σt itself through despite rounding (1 + n·(−σc/n)/σc ≈ −1e-16).
+    if radicand < -1e-12 {
         return Err(CriterionError::NormalStress {
             criterion: NAME,
             sigma_n_mpa,
             allowed: "sigma_n >= -sigma_t = -sigma_c/n for Fairhurst's S_R",
         });
     }
-    Ok(sigma_c_mpa * ((1.0 + n).sqrt() - 1.0) / n * radicand.sqrt())
+    Ok(sigma_c_mpa * ((1.0 + n).sqrt() - 1.0) / n * radicand.max(0.0).sqrt())
 }
 
 impl LadanyiArchambault {

@@ -66,7 +66,11 @@ pub enum CriterionError {
     Fit { fit: &'static str, message: String },
 }
 
-pub(crate) fn finite(criterion: &'static str, field: &'static str, value: f64) -> Result<f64, CriterionError> {
+pub(crate) fn finite(
+    criterion: &'static str,
+    field: &'static str,
+    value: f64,
+) -> Result<f64, CriterionError> {
     if value.is_finite() {
         Ok(value)
     } else {
@@ -79,7 +83,11 @@ pub(crate) fn finite(criterion: &'static str, field: &'static str, value: f64) -
 }
 
 /// An angle in [0, 90) degrees.
-pub(crate) fn angle(criterion: &'static str, field: &'static str, deg: f64) -> Result<f64, CriterionError> {
+pub(crate) fn angle(
+    criterion: &'static str,
+    field: &'static str,
+    deg: f64,
+) -> Result<f64, CriterionError> {
     finite(criterion, field, deg)?;
     if (0.0..90.0).contains(&deg) {
         Ok(deg)
@@ -93,7 +101,11 @@ pub(crate) fn angle(criterion: &'static str, field: &'static str, deg: f64) -> R
     }
 }
 
-pub(crate) fn positive(criterion: &'static str, field: &'static str, value: f64) -> Result<f64, CriterionError> {
+pub(crate) fn positive(
+    criterion: &'static str,
+    field: &'static str,
+    value: f64,
+) -> Result<f64, CriterionError> {
     finite(criterion, field, value)?;
     if value > 0.0 {
         Ok(value)
@@ -121,7 +133,11 @@ pub(crate) fn normal_stress(criterion: &'static str, sigma_n: f64) -> Result<f64
 }
 
 /// tan of a sum of angles, refusing 90° and beyond.
-pub(crate) fn tan_sum(criterion: &'static str, what: &'static str, deg: f64) -> Result<f64, CriterionError> {
+pub(crate) fn tan_sum(
+    criterion: &'static str,
+    what: &'static str,
+    deg: f64,
+) -> Result<f64, CriterionError> {
     if deg >= 90.0 {
         return Err(CriterionError::AngleTooLarge {
             criterion,

@@ -11,8 +11,14 @@ pub enum ProfileError {
     #[error("{file}: cannot read the file: {message}")]
     Io { file: String, message: String },
 
-    #[error("{file}:{line}: the text is not valid UTF-8 (byte {byte} of the file); allowed: UTF-8 or ASCII text")]
-    NotUtf8 { file: String, line: usize, byte: usize },
+    #[error(
+        "{file}:{line}: the text is not valid UTF-8 (byte {byte} of the file); allowed: UTF-8 or ASCII text"
+    )]
+    NotUtf8 {
+        file: String,
+        line: usize,
+        byte: usize,
+    },
 
     #[error("{file}:{line}: expected 2 fields `x_mm,y_mm`, found {found} in {text:?}")]
     FieldCount {

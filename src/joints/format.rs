@@ -142,9 +142,7 @@ fn parse_text(text: &str, file: &str, default_name: &str) -> Result<Profile, Pro
         .max(f64::MIN_POSITIVE);
     Ok(Profile {
         name: header.name.unwrap_or_else(|| default_name.to_string()),
-        source: header
-            .source
-            .unwrap_or_else(|| format!("user file {file}")),
+        source: header.source.unwrap_or_else(|| format!("user file {file}")),
         sampling_mm,
         points,
     })

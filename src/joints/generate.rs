@@ -186,7 +186,7 @@ impl SelfAffine {
             let amplitude = f.powf(-(1.0 + 2.0 * self.hurst) / 2.0);
             let (sin_phi, cos_phi) = (std::f64::consts::TAU * rng.uniform()).sin_cos();
             for (j, y) in ys.iter_mut().enumerate() {
-                let (sin_t, cos_t) = table[(k * j) % m];
+                let (sin_t, cos_t) = table[((k as u64 * j as u64) % m as u64) as usize];
                 *y += amplitude * (cos_t * cos_phi - sin_t * sin_phi);
             }
         }
@@ -223,7 +223,11 @@ fn detrend(xs: &[f64], ys: &mut [f64]) {
     let mx = xs.iter().sum::<f64>() / n;
     let my = ys.iter().sum::<f64>() / n;
     let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
-    let sxy: f64 = xs.iter().zip(ys.iter()).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxy: f64 = xs
+        .iter()
+        .zip(ys.iter())
+        .map(|(x, y)| (x - mx) * (y - my))
+        .sum();
     let b = if sxx > 0.0 { sxy / sxx } else { 0.0 };
     for (x, y) in xs.iter().zip(ys.iter_mut()) {
         *y -= my + b * (x - mx);

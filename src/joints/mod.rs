@@ -11,7 +11,9 @@ pub mod roughness;
 
 pub use builtin::{builtin, builtin_names};
 pub use error::ProfileError;
-pub use format::{load_profile, load_profile_for_specimen, parse_profile, parse_profile_bytes, to_csv};
+pub use format::{
+    load_profile, load_profile_for_specimen, parse_profile, parse_profile_bytes, to_csv,
+};
 pub use generate::{SawTooth, SelfAffine, planar};
 pub use profile::{Datum, Profile};
 pub use roughness::{
