@@ -1,9 +1,12 @@
 //! Shearbox: a 2D bonded-particle DEM engine for numerical direct shear tests on rock joints.
 //!
 //! Layers, each importing only those above it in this list: `state` (plain data) →
-//! `laws` (contact and bond laws) → `step` (the pipeline).
+//! `laws` (contact and bond laws) → `step` (the pipeline). `criteria` and `joints`
+//! (profiles, roughness) are pure functions that import nothing of the engine.
 
 pub mod bench;
+pub mod criteria;
+pub mod joints;
 pub mod laws;
 pub mod rng;
 pub mod state;
