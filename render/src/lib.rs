@@ -5,8 +5,10 @@
 //! Everything is deterministic (same input, same bytes), non-finite primitives are skipped
 //! rather than fatal, and sizes are checked with errors that name the field.
 
+mod anim;
 mod bench;
 mod color;
+mod compose;
 mod error;
 mod frame;
 mod image;
@@ -15,8 +17,10 @@ mod png;
 mod raster;
 mod text;
 
+pub use anim::{GifOptions, encode_gif, write_gif, write_gif_images};
 pub use bench::{BenchReport, bench_frame, synthetic_frame};
 pub use color::{Color, GROUP_PALETTE, SERIES_PALETTE, group_color, series_color};
+pub use compose::{Figure, FigureRow, Panel, PanelContent};
 pub use error::{MAX_PIXELS, MAX_SIDE_PX, RenderError, Result};
 pub use frame::{
     Crack, CrackKind, CrackShape, Disk, DiskFill, ForceChain, ForceScale, FrameLayout, FrameStyle,

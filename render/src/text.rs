@@ -43,7 +43,6 @@ pub(crate) enum VAlign {
     Top,
     Middle,
     Baseline,
-    Bottom,
 }
 
 /// Size and extent of a laid-out string, in pixels.
@@ -52,12 +51,6 @@ pub(crate) struct TextExtent {
     pub width: f32,
     pub ascent: f32,
     pub descent: f32,
-}
-
-impl TextExtent {
-    pub fn height(&self) -> f32 {
-        self.ascent + self.descent
-    }
 }
 
 /// Glyph ids and pen positions of a string at `em_px`.
@@ -161,7 +154,6 @@ pub(crate) fn draw_text(
         VAlign::Top => -ext.ascent,
         VAlign::Middle => -cap_height(em_px) / 2.0,
         VAlign::Baseline => 0.0,
-        VAlign::Bottom => ext.descent,
     };
     let mask = rasterise(text, em_px);
     let pad = 2.0;

@@ -137,14 +137,14 @@ fn flow(widths: &[f32], avail: f32, gap: f32) -> Vec<(usize, f32)> {
 }
 
 /// The footer's boxes: the scale bar slot first (if shown), then the legend items.
-fn boxes(frame: &ModelFrame, avail: f32, font_px: f32, items: &[Item]) -> (Vec<f32>, bool) {
+fn boxes(frame: &ModelFrame, avail: f32, font_px: f32, items: &[Item], legend: bool) -> (Vec<f32>, bool) {
     let em = legend_em(font_px);
     let mut widths = Vec::new();
     let bar = frame.style.scale_bar;
     if bar {
         widths.push(bar_slot(avail) + 0.5 * em + text::measure("000 mm", em).width);
     }
-    if frame.style.legend {
+    if legend && frame.style.legend {
         for it in items {
             widths.push(swatch_width(font_px) + 0.4 * em + text::measure(&it.label, em).width);
         }
@@ -152,10 +152,11 @@ fn boxes(frame: &ModelFrame, avail: f32, font_px: f32, items: &[Item]) -> (Vec<f
     (widths, bar)
 }
 
-/// Height of the footer for a frame `avail` pixels wide (0 without scale bar and legend).
-pub(super) fn footer_height(frame: &ModelFrame, avail: f32, font_px: f32) -> f32 {
+/// Height of the footer for a frame `avail` pixels wide (0 without scale bar and legend),
+/// with or without the `legend`.
+pub(super) fn footer_height(frame: &ModelFrame, avail: f32, font_px: f32, legend: bool) -> f32 {
     let items = items(frame, font_px, None);
-    let (widths, _) = boxes(frame, avail, font_px, &items);
+    let (widths, _) = boxes(frame, avail, font_px, &items, legend);
     match flow(&widths, avail, 1.5 * legend_em(font_px)).last() {
         Some(&(rows, _)) => (rows + 1) as f32 * row_height(font_px) + (0.4 * font_px).round(),
         None => 0.0,
@@ -209,7 +210,7 @@ pub(super) fn draw_footer(frame: &ModelFrame, layout: &FrameLayout, canvas: &mut
     let font_px = layout.font_px;
     let em = legend_em(font_px);
     let items = items(frame, font_px, Some(layout.transform.px_per_mm));
-    let (widths, bar) = boxes(frame, area.width, font_px, &items);
+    let (widths, bar) = boxes(frame, area.width, font_px, &items, layout.show_legend);
     let places = flow(&widths, area.width, 1.5 * em);
     let top = area.y + (0.4 * font_px).round();
     let row_h = row_height(font_px);
@@ -226,7 +227,8 @@ pub(super) fn draw_footer(frame: &ModelFrame, layout: &FrameLayout, canvas: &mut
             em,
         );
     }
-    for (item, (row, x)) in items.iter().zip(places) {
+    let shown = if layout.show_legend { items.len() } else { 0 };
+    for (item, (row, x)) in items.iter().take(shown).zip(places) {
         let (x0, y) = (area.x + x, mid(row));
         let sw = swatch_width(font_px);
         match item.swatch {

@@ -71,7 +71,8 @@ impl ModelFrame {
             stroke_segment(canvas, clip, t.to_px_f32(f.a), t.to_px_f32(f.b), w, color);
         }
 
-        let sj_w = st.smooth_joint_width_pt * pt;
+        // Joints, walls and cracks are what the picture is about: never thinner than a pixel.
+        let sj_w = (st.smooth_joint_width_pt * pt).max(1.0);
         draw_segments(
             canvas,
             clip,
@@ -85,7 +86,7 @@ impl ModelFrame {
             clip,
             layout,
             &self.walls,
-            st.wall_width_pt * pt,
+            (st.wall_width_pt * pt).max(1.0),
             st.wall_color,
         );
 

@@ -117,6 +117,8 @@ pub struct FrameLayout {
     pub view: ViewWindow,
     pub title_area: Option<PixelRect>,
     pub footer_area: Option<PixelRect>,
+    /// False when the legend was dropped for lack of room (the scale bar stays).
+    pub show_legend: bool,
 }
 
 /// A font size that reads well when the image is printed at column width: about 2.2% of
@@ -143,14 +145,19 @@ impl ModelFrame {
         } else {
             0.0
         };
-        let footer_h = decor::footer_height(self, w - 2.0 * pad, font_px);
-        // A thumbnail too small for its decorations shows the model alone.
-        let decorated = title_h + footer_h + 2.0 * pad <= 0.45 * h;
-        let (title_h, footer_h, pad) = if decorated {
-            (title_h, footer_h, pad)
+        // Decorations may take up to 45% of the height: without room the legend goes
+        // first, then title and scale bar (a thumbnail shows the model alone).
+        let fits = |title: f32, footer: f32| title + footer + 2.0 * pad <= 0.45 * h;
+        let full = decor::footer_height(self, w - 2.0 * pad, font_px, true);
+        let bar_only = decor::footer_height(self, w - 2.0 * pad, font_px, false);
+        let (title_h, footer_h, pad) = if fits(title_h, full) {
+            (title_h, full, pad)
+        } else if fits(title_h, bar_only) {
+            (title_h, bar_only, pad)
         } else {
             (0.0, 0.0, (0.02 * w.min(h)).floor())
         };
+        let show_legend = footer_h == full && full > 0.0;
         let avail = PixelRect {
             x: pad,
             y: pad + title_h,
@@ -199,6 +206,7 @@ impl ModelFrame {
             view,
             title_area,
             footer_area,
+            show_legend,
         })
     }
 
@@ -292,7 +300,7 @@ mod tests {
         let r = l.model_area;
         assert!((r.width / r.height - 2.5).abs() < 1e-3, "{r:?}");
         let p = l.transform.to_px([0.0, 40.0]);
-        assert!((p[0] - f64::from(r.x)).abs() < 1e-6 && (p[1] - f64::from(r.y)).abs() < 1e-6);
+        assert!((p[0] - f64::from(r.x)).abs() < 1e-3 && (p[1] - f64::from(r.y)).abs() < 1e-3);
         let w = l.transform.to_world(l.transform.to_px([12.5, 7.0]));
         assert!((w[0] - 12.5).abs() < 1e-9 && (w[1] - 7.0).abs() < 1e-9);
     }

@@ -55,9 +55,18 @@ pub(crate) fn decimals_for(step: f64) -> usize {
     8
 }
 
+/// The largest nice step strictly below `step`.
+pub(crate) fn prev_step(step: f64) -> f64 {
+    let p = 10f64.powf(step.log10().floor());
+    let below = [5.0, 2.5, 2.0, 1.0].iter().map(|m| m * p).find(|&s| s < step * (1.0 - 1e-9));
+    below.unwrap_or(0.5 * p)
+}
+
 /// A data extent widened into a plot range: `pad` (fraction of the span) on both sides but
-/// never across zero (stress from the origin keeps its origin), then out to whole `step`s
-/// chosen for about `target` intervals.
+/// never across zero (stress from the origin keeps its origin), then out to whole steps so
+/// both ends carry a label. Of the nice steps around span/`target`, the one is taken that
+/// best balances wasted space against distance from `target` intervals; if even that wastes
+/// more than 15% of the plot, the padded range is kept as is, with ticks inside it.
 pub(crate) fn auto_range(data: Option<(f64, f64)>, pad: f64, target: usize) -> (f64, f64, f64) {
     let (mut min, mut max) = data.unwrap_or((0.0, 1.0));
     if max - min <= f64::EPSILON * max.abs().max(min.abs()).max(1e-300) {
@@ -76,8 +85,22 @@ pub(crate) fn auto_range(data: Option<(f64, f64)>, pad: f64, target: usize) -> (
     if max <= 0.0 && hi > 0.0 {
         hi = 0.0;
     }
-    let step = nice_step((hi - lo) / target.max(1) as f64);
-    snap(lo, hi, step)
+    let target = target.max(1) as f64;
+    let raw = nice_step((hi - lo) / target);
+    let score = |step: f64| {
+        let (a, b, _) = snap(lo, hi, step);
+        let waste = (b - a) / (hi - lo) - 1.0;
+        let n = (b - a) / step;
+        (waste, waste + 0.5 * (n - target).abs() / target)
+    };
+    let best = [prev_step(raw), raw, next_step(raw)]
+        .into_iter()
+        .min_by(|&a, &b| score(a).1.total_cmp(&score(b).1))
+        .unwrap_or(raw);
+    if score(best).0 > 0.15 {
+        return (lo, hi, best);
+    }
+    snap(lo, hi, best)
 }
 
 /// Extends [lo, hi] outward to multiples of `step`.
@@ -101,6 +124,8 @@ mod tests {
         assert_eq!(nice_step(6.0), 10.0);
         assert!((nice_step(0.00031) - 0.0005).abs() < 1e-15);
         assert_eq!(next_step(2.0), 2.5);
+        assert_eq!(prev_step(2.0), 1.0);
+        assert_eq!(prev_step(1.0), 0.5);
         assert_eq!(nice_step(f64::NAN), 1.0);
     }
 
@@ -131,6 +156,8 @@ mod tests {
         // Normal displacement -0.05..0.4 mm crosses zero: padded both sides.
         let (lo, hi, _) = auto_range(Some((-0.05, 0.4)), 0.03, 5);
         assert!(lo < -0.05 && hi > 0.4);
+        // 0..6.24 with about 7 intervals: step 1 up to 7, not step 2 up to 8.
+        assert_eq!(auto_range(Some((0.0, 6.0)), 0.04, 7), (0.0, 7.0, 1.0));
         // Constant data still gives a usable range.
         let (lo, hi, _) = auto_range(Some((3.0, 3.0)), 0.03, 5);
         assert!(lo < 3.0 && hi > 3.0);

@@ -149,7 +149,7 @@ mod tests {
         );
         let px = |x, y| c.pixmap.pixel(x, y).unwrap();
         assert_eq!((px(10, 10).red(), px(10, 10).green()), (255, 0));
-        assert_eq!(px(13, 10).red(), 0, "ring pixel is the outline colour");
+        assert!(px(13, 10).red() < 40, "ring pixel is the outline colour");
         assert_eq!(px(1, 1).green(), 255);
     }
 

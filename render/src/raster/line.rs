@@ -1,12 +1,13 @@
 //! Anti-aliased line segments with round caps ("capsules"), scanned row by row.
 //!
-//! Coverage is `clamp(w/2 + 0.5 - d, 0, 1)` with `d` the distance from the pixel centre to the
-//! segment; for each row only the pixels inside the capsule grown by half a pixel are visited,
-//! so a long diagonal costs its area, not its bounding box. Lines thinner than one pixel are
-//! drawn one pixel wide with alpha equal to the width, which keeps the ink proportional to the
-//! width (force chains: width ∝ force).
+//! Coverage of a pixel is the overlap of the line's cross-section [−w/2, w/2] with the
+//! pixel's footprint projected on the line's normal, [d − f/2, d + f/2], divided by f: `d` is
+//! the distance from the pixel centre to the segment and f = |cos θ| + |sin θ| the width of a
+//! unit pixel seen across a line at angle θ. This keeps the ink per unit length equal to the
+//! width at every angle and for sub-pixel widths too (force chains: width ∝ force). For each
+//! row only the pixels inside the capsule grown by f/2 are visited, so a long diagonal costs
+//! its area, not its bounding box.
 
-use super::disk::scale_alpha;
 use super::{Canvas, Clip};
 
 /// Strokes the segment (x0, y0)-(x1, y1) with `width` pixels in premultiplied `color`.
@@ -23,12 +24,7 @@ pub(crate) fn stroke_segment(
     {
         return;
     }
-    let (hw, color) = if width < 1.0 {
-        (0.5, scale_alpha(color, width))
-    } else {
-        (width * 0.5, color)
-    };
-    let reach = hw + 0.5;
+    let hw = 0.5 * width;
     let (dx, dy) = (x1 - x0, y1 - y0);
     let len = (dx * dx + dy * dy).sqrt();
     // Unit direction; a zero-length segment is a dot (both caps coincide).
@@ -37,6 +33,10 @@ pub(crate) fn stroke_segment(
     } else {
         (1.0, 0.0)
     };
+    let foot = ux.abs() + uy.abs();
+    let half_foot = 0.5 * foot;
+    let inv_foot = 256.0 / foot;
+    let reach = hw + half_foot;
     // The capsule's straight part: a rectangle with corners p0 ± reach·n, p1 ± reach·n.
     let (nx, ny) = (-uy * reach, ux * reach);
     let quad = [
@@ -62,7 +62,8 @@ pub(crate) fn stroke_segment(
             let t = (px * ux + py * uy).clamp(0.0, len);
             let (ex, ey) = (px - t * ux, py - t * uy);
             let d = (ex * ex + ey * ey).sqrt();
-            let cov = ((hw + 0.5 - d).clamp(0.0, 1.0) * 256.0) as u32;
+            let overlap = (d + half_foot).min(hw) - (d - half_foot).max(-hw);
+            let cov = (overlap.max(0.0) * inv_foot).min(256.0) as u32;
             if cov > 0 {
                 Canvas::blend_at(data, 4 * (row + i as usize), color, cov);
             }
@@ -127,13 +128,10 @@ mod tests {
                 let p0 = (30.0 - 15.0 * co, 30.0 - 15.0 * s);
                 let p1 = (30.0 + 15.0 * co, 30.0 + 15.0 * s);
                 stroke_segment(&mut c, clip, p0, p1, w, [0, 0, 0, 255]);
-                let r = f64::from(w.max(1.0)) / 2.0;
-                let area = (30.0 * 2.0 * r + std::f64::consts::PI * r * r) * f64::from(w.min(1.0));
+                let r = f64::from(w) / 2.0;
+                let area = 30.0 * 2.0 * r + std::f64::consts::PI * r * r;
                 let got = ink(&c);
-                assert!(
-                    (got - area).abs() < 0.1 * area,
-                    "angle {angle} w {w}: {got} vs {area}"
-                );
+                assert!((got - area).abs() < 0.05 * area, "angle {angle} w {w}: {got} vs {area}");
             }
         }
     }
