@@ -1,5 +1,6 @@
 //! Times the rendering of a whole-sample frame (150 000 particles, ~300 000 force chains,
-//! 3 000 cracks at 2400 × 1000 px) and writes it to out/bench_frame.png for a look.
+//! 3 000 cracks at 2400 × 1000 px) and writes it to render/tests/output/bench_frame.png
+//! (git-ignored) for a look.
 //!
 //! cargo run --release -p shearbox-render --example bench_frame [particles] [width] [height]
 
@@ -33,8 +34,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(b) => println!("peak RSS growth during renders: {:.1} MiB (VmHWM)", mib(b)),
         None => println!("peak RSS growth: unavailable (no /proc/self/status)"),
     }
-    std::fs::create_dir_all("out")?;
-    synthetic_frame(particles, 2013).write_png("out/bench_frame.png", width, height)?;
-    println!("wrote out/bench_frame.png");
+    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/output");
+    std::fs::create_dir_all(&out)?;
+    let path = out.join("bench_frame.png");
+    synthetic_frame(particles, 2013).write_png(&path, width, height)?;
+    println!("wrote {}", path.display());
     Ok(())
 }

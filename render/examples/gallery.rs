@@ -27,7 +27,10 @@ fn dilation_curve(max_mm: f64, u_half: f64) -> Vec<[f64; 2]> {
     (0..=200)
         .map(|k| {
             let u = 10.0 * f64::from(k) / 200.0;
-            [u, max_mm * (u / u_half).tanh() - 0.02 * (-u / 0.2).exp() + 0.02]
+            [
+                u,
+                max_mm * (u / u_half).tanh() - 0.02 * (-u / 0.2).exp() + 0.02,
+            ]
         })
         .collect()
 }
@@ -48,18 +51,35 @@ fn fig16() -> Plot {
     let barton: Vec<[f64; 2]> = sn
         .iter()
         .skip(1)
-        .map(|&s| [s, s * (31f64 + 19.0 * (27.4f64 / s).log10()).to_radians().tan()])
+        .map(|&s| {
+            [
+                s,
+                s * (31f64 + 19.0 * (27.4f64 / s).log10()).to_radians().tan(),
+            ]
+        })
         .collect();
-    let patton: Vec<[f64; 2]> = sn.iter().map(|&s| [s, s * (31f64 + 15.0).to_radians().tan()]).collect();
+    let patton: Vec<[f64; 2]> = sn
+        .iter()
+        .map(|&s| [s, s * (31f64 + 15.0).to_radians().tan()])
+        .collect();
     let model: Vec<[f64; 2]> = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0]
         .into_iter()
-        .map(|s| [s, 1.05 * s * (31f64 + 19.0 * (27.4f64 / s).log10()).to_radians().tan()])
+        .map(|s| {
+            [
+                s,
+                1.05 * s * (31f64 + 19.0 * (27.4f64 / s).log10()).to_radians().tan(),
+            ]
+        })
         .collect();
     Plot::new("Normal stress (MPa)", "Peak shear strength (MPa)")
         .title("JRC 18–20: peak strength against the criteria")
         .with_series(Series::markers("PFC2D model", model, MarkerShape::Circle).color(Color::BLACK))
         .with_series(Series::line("Barton–Choubey", barton).color(Color::rgb(214, 39, 40)))
-        .with_series(Series::line("Patton", patton).color(Color::rgb(31, 119, 180)).dash(Dash::Dashed))
+        .with_series(
+            Series::line("Patton", patton)
+                .color(Color::rgb(31, 119, 180))
+                .dash(Dash::Dashed),
+        )
 }
 
 fn fig22() -> Plot {
@@ -74,8 +94,18 @@ fn fig22() -> Plot {
         .add_y_axis(Axis::new("Normal displacement (mm)").color(Color::rgb(31, 119, 180)))
         .add_y_axis(Axis::new("Cumulative cracks").color(Color::rgb(214, 39, 40)))
         .with_series(Series::line("Shear stress", stress).color(Color::INK))
-        .with_series(Series::line("Normal displacement", dil).color(Color::rgb(31, 119, 180)).on_axis(1).dash(Dash::Dashed))
-        .with_series(Series::line("Cracks", cracks).color(Color::rgb(214, 39, 40)).on_axis(2).dash(Dash::DashDot))
+        .with_series(
+            Series::line("Normal displacement", dil)
+                .color(Color::rgb(31, 119, 180))
+                .on_axis(1)
+                .dash(Dash::Dashed),
+        )
+        .with_series(
+            Series::line("Cracks", cracks)
+                .color(Color::rgb(214, 39, 40))
+                .on_axis(2)
+                .dash(Dash::DashDot),
+        )
         .legend(LegendPlacement::BottomRight)
 }
 
@@ -90,7 +120,12 @@ fn zoomed_frame() -> ModelFrame {
         .step_by(3)
         .map(|f| Segment { a: f.a, b: f.b })
         .collect();
-    frame.cracks.push(Crack::across_contact(CrackKind::Shear, [40.0, 20.0], [1.0, 1.0], 1.0));
+    frame.cracks.push(Crack::across_contact(
+        CrackKind::Shear,
+        [40.0, 20.0],
+        [1.0, 1.0],
+        1.0,
+    ));
     frame
 }
 
@@ -122,7 +157,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             f
         })
         .collect();
-    write_gif(out.join("gallery_anim.gif"), &frames, 640, 360, &GifOptions::default())?;
+    write_gif(
+        out.join("gallery_anim.gif"),
+        &frames,
+        640,
+        360,
+        &GifOptions::default(),
+    )?;
     println!("wrote gallery images to {}", out.display());
     Ok(())
 }

@@ -51,7 +51,11 @@ pub fn encode_gif(images: &[Image], options: &GifOptions) -> Result<Vec<u8>> {
 }
 
 /// Writes already rendered images as an animated GIF, atomically.
-pub fn write_gif_images(path: impl AsRef<Path>, images: &[Image], options: &GifOptions) -> Result<()> {
+pub fn write_gif_images(
+    path: impl AsRef<Path>,
+    images: &[Image],
+    options: &GifOptions,
+) -> Result<()> {
     write_stream(path.as_ref(), images.iter().cloned().map(Ok), options)
 }
 
@@ -83,7 +87,11 @@ pub fn write_gif(
     write_stream(path.as_ref(), images, options)
 }
 
-fn write_stream(path: &Path, images: impl Iterator<Item = Result<Image>>, options: &GifOptions) -> Result<()> {
+fn write_stream(
+    path: &Path,
+    images: impl Iterator<Item = Result<Image>>,
+    options: &GifOptions,
+) -> Result<()> {
     let mut file = AtomicFile::create(path)?;
     let mut buffered = std::io::BufWriter::new(&mut file);
     encode_stream(&mut buffered, images, options)?;
@@ -95,7 +103,11 @@ fn write_stream(path: &Path, images: impl Iterator<Item = Result<Image>>, option
     file.commit()
 }
 
-fn encode_stream<W: Write>(out: W, images: impl Iterator<Item = Result<Image>>, options: &GifOptions) -> Result<()> {
+fn encode_stream<W: Write>(
+    out: W,
+    images: impl Iterator<Item = Result<Image>>,
+    options: &GifOptions,
+) -> Result<()> {
     if !(1..=30).contains(&options.speed) {
         return Err(RenderError::InvalidParameter {
             field: "speed",
@@ -104,7 +116,11 @@ fn encode_stream<W: Write>(out: W, images: impl Iterator<Item = Result<Image>>, 
         });
     }
     let mut encoder = GifEncoder::new_with_speed(out, options.speed);
-    let repeat = if options.repeat { Repeat::Infinite } else { Repeat::Finite(0) };
+    let repeat = if options.repeat {
+        Repeat::Infinite
+    } else {
+        Repeat::Finite(0)
+    };
     encoder.set_repeat(repeat).map_err(gif_err)?;
     let delay = Delay::from_numer_denom_ms(options.delay_ms.max(10), 1);
     let mut size = None;
@@ -121,12 +137,16 @@ fn encode_stream<W: Write>(out: W, images: impl Iterator<Item = Result<Image>>, 
                 expected_height: h,
             });
         }
-        let buffer = RgbaImage::from_raw(image.width, image.height, image.rgba).ok_or(RenderError::InvalidParameter {
-            field: "rgba.len()",
-            value: index.to_string(),
-            reason: "frame buffer does not match its size",
-        })?;
-        encoder.encode_frame(Frame::from_parts(buffer, 0, 0, delay)).map_err(gif_err)?;
+        let buffer = RgbaImage::from_raw(image.width, image.height, image.rgba).ok_or(
+            RenderError::InvalidParameter {
+                field: "rgba.len()",
+                value: index.to_string(),
+                reason: "frame buffer does not match its size",
+            },
+        )?;
+        encoder
+            .encode_frame(Frame::from_parts(buffer, 0, 0, delay))
+            .map_err(gif_err)?;
         count += 1;
     }
     if count == 0 {
@@ -142,7 +162,8 @@ mod tests {
 
     #[test]
     fn gif_has_all_frames_and_is_deterministic() {
-        let frames = [Color::WHITE, Color::TENSILE_RED, Color::SHEAR_BLUE].map(|c| Image::filled(8, 6, c).unwrap());
+        let frames = [Color::WHITE, Color::TENSILE_RED, Color::SHEAR_BLUE]
+            .map(|c| Image::filled(8, 6, c).unwrap());
         let a = encode_gif(&frames, &GifOptions::default()).unwrap();
         assert_eq!(a, encode_gif(&frames, &GifOptions::default()).unwrap());
         use image::AnimationDecoder;
@@ -155,11 +176,22 @@ mod tests {
 
     #[test]
     fn empty_and_mismatched_animations_are_errors() {
-        assert!(matches!(encode_gif(&[], &GifOptions::default()), Err(RenderError::EmptyAnimation)));
-        let frames = [Image::filled(8, 6, Color::WHITE).unwrap(), Image::filled(6, 8, Color::WHITE).unwrap()];
-        let err = encode_gif(&frames, &GifOptions::default()).unwrap_err().to_string();
+        assert!(matches!(
+            encode_gif(&[], &GifOptions::default()),
+            Err(RenderError::EmptyAnimation)
+        ));
+        let frames = [
+            Image::filled(8, 6, Color::WHITE).unwrap(),
+            Image::filled(6, 8, Color::WHITE).unwrap(),
+        ];
+        let err = encode_gif(&frames, &GifOptions::default())
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("frame 1"), "{err}");
-        let bad = GifOptions { speed: 0, ..GifOptions::default() };
+        let bad = GifOptions {
+            speed: 0,
+            ..GifOptions::default()
+        };
         assert!(encode_gif(&frames[..1], &bad).is_err());
     }
 }

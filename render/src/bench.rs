@@ -102,7 +102,7 @@ pub fn synthetic_frame(particles: usize, seed: u64) -> ModelFrame {
         let right = (col + 1 < cols && k + 1 < n).then_some(k + 1);
         let up = (row + 1 < rows && k + cols < n).then_some(k + cols);
         for other in [right, up].into_iter().flatten() {
-            let magnitude = (0.8 * rng.normal()).exp();
+            let magnitude = (0.5 * rng.normal()).exp();
             let force_n = if rng.unit() < 0.08 {
                 -0.4 * magnitude
             } else {

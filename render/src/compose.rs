@@ -59,9 +59,9 @@ pub struct Panel {
 #[serde(rename_all = "snake_case")]
 pub enum PanelContent {
     /// Rendered at the cell's size.
-    Frame(ModelFrame),
+    Frame(Box<ModelFrame>),
     /// Rendered at the cell's size.
-    Plot(Plot),
+    Plot(Box<Plot>),
     /// Centred in the cell, shrunk (never enlarged) to fit.
     Image(Image),
     /// A blank cell (keeps a grid aligned).
@@ -70,15 +70,24 @@ pub enum PanelContent {
 
 impl Panel {
     pub fn frame(frame: ModelFrame) -> Panel {
-        Panel { content: PanelContent::Frame(frame), weight: 1.0 }
+        Panel {
+            content: PanelContent::Frame(Box::new(frame)),
+            weight: 1.0,
+        }
     }
 
     pub fn plot(plot: Plot) -> Panel {
-        Panel { content: PanelContent::Plot(plot), weight: 1.0 }
+        Panel {
+            content: PanelContent::Plot(Box::new(plot)),
+            weight: 1.0,
+        }
     }
 
     pub fn image(image: Image) -> Panel {
-        Panel { content: PanelContent::Image(image), weight: 1.0 }
+        Panel {
+            content: PanelContent::Image(image),
+            weight: 1.0,
+        }
     }
 
     pub fn weight(mut self, weight: f32) -> Panel {
@@ -95,7 +104,10 @@ impl FigureRow {
 
 impl Figure {
     pub fn new(width: u32) -> Figure {
-        Figure { width, ..Figure::default() }
+        Figure {
+            width,
+            ..Figure::default()
+        }
     }
 
     pub fn row(mut self, row: FigureRow) -> Figure {
@@ -116,11 +128,18 @@ impl Figure {
         while it.peek().is_some() {
             let mut row: Vec<Panel> = it.by_ref().take(columns).collect();
             while row.len() < columns {
-                row.push(Panel { content: PanelContent::Empty, weight: 1.0 });
+                row.push(Panel {
+                    content: PanelContent::Empty,
+                    weight: 1.0,
+                });
             }
             rows.push(FigureRow::new(cell_height, row));
         }
-        Figure { width, rows, ..Figure::default() }
+        Figure {
+            width,
+            rows,
+            ..Figure::default()
+        }
     }
 
     fn font(&self) -> Result<f32> {
@@ -141,7 +160,11 @@ impl Figure {
             _ => Vec::new(),
         };
         let line_h = (1.35 * em).round() as u32;
-        let caption_h = if caption_lines.is_empty() { 0 } else { gap + line_h * caption_lines.len() as u32 };
+        let caption_h = if caption_lines.is_empty() {
+            0
+        } else {
+            gap + line_h * caption_lines.len() as u32
+        };
         let mut height = u64::from(gap);
         for (i, row) in self.rows.iter().enumerate() {
             if row.height == 0 {
@@ -172,7 +195,16 @@ impl Figure {
                 if self.panel_labels && !matches!(panel.content, PanelContent::Empty) {
                     let label = format!("({})", (b'a' + letter % 26) as char);
                     let at = (x + 0.4 * em, y as f32 + 0.4 * em);
-                    text::draw_text(&mut canvas, &label, at, em, Color::INK, HAlign::Left, VAlign::Top, false);
+                    text::draw_text(
+                        &mut canvas,
+                        &label,
+                        at,
+                        em,
+                        Color::INK,
+                        HAlign::Left,
+                        VAlign::Top,
+                        false,
+                    );
                     letter += 1;
                 }
                 x += w as f32 + gap as f32;
@@ -181,7 +213,16 @@ impl Figure {
         }
         for (k, line) in caption_lines.iter().enumerate() {
             let baseline = y as f32 + k as f32 * line_h as f32 + text::measure("A", em).ascent;
-            text::draw_text(&mut canvas, line, (gap as f32, baseline), em, Color::INK, HAlign::Left, VAlign::Baseline, false);
+            text::draw_text(
+                &mut canvas,
+                line,
+                (gap as f32, baseline),
+                em,
+                Color::INK,
+                HAlign::Left,
+                VAlign::Baseline,
+                false,
+            );
         }
         Ok(canvas.into_image())
     }
@@ -206,13 +247,13 @@ fn weight_of(w: f32) -> f32 {
 fn render_panel(content: &PanelContent, w: u32, h: u32, em: f32) -> Result<Option<Image>> {
     Ok(match content {
         PanelContent::Frame(f) if f.style.font_px.is_none() => {
-            let mut f = f.clone();
-            f.style.font_px = Some(0.8 * em);
+            let mut f = f.as_ref().clone();
+            f.style.font_px = Some(0.9 * em);
             Some(f.render(w, h)?)
         }
         PanelContent::Frame(f) => Some(f.render(w, h)?),
         PanelContent::Plot(p) if p.font_px.is_none() => {
-            let mut p = p.clone();
+            let mut p = p.as_ref().clone();
             p.font_px = Some(em);
             Some(p.render(w, h)?)
         }
@@ -224,7 +265,8 @@ fn render_panel(content: &PanelContent, w: u32, h: u32, em: f32) -> Result<Optio
 
 /// Area-averaged downscale so that `img` fits in `w` × `h`; unchanged if it already fits.
 fn shrink_to_fit(img: &Image, w: u32, h: u32) -> Image {
-    let s = (f64::from(w) / f64::from(img.width.max(1))).min(f64::from(h) / f64::from(img.height.max(1)));
+    let s = (f64::from(w) / f64::from(img.width.max(1)))
+        .min(f64::from(h) / f64::from(img.height.max(1)));
     if s >= 1.0 || img.rgba.len() != 4 * img.width as usize * img.height as usize {
         return img.clone();
     }
@@ -233,16 +275,18 @@ fn shrink_to_fit(img: &Image, w: u32, h: u32) -> Image {
     let mut rgba = Vec::with_capacity(4 * nw as usize * nh as usize);
     for y in 0..nh {
         let sy0 = (u64::from(y) * u64::from(img.height) / u64::from(nh)) as u32;
-        let sy1 = ((u64::from(y + 1) * u64::from(img.height)).div_ceil(u64::from(nh)) as u32).max(sy0 + 1);
+        let sy1 = ((u64::from(y + 1) * u64::from(img.height)).div_ceil(u64::from(nh)) as u32)
+            .max(sy0 + 1);
         for x in 0..nw {
             let sx0 = (u64::from(x) * u64::from(img.width) / u64::from(nw)) as u32;
-            let sx1 = ((u64::from(x + 1) * u64::from(img.width)).div_ceil(u64::from(nw)) as u32).max(sx0 + 1);
+            let sx1 = ((u64::from(x + 1) * u64::from(img.width)).div_ceil(u64::from(nw)) as u32)
+                .max(sx0 + 1);
             let mut acc = [0u64; 4];
             for sy in sy0..sy1.min(img.height) {
                 for sx in sx0..sx1.min(img.width) {
                     let i = 4 * (sy as usize * img.width as usize + sx as usize);
-                    for k in 0..4 {
-                        acc[k] += u64::from(img.rgba[i + k]);
+                    for (a, &v) in acc.iter_mut().zip(&img.rgba[i..i + 4]) {
+                        *a += u64::from(v);
                     }
                 }
             }
@@ -250,7 +294,11 @@ fn shrink_to_fit(img: &Image, w: u32, h: u32) -> Image {
             rgba.extend(acc.map(|v| ((v + n / 2) / n.max(1)) as u8));
         }
     }
-    Image { width: nw, height: nh, rgba }
+    Image {
+        width: nw,
+        height: nh,
+        rgba,
+    }
 }
 
 /// Copies `img` centred into the cell at (x, y) of size w × h.
@@ -258,7 +306,10 @@ fn blit_centred(canvas: &mut Canvas, img: &Image, x: i32, y: i32, w: u32, h: u32
     let ox = x + (w as i32 - img.width as i32) / 2;
     let oy = y + (h as i32 - img.height as i32) / 2;
     for (k, px) in img.rgba.chunks_exact(4).enumerate() {
-        let (ix, iy) = ((k % img.width as usize) as i32, (k / img.width as usize) as i32);
+        let (ix, iy) = (
+            (k % img.width as usize) as i32,
+            (k / img.width as usize) as i32,
+        );
         let c = Color::rgba(px[0], px[1], px[2], px[3]);
         canvas.blend_pixel(ox + ix, oy + iy, c.premultiplied(), 1.0);
     }
@@ -281,8 +332,13 @@ mod tests {
 
     #[test]
     fn grid_pads_the_last_row_and_height_adds_up() {
-        let panels = (0..3).map(|_| Panel::image(Image::filled(10, 10, Color::BLACK).unwrap())).collect();
-        let fig = Figure { font_px: Some(10.0), ..Figure::grid(200, 2, 50, panels) };
+        let panels = (0..3)
+            .map(|_| Panel::image(Image::filled(10, 10, Color::BLACK).unwrap()))
+            .collect();
+        let fig = Figure {
+            font_px: Some(10.0),
+            ..Figure::grid(200, 2, 50, panels)
+        };
         assert_eq!(fig.rows.len(), 2);
         assert!(matches!(fig.rows[1].panels[1].content, PanelContent::Empty));
         let img = fig.render().unwrap();

@@ -84,7 +84,7 @@ fn items(frame: &ModelFrame, font_px: f32, px_per_mm: Option<f64>) -> Vec<Item> 
         ));
     }
     let (_, max_w) = force_scale(frame, px_per_mm.unwrap_or(1.0));
-    let legend_force_w = (0.7 * max_w).max(1.0);
+    let legend_force_w = (0.7 * max_w).min(0.5 * legend_em(font_px)).max(1.0);
     if frame.forces.iter().any(|f| f.force_n > 0.0) {
         out.push(line(
             st.compression_color,
@@ -137,7 +137,13 @@ fn flow(widths: &[f32], avail: f32, gap: f32) -> Vec<(usize, f32)> {
 }
 
 /// The footer's boxes: the scale bar slot first (if shown), then the legend items.
-fn boxes(frame: &ModelFrame, avail: f32, font_px: f32, items: &[Item], legend: bool) -> (Vec<f32>, bool) {
+fn boxes(
+    frame: &ModelFrame,
+    avail: f32,
+    font_px: f32,
+    items: &[Item],
+    legend: bool,
+) -> (Vec<f32>, bool) {
     let em = legend_em(font_px);
     let mut widths = Vec::new();
     let bar = frame.style.scale_bar;

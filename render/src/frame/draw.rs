@@ -64,7 +64,7 @@ impl ModelFrame {
         for f in &self.forces {
             let w = (f.force_n.abs() / max_force) as f32 * max_w;
             // Below a twentieth of a pixel a chain adds no visible ink.
-            if !(w >= 0.05) {
+            if w.is_nan() || w < 0.05 {
                 continue;
             }
             let color = if f.force_n >= 0.0 { comp } else { tens };
@@ -90,7 +90,7 @@ impl ModelFrame {
             st.wall_color,
         );
 
-        let crack_w = (st.crack_width_pt * pt).max(1.0);
+        let crack_w = (st.crack_width_pt * pt).max(1.5);
         for c in &self.cracks {
             let color = match c.kind {
                 CrackKind::Tensile => st.tensile_crack_color,
@@ -126,7 +126,7 @@ fn draw_segments(
 fn lengthen(a: (f32, f32), b: (f32, f32), min_len: f32) -> ((f32, f32), (f32, f32)) {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let len = (dx * dx + dy * dy).sqrt();
-    if !(len < min_len) || len <= 1e-6 {
+    if len.is_nan() || len >= min_len || len <= 1e-6 {
         return (a, b);
     }
     let k = 0.5 * (min_len / len - 1.0);
@@ -176,7 +176,7 @@ pub(super) fn force_scale(frame: &ModelFrame, px_per_mm: f64) -> (f64, f32) {
             if n == 0 {
                 3.0
             } else {
-                (0.8 * 2.0 * sum / n as f64 * px_per_mm).clamp(1.0, 12.0) as f32
+                (0.5 * 2.0 * sum / n as f64 * px_per_mm).clamp(1.0, 10.0) as f32
             }
         }
     };

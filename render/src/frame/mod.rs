@@ -82,8 +82,8 @@ pub struct ForceChain {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ForceScale {
-    /// Width of the largest force; `None` uses 80% of the mean particle diameter on screen
-    /// (clamped to 1–12 px), so chains look alike at any zoom.
+    /// Width of the largest force; `None` uses half the mean particle diameter on screen
+    /// (clamped to 1–10 px), so chains look alike at any zoom.
     pub max_width_px: Option<f32>,
     /// The force drawn at full width; `None` uses the largest |force| of this frame. Fix it
     /// across the frames of an animation so widths compare.
@@ -174,6 +174,7 @@ pub struct FrameStyle {
     pub tension_color: Color,
     pub tensile_crack_color: Color,
     pub shear_crack_color: Color,
+    /// Crack line width; never drawn thinner than 1.5 px.
     pub crack_width_pt: f32,
     /// Cracks shorter than this on screen are lengthened to it, so that they stay visible
     /// in a whole-sample view.
@@ -200,7 +201,7 @@ impl Default for FrameStyle {
             tension_color: Color::TENSION,
             tensile_crack_color: Color::TENSILE_RED,
             shear_crack_color: Color::SHEAR_BLUE,
-            crack_width_pt: 1.0,
+            crack_width_pt: 1.2,
             crack_min_length_px: 5.0,
             smooth_joint_color: Color::SMOOTH_JOINT_GREEN,
             smooth_joint_width_pt: 1.0,

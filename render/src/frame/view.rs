@@ -86,19 +86,19 @@ pub struct WorldToPixel {
 
 impl WorldToPixel {
     /// Continuous pixel coordinates; the pixel containing the point is their floor.
-    pub fn to_px(&self, p: PointMm) -> [f64; 2] {
+    pub fn to_px(self, p: PointMm) -> [f64; 2] {
         [
             self.origin_px[0] + p[0] * self.px_per_mm,
             self.origin_px[1] - p[1] * self.px_per_mm,
         ]
     }
 
-    pub(crate) fn to_px_f32(&self, p: PointMm) -> (f32, f32) {
+    pub(crate) fn to_px_f32(self, p: PointMm) -> (f32, f32) {
         let [x, y] = self.to_px(p);
         (x as f32, y as f32)
     }
 
-    pub fn to_world(&self, px: [f64; 2]) -> PointMm {
+    pub fn to_world(self, px: [f64; 2]) -> PointMm {
         [
             (px[0] - self.origin_px[0]) / self.px_per_mm,
             (self.origin_px[1] - px[1]) / self.px_per_mm,

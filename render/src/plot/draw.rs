@@ -3,7 +3,9 @@
 
 use std::path::Path;
 
-use tiny_skia::{FillRule, LineCap, LineJoin, Mask, Paint, PathBuilder, Pixmap, Stroke, StrokeDash, Transform};
+use tiny_skia::{
+    FillRule, LineCap, LineJoin, Mask, Paint, PathBuilder, Pixmap, Stroke, StrokeDash, Transform,
+};
 
 use super::layout::PlotLayout;
 use super::{Dash, LegendPlacement, LineStyle, Marker, MarkerShape, Plot, Series, legend};
@@ -34,7 +36,11 @@ impl Plot {
 
     /// The y axis a series is drawn against (axis 0 if its index names no axis).
     pub(super) fn axis_of(&self, s: &Series) -> usize {
-        if s.y_axis < self.y_axes.len() { s.y_axis } else { 0 }
+        if s.y_axis < self.y_axes.len() {
+            s.y_axis
+        } else {
+            0
+        }
     }
 
     fn draw_into(&self, layout: &PlotLayout, canvas: &mut Canvas) {
@@ -48,11 +54,20 @@ impl Plot {
             self.draw_series(i, s, layout, &mut canvas.pixmap, pt, mask.as_ref());
         }
         draw_axes(self, layout, canvas, pt);
-        let boxed = !matches!(self.legend, LegendPlacement::Below) && layout.legend.is_some_and(|r| r.bottom() <= area.bottom());
+        let boxed = !matches!(self.legend, LegendPlacement::Below)
+            && layout.legend.is_some_and(|r| r.bottom() <= area.bottom());
         legend::draw(self, layout, canvas, boxed);
     }
 
-    fn draw_series(&self, i: usize, s: &Series, layout: &PlotLayout, pixmap: &mut Pixmap, pt: f32, mask: Option<&Mask>) {
+    fn draw_series(
+        &self,
+        i: usize,
+        s: &Series,
+        layout: &PlotLayout,
+        pixmap: &mut Pixmap,
+        pt: f32,
+        mask: Option<&Mask>,
+    ) {
         let color = series_color_of(self, i);
         let axis = self.axis_of(s);
         let px: Vec<Option<[f64; 2]>> = s
@@ -72,9 +87,17 @@ impl Plot {
             let r = f64::from(marker.size_pt * pt);
             let a = layout.area;
             let near = |q: &[f64; 2]| {
-                q[0] >= f64::from(a.x) - r && q[0] <= f64::from(a.right()) + r && q[1] >= f64::from(a.y) - r && q[1] <= f64::from(a.bottom()) + r
+                q[0] >= f64::from(a.x) - r
+                    && q[0] <= f64::from(a.right()) + r
+                    && q[1] >= f64::from(a.y) - r
+                    && q[1] <= f64::from(a.bottom()) + r
             };
-            let pts: Vec<(f32, f32)> = px.iter().flatten().filter(|q| near(q)).map(|q| (q[0] as f32, q[1] as f32)).collect();
+            let pts: Vec<(f32, f32)> = px
+                .iter()
+                .flatten()
+                .filter(|q| near(q))
+                .map(|q| (q[0] as f32, q[1] as f32))
+                .collect();
             draw_marker_set(pixmap, &pts, color, marker, pt, mask);
         }
     }
@@ -82,20 +105,30 @@ impl Plot {
 
 /// The colour series `i` is drawn in.
 pub(super) fn series_color_of(plot: &Plot, i: usize) -> Color {
-    plot.series.get(i).and_then(|s| s.color).unwrap_or_else(|| series_color(i))
+    plot.series
+        .get(i)
+        .and_then(|s| s.color)
+        .unwrap_or_else(|| series_color(i))
 }
 
 fn paint(color: Color) -> Paint<'static> {
-    let mut p = Paint::default();
+    let mut p = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
     p.set_color(color.to_skia());
-    p.anti_alias = true;
     p
 }
 
 fn area_mask(width: u32, height: u32, area: PixelRect) -> Option<Mask> {
     let mut mask = Mask::new(width, height)?;
     let rect = tiny_skia::Rect::from_xywh(area.x, area.y, area.width, area.height)?;
-    mask.fill_path(&PathBuilder::from_rect(rect), FillRule::Winding, false, Transform::identity());
+    mask.fill_path(
+        &PathBuilder::from_rect(rect),
+        FillRule::Winding,
+        false,
+        Transform::identity(),
+    );
     Some(mask)
 }
 
@@ -103,7 +136,10 @@ fn area_mask(width: u32, height: u32, area: PixelRect) -> Option<Mask> {
 /// in f64), so that points far outside the range never reach the f32 rasteriser.
 fn clipped_runs(px: &[Option<[f64; 2]>], area: PixelRect, margin: f64) -> Vec<Vec<(f32, f32)>> {
     let (x0, y0) = (f64::from(area.x) - margin, f64::from(area.y) - margin);
-    let (x1, y1) = (f64::from(area.right()) + margin, f64::from(area.bottom()) + margin);
+    let (x1, y1) = (
+        f64::from(area.right()) + margin,
+        f64::from(area.bottom()) + margin,
+    );
     let mut runs: Vec<Vec<(f32, f32)>> = Vec::new();
     let mut open = false;
     for pair in px.windows(2) {
@@ -127,10 +163,19 @@ fn clipped_runs(px: &[Option<[f64; 2]>], area: PixelRect, margin: f64) -> Vec<Ve
 }
 
 /// The part of segment a-b inside the rectangle, and whether its end was cut.
-fn clip_segment(a: [f64; 2], b: [f64; 2], (x0, y0, x1, y1): (f64, f64, f64, f64)) -> Option<([f64; 2], [f64; 2], bool)> {
+fn clip_segment(
+    a: [f64; 2],
+    b: [f64; 2],
+    (x0, y0, x1, y1): (f64, f64, f64, f64),
+) -> Option<([f64; 2], [f64; 2], bool)> {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [(-dx, a[0] - x0), (dx, x1 - a[0]), (-dy, a[1] - y0), (dy, y1 - a[1])] {
+    for (p, q) in [
+        (-dx, a[0] - x0),
+        (dx, x1 - a[0]),
+        (-dy, a[1] - y0),
+        (dy, y1 - a[1]),
+    ] {
         if p == 0.0 {
             if q < 0.0 {
                 return None;
@@ -152,7 +197,14 @@ fn clip_segment(a: [f64; 2], b: [f64; 2], (x0, y0, x1, y1): (f64, f64, f64, f64)
 }
 
 /// Strokes polylines (pixel coordinates) in a series' line style.
-pub(super) fn stroke_polyline(pixmap: &mut Pixmap, runs: &[Vec<(f32, f32)>], color: Color, line: LineStyle, pt: f32, mask: Option<&Mask>) {
+pub(super) fn stroke_polyline(
+    pixmap: &mut Pixmap,
+    runs: &[Vec<(f32, f32)>],
+    color: Color,
+    line: LineStyle,
+    pt: f32,
+    mask: Option<&Mask>,
+) {
     let width = (line.width_pt * pt).max(0.5);
     if !width.is_finite() {
         return;
@@ -172,8 +224,14 @@ pub(super) fn stroke_polyline(pixmap: &mut Pixmap, runs: &[Vec<(f32, f32)>], col
     let (dash, cap) = match line.dash {
         Dash::Solid => (None, LineCap::Round),
         Dash::Dashed => (StrokeDash::new(vec![3.7 * u, 1.6 * u], 0.0), LineCap::Butt),
-        Dash::Dotted => (StrokeDash::new(vec![0.01, 2.0 * width.max(1.0)], 0.0), LineCap::Round),
-        Dash::DashDot => (StrokeDash::new(vec![3.2 * u, 1.4 * u, 0.01, 1.4 * u], 0.0), LineCap::Round),
+        Dash::Dotted => (
+            StrokeDash::new(vec![0.01, 2.0 * width.max(1.0)], 0.0),
+            LineCap::Round,
+        ),
+        Dash::DashDot => (
+            StrokeDash::new(vec![3.2 * u, 1.4 * u, 0.01, 1.4 * u], 0.0),
+            LineCap::Round,
+        ),
     };
     let stroke = Stroke {
         width,
@@ -186,7 +244,14 @@ pub(super) fn stroke_polyline(pixmap: &mut Pixmap, runs: &[Vec<(f32, f32)>], col
 }
 
 /// Draws one marker at each pixel position.
-pub(super) fn draw_marker_set(pixmap: &mut Pixmap, pts: &[(f32, f32)], color: Color, marker: Marker, pt: f32, mask: Option<&Mask>) {
+pub(super) fn draw_marker_set(
+    pixmap: &mut Pixmap,
+    pts: &[(f32, f32)],
+    color: Color,
+    marker: Marker,
+    pt: f32,
+    mask: Option<&Mask>,
+) {
     let size = (marker.size_pt * pt).max(2.0);
     if !size.is_finite() || pts.is_empty() {
         return;
@@ -207,9 +272,22 @@ pub(super) fn draw_marker_set(pixmap: &mut Pixmap, pts: &[(f32, f32)], color: Co
     let solid = !matches!(marker.shape, MarkerShape::Cross | MarkerShape::Plus);
     if solid {
         let fill = if marker.filled { color } else { Color::WHITE };
-        pixmap.fill_path(&path, &paint(fill), FillRule::Winding, Transform::identity(), mask);
+        pixmap.fill_path(
+            &path,
+            &paint(fill),
+            FillRule::Winding,
+            Transform::identity(),
+            mask,
+        );
     }
-    let edge = if solid { edge } else { Stroke { width: (1.3 * pt).max(1.0), ..edge } };
+    let edge = if solid {
+        edge
+    } else {
+        Stroke {
+            width: (1.3 * pt).max(1.0),
+            ..edge
+        }
+    };
     pixmap.stroke_path(&path, &paint(color), &edge, Transform::identity(), mask);
 }
 
@@ -227,7 +305,10 @@ fn push_marker(pb: &mut PathBuilder, shape: MarkerShape, x: f32, y: f32, r: f32)
             let s = 0.88 * r; // equal visual weight with the circle
             poly(pb, &[(-s, -s), (s, -s), (s, s), (-s, s)]);
         }
-        MarkerShape::Diamond => poly(pb, &[(0.0, -1.15 * r), (r, 0.0), (0.0, 1.15 * r), (-r, 0.0)]),
+        MarkerShape::Diamond => poly(
+            pb,
+            &[(0.0, -1.15 * r), (r, 0.0), (0.0, 1.15 * r), (-r, 0.0)],
+        ),
         MarkerShape::TriangleUp => poly(pb, &[(0.0, -1.15 * r), (r, 0.75 * r), (-r, 0.75 * r)]),
         MarkerShape::TriangleDown => poly(pb, &[(0.0, 1.15 * r), (r, -0.75 * r), (-r, -0.75 * r)]),
         MarkerShape::Cross => {
@@ -246,7 +327,10 @@ fn push_marker(pb: &mut PathBuilder, shape: MarkerShape, x: f32, y: f32, r: f32)
     }
 }
 
-fn stroke_lines(pixmap: &mut Pixmap, lines: &[((f32, f32), (f32, f32))], color: Color, width: f32) {
+/// A straight line between two pixel positions.
+type PxLine = ((f32, f32), (f32, f32));
+
+fn stroke_lines(pixmap: &mut Pixmap, lines: &[PxLine], color: Color, width: f32) {
     let mut pb = PathBuilder::new();
     for &((x0, y0), (x1, y1)) in lines {
         pb.move_to(x0, y0);
@@ -291,7 +375,13 @@ fn draw_grid(layout: &PlotLayout, pixmap: &mut Pixmap, pt: f32) {
             width: (0.5 * pt).max(1.0),
             ..Stroke::default()
         };
-        pixmap.stroke_path(&path, &paint(Color::LIGHT_GREY), &stroke, Transform::identity(), None);
+        pixmap.stroke_path(
+            &path,
+            &paint(Color::LIGHT_GREY),
+            &stroke,
+            Transform::identity(),
+            None,
+        );
     }
 }
 
@@ -311,21 +401,53 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
             ..Stroke::default()
         };
         let path = PathBuilder::from_rect(rect);
-        canvas.pixmap.stroke_path(&path, &paint(Color::INK), &stroke, Transform::identity(), None);
+        canvas.pixmap.stroke_path(
+            &path,
+            &paint(Color::INK),
+            &stroke,
+            Transform::identity(),
+            None,
+        );
     }
 
     // x ticks and labels.
-    let xt: Vec<_> = layout.x.ticks.iter().map(|&t| (t, layout.x.to_px(t) as f32)).collect();
-    let ticks: Vec<_> = xt.iter().map(|&(_, x)| ((x, a.bottom()), (x, a.bottom() + tick_len))).collect();
+    let xt: Vec<_> = layout
+        .x
+        .ticks
+        .iter()
+        .map(|&t| (t, layout.x.to_px(t) as f32))
+        .collect();
+    let ticks: Vec<_> = xt
+        .iter()
+        .map(|&(_, x)| ((x, a.bottom()), (x, a.bottom() + tick_len)))
+        .collect();
     stroke_lines(&mut canvas.pixmap, &ticks, Color::INK, width);
     for &(t, x) in &xt {
         let at = (x, a.bottom() + tick_len + gap);
-        text::draw_text(canvas, &layout.x.label(t), at, em, Color::INK, HAlign::Center, VAlign::Top, false);
+        text::draw_text(
+            canvas,
+            &layout.x.label(t),
+            at,
+            em,
+            Color::INK,
+            HAlign::Center,
+            VAlign::Top,
+            false,
+        );
     }
     if !plot.x_axis.label.is_empty() {
         let at = (a.x + 0.5 * a.width, layout.x_label_y);
         let color = plot.x_axis.color.unwrap_or(Color::INK);
-        text::draw_text(canvas, &plot.x_axis.label, at, em, color, HAlign::Center, VAlign::Baseline, false);
+        text::draw_text(
+            canvas,
+            &plot.x_axis.label,
+            at,
+            em,
+            color,
+            HAlign::Center,
+            VAlign::Baseline,
+            false,
+        );
     }
 
     // y axes: the left one, then the right ones outward.
@@ -335,11 +457,23 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
         let spine = layout.y_spine_x.get(i).copied().unwrap_or(a.x);
         let dir = if i == 0 { -1.0 } else { 1.0 };
         if i >= 2 {
-            stroke_lines(&mut canvas.pixmap, &[((spine, a.y), (spine, a.bottom()))], color, width);
+            stroke_lines(
+                &mut canvas.pixmap,
+                &[((spine, a.y), (spine, a.bottom()))],
+                color,
+                width,
+            );
         }
         let tick_color = if i >= 1 { color } else { Color::INK };
-        let yt: Vec<_> = map.ticks.iter().map(|&t| (t, map.to_px(t) as f32)).collect();
-        let ticks: Vec<_> = yt.iter().map(|&(_, y)| ((spine, y), (spine + dir * tick_len, y))).collect();
+        let yt: Vec<_> = map
+            .ticks
+            .iter()
+            .map(|&t| (t, map.to_px(t) as f32))
+            .collect();
+        let ticks: Vec<_> = yt
+            .iter()
+            .map(|&(_, y)| ((spine, y), (spine + dir * tick_len, y)))
+            .collect();
         stroke_lines(&mut canvas.pixmap, &ticks, tick_color, width);
         let h = if i == 0 { HAlign::Right } else { HAlign::Left };
         let mut widest = 0.0f32;
@@ -353,13 +487,31 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
             let x = spine + dir * (tick_len + gap + widest + 0.5 * em);
             let x = if i == 0 { x - text_h } else { x };
             let at = (x, a.y + 0.5 * a.height);
-            text::draw_text(canvas, &ax.label, at, em, color, HAlign::Center, VAlign::Top, true);
+            text::draw_text(
+                canvas,
+                &ax.label,
+                at,
+                em,
+                color,
+                HAlign::Center,
+                VAlign::Top,
+                true,
+            );
         }
     }
 
     if let (Some(title), Some(y)) = (plot.title.as_deref(), layout.title_y) {
         let at = (a.x + 0.5 * a.width, y);
-        text::draw_text(canvas, title, at, 1.15 * em, Color::INK, HAlign::Center, VAlign::Baseline, false);
+        text::draw_text(
+            canvas,
+            title,
+            at,
+            1.15 * em,
+            Color::INK,
+            HAlign::Center,
+            VAlign::Baseline,
+            false,
+        );
     }
 }
 
@@ -369,8 +521,19 @@ mod tests {
 
     #[test]
     fn segments_far_outside_are_clipped_not_lost() {
-        let area = PixelRect { x: 10.0, y: 10.0, width: 100.0, height: 100.0 };
-        let px = [Some([0.0, 60.0]), Some([1e12, 60.0]), None, Some([50.0, 50.0]), Some([60.0, 60.0])];
+        let area = PixelRect {
+            x: 10.0,
+            y: 10.0,
+            width: 100.0,
+            height: 100.0,
+        };
+        let px = [
+            Some([0.0, 60.0]),
+            Some([1e12, 60.0]),
+            None,
+            Some([50.0, 50.0]),
+            Some([60.0, 60.0]),
+        ];
         let runs = clipped_runs(&px, area, 0.0);
         assert_eq!(runs.len(), 2);
         assert_eq!(runs[0], vec![(10.0, 60.0), (110.0, 60.0)]);
@@ -379,7 +542,12 @@ mod tests {
 
     #[test]
     fn a_run_continues_through_inside_points() {
-        let area = PixelRect { x: 0.0, y: 0.0, width: 100.0, height: 100.0 };
+        let area = PixelRect {
+            x: 0.0,
+            y: 0.0,
+            width: 100.0,
+            height: 100.0,
+        };
         let px = [Some([1.0, 1.0]), Some([2.0, 2.0]), Some([3.0, 1.0])];
         assert_eq!(clipped_runs(&px, area, 0.0).len(), 1);
     }

@@ -134,7 +134,10 @@ impl Plot {
 
     fn x_extent(&self) -> Option<(f64, f64)> {
         let pts = self.series.iter().flat_map(|s| &s.points);
-        extent(pts.filter(|p| p[0].is_finite() && p[1].is_finite()).map(|p| p[0]))
+        extent(
+            pts.filter(|p| p[0].is_finite() && p[1].is_finite())
+                .map(|p| p[0]),
+        )
     }
 
     fn compute(&self, width: u32, height: u32, em: f32, legend_below: bool) -> PlotLayout {
@@ -151,7 +154,11 @@ impl Plot {
         } else {
             0.0
         };
-        let x_label_h = if self.x_axis.label.is_empty() { 0.0 } else { m.text_h + 0.5 * m.em };
+        let x_label_h = if self.x_axis.label.is_empty() {
+            0.0
+        } else {
+            m.text_h + 0.5 * m.em
+        };
         let bottom = m.tick_len + m.gap + m.text_h + x_label_h + m.pad + legend_h;
         let area_h = (h - top - bottom).max(1.0);
 
@@ -160,16 +167,31 @@ impl Plot {
         let y: Vec<AxisMap> = (0..n_axes)
             .map(|i| {
                 let range = self.y_axes.get(i).and_then(|a| a.range);
-                let map = axis_map(range, self.y_extent(i), 0.04, y_target, (f64::from(top + area_h), f64::from(top)));
-                map
+                axis_map(
+                    range,
+                    self.y_extent(i),
+                    0.04,
+                    y_target,
+                    (f64::from(top + area_h), f64::from(top)),
+                )
             })
             .collect();
         let label_w = |a: &AxisMap| {
-            a.ticks.iter().map(|&v| text::measure(&a.label(v), em).width).fold(0.0, f32::max)
+            a.ticks
+                .iter()
+                .map(|&v| text::measure(&a.label(v), em).width)
+                .fold(0.0, f32::max)
         };
         let has_label = |i: usize| self.y_axes.get(i).is_some_and(|a| !a.label.is_empty());
         let axis_w = |i: usize| {
-            m.tick_len + m.gap + label_w(&y[i]) + if has_label(i) { 0.5 * em + m.text_h } else { 0.0 }
+            m.tick_len
+                + m.gap
+                + label_w(&y[i])
+                + if has_label(i) {
+                    0.5 * em + m.text_h
+                } else {
+                    0.0
+                }
         };
         let left = m.pad + axis_w(0);
         let right_axes: Vec<f32> = (1..n_axes).map(axis_w).collect();
@@ -187,10 +209,19 @@ impl Plot {
         loop {
             area_w = (w - left - right).max(1.0);
             let x_target = ((area_w / (6.5 * em)).round() as usize).clamp(2, 10);
-            x = axis_map(self.x_axis.range, self.x_extent(), x_pad, x_target, (f64::from(left), f64::from(left + area_w)));
+            x = axis_map(
+                self.x_axis.range,
+                self.x_extent(),
+                x_pad,
+                x_target,
+                (f64::from(left), f64::from(left + area_w)),
+            );
             spread_labels(&mut x, self.x_axis.range, em);
             // The last x label is centred on the box edge: keep it inside the image.
-            let last_half = x.ticks.last().map_or(0.0, |&v| 0.5 * text::measure(&x.label(v), em).width);
+            let last_half = x
+                .ticks
+                .last()
+                .map_or(0.0, |&v| 0.5 * text::measure(&x.label(v), em).width);
             if right_axes.is_empty() && last_half + 0.3 * em > right {
                 right = last_half + 0.3 * em;
                 continue;
@@ -208,7 +239,12 @@ impl Plot {
         let mut at = left + area_w;
         for (i, aw) in right_axes.iter().enumerate() {
             y_spine_x.push(at);
-            at += aw + if i + 1 < right_axes.len() { axis_sep } else { 0.0 };
+            at += aw
+                + if i + 1 < right_axes.len() {
+                    axis_sep
+                } else {
+                    0.0
+                };
         }
         let tick_label_bottom = top + area_h + m.tick_len + m.gap + m.text_h;
         let x_label_y = tick_label_bottom + 0.5 * em + text::measure("0", em).ascent;
@@ -241,12 +277,22 @@ fn extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 }
 
 /// An axis from an explicit range (used as given, ticks inside it) or from the data.
-fn axis_map(range: Option<[f64; 2]>, data: Option<(f64, f64)>, pad: f64, target: usize, px: (f64, f64)) -> AxisMap {
+fn axis_map(
+    range: Option<[f64; 2]>,
+    data: Option<(f64, f64)>,
+    pad: f64,
+    target: usize,
+    px: (f64, f64),
+) -> AxisMap {
     let explicit = range.filter(|[a, b]| a.is_finite() && b.is_finite() && a != b);
     let (min, max, step) = match explicit {
         Some([a, b]) => {
             let (lo, hi) = (a.min(b), a.max(b));
-            (lo, hi, super::ticks::nice_step((hi - lo) / target.max(1) as f64))
+            (
+                lo,
+                hi,
+                super::ticks::nice_step((hi - lo) / target.max(1) as f64),
+            )
         }
         None => auto_range(data, pad, target),
     };
@@ -265,7 +311,11 @@ fn spread_labels(x: &mut AxisMap, explicit: Option<[f64; 2]>, em: f32) {
     for _ in 0..12 {
         let step = x.step();
         let step_px = (x.to_px(step) - x.to_px(0.0)).abs() as f32;
-        let widest = x.ticks.iter().map(|&v| text::measure(&x.label(v), em).width).fold(0.0, f32::max);
+        let widest = x
+            .ticks
+            .iter()
+            .map(|&v| text::measure(&x.label(v), em).width)
+            .fold(0.0, f32::max);
         if step_px >= widest + em || x.ticks.len() <= 2 {
             return;
         }
@@ -287,7 +337,8 @@ mod tests {
 
     #[test]
     fn data_maps_inside_the_area_and_axes_point_the_right_way() {
-        let plot = Plot::new("u (mm)", "τ (MPa)").with_series(Series::line("a", vec![[0.0, 0.0], [10.0, 2.0]]));
+        let plot = Plot::new("u (mm)", "τ (MPa)")
+            .with_series(Series::line("a", vec![[0.0, 0.0], [10.0, 2.0]]));
         let l = plot.layout(800, 600).unwrap();
         let [x0, y0] = l.data_to_px(0, 0.0, 0.0).unwrap();
         let [x1, y1] = l.data_to_px(0, 10.0, 2.0).unwrap();
@@ -300,9 +351,14 @@ mod tests {
 
     #[test]
     fn x_tick_labels_do_not_overlap_on_a_narrow_plot() {
-        let plot = Plot::new("x", "y").with_series(Series::line("a", vec![[0.0, 0.0], [12345.0, 1.0]]));
+        let plot =
+            Plot::new("x", "y").with_series(Series::line("a", vec![[0.0, 0.0], [12345.0, 1.0]]));
         let l = plot.layout(300, 300).unwrap();
-        let widest = l.x.ticks.iter().map(|&v| text::measure(&l.x.label(v), l.font_px).width).fold(0.0, f32::max);
+        let widest =
+            l.x.ticks
+                .iter()
+                .map(|&v| text::measure(&l.x.label(v), l.font_px).width)
+                .fold(0.0, f32::max);
         let step_px = (l.x.to_px(l.x.ticks[1]) - l.x.to_px(l.x.ticks[0])) as f32;
         assert!(step_px >= widest, "{step_px} < {widest}");
     }

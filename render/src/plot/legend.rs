@@ -35,7 +35,9 @@ impl Sizes {
 
 /// Indices of series that appear in the legend.
 fn entries(plot: &Plot) -> Vec<usize> {
-    (0..plot.series.len()).filter(|&i| !plot.series[i].label.is_empty()).collect()
+    (0..plot.series.len())
+        .filter(|&i| !plot.series[i].label.is_empty())
+        .collect()
 }
 
 pub(super) fn has_entries(plot: &Plot) -> bool {
@@ -54,7 +56,11 @@ fn box_size(plot: &Plot, s: &Sizes) -> (f32, f32) {
 }
 
 /// The legend box in one inside corner of the data area.
-pub(super) fn corner_rect(plot: &Plot, layout: &PlotLayout, corner: LegendPlacement) -> Option<PixelRect> {
+pub(super) fn corner_rect(
+    plot: &Plot,
+    layout: &PlotLayout,
+    corner: LegendPlacement,
+) -> Option<PixelRect> {
     if !has_entries(plot) {
         return None;
     }
@@ -172,7 +178,12 @@ pub(super) fn below_height(plot: &Plot, avail_w: f32, m: &Metrics) -> f32 {
     rows.len() as f32 * s.row_h + 0.6 * m.em
 }
 
-pub(super) fn below_rect(plot: &Plot, layout: &PlotLayout, (width, height): (f32, f32), m: &Metrics) -> Option<PixelRect> {
+pub(super) fn below_rect(
+    plot: &Plot,
+    layout: &PlotLayout,
+    (width, height): (f32, f32),
+    m: &Metrics,
+) -> Option<PixelRect> {
     if !has_entries(plot) {
         return None;
     }
@@ -200,7 +211,9 @@ pub(super) fn draw(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, boxed:
         if let Some(r) = tiny_skia::Rect::from_xywh(rect.x, rect.y, rect.width, rect.height) {
             fill_and_frame(&mut canvas.pixmap, r, pt);
         }
-        let places = (0..entries(plot).len()).map(|k| (k, 0.0)).collect::<Vec<_>>();
+        let places = (0..entries(plot).len())
+            .map(|k| (k, 0.0))
+            .collect::<Vec<_>>();
         ((rect.x + s.inner, rect.y + s.inner), places)
     } else {
         let (places, _) = below_places(plot, rect.width + 1.0, &s);
@@ -216,10 +229,26 @@ pub(super) fn draw(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, boxed:
             stroke_polyline(&mut canvas.pixmap, &pts, color, line, pt, None);
         }
         if let Some(marker) = series.marker {
-            draw_marker_set(&mut canvas.pixmap, &[(x0 + 0.5 * s.sample_w, y)], color, marker, pt, None);
+            draw_marker_set(
+                &mut canvas.pixmap,
+                &[(x0 + 0.5 * s.sample_w, y)],
+                color,
+                marker,
+                pt,
+                None,
+            );
         }
         let at = (x0 + s.sample_w + s.label_gap, y);
-        text::draw_text(canvas, &series.label, at, s.em, Color::INK, HAlign::Left, VAlign::Middle, false);
+        text::draw_text(
+            canvas,
+            &series.label,
+            at,
+            s.em,
+            Color::INK,
+            HAlign::Left,
+            VAlign::Middle,
+            false,
+        );
     }
 }
 
@@ -227,10 +256,18 @@ pub(super) fn draw(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, boxed:
 /// reads as a legend rather than as data.
 fn fill_and_frame(pixmap: &mut Pixmap, rect: tiny_skia::Rect, pt: f32) {
     let path = PathBuilder::from_rect(rect);
-    let mut paint = Paint::default();
-    paint.anti_alias = true;
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
     paint.set_color(Color::WHITE.with_alpha(235).to_skia());
-    pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
+    pixmap.fill_path(
+        &path,
+        &paint,
+        FillRule::Winding,
+        Transform::identity(),
+        None,
+    );
     paint.set_color(Color::rgb(190, 190, 190).to_skia());
     let stroke = Stroke {
         width: (0.6 * pt).max(1.0),

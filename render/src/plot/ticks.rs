@@ -58,7 +58,10 @@ pub(crate) fn decimals_for(step: f64) -> usize {
 /// The largest nice step strictly below `step`.
 pub(crate) fn prev_step(step: f64) -> f64 {
     let p = 10f64.powf(step.log10().floor());
-    let below = [5.0, 2.5, 2.0, 1.0].iter().map(|m| m * p).find(|&s| s < step * (1.0 - 1e-9));
+    let below = [5.0, 2.5, 2.0, 1.0]
+        .iter()
+        .map(|m| m * p)
+        .find(|&s| s < step * (1.0 - 1e-9));
     below.unwrap_or(0.5 * p)
 }
 
@@ -151,7 +154,7 @@ mod tests {
         // Shear stress 0..2.37 MPa: starts at 0, ends on a tick above the peak.
         let (lo, hi, step) = auto_range(Some((0.0, 2.37)), 0.03, 5);
         assert_eq!(lo, 0.0);
-        assert!(hi >= 2.37 * 1.03 && hi <= 3.0, "{hi}");
+        assert!((2.37 * 1.03..=3.0).contains(&hi), "{hi}");
         assert!((hi / step - (hi / step).round()).abs() < 1e-9);
         // Normal displacement -0.05..0.4 mm crosses zero: padded both sides.
         let (lo, hi, _) = auto_range(Some((-0.05, 0.4)), 0.03, 5);

@@ -120,7 +120,8 @@ mod tests {
 
     #[test]
     fn ink_matches_the_capsule_area_at_any_angle() {
-        for angle in [0.0f32, 0.3, 0.785, 1.2, 1.5708] {
+        use std::f32::consts::{FRAC_PI_2, FRAC_PI_4};
+        for angle in [0.0f32, 0.3, FRAC_PI_4, 1.2, FRAC_PI_2] {
             for w in [0.5f32, 1.0, 3.0] {
                 let mut c = Canvas::new(60, 60, Color::WHITE).unwrap();
                 let clip = c.full_clip();
@@ -131,7 +132,10 @@ mod tests {
                 let r = f64::from(w) / 2.0;
                 let area = 30.0 * 2.0 * r + std::f64::consts::PI * r * r;
                 let got = ink(&c);
-                assert!((got - area).abs() < 0.05 * area, "angle {angle} w {w}: {got} vs {area}");
+                assert!(
+                    (got - area).abs() < 0.05 * area,
+                    "angle {angle} w {w}: {got} vs {area}"
+                );
             }
         }
     }
