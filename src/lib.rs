@@ -6,8 +6,12 @@
 
 pub mod bench;
 pub mod criteria;
+pub mod genesis;
 pub mod joints;
+pub mod labs;
 pub mod laws;
+pub mod material;
+pub mod measure;
 pub mod rng;
 pub mod state;
 pub mod step;

@@ -336,14 +336,17 @@ pub fn walls(
     dt: f64,
     ext_f: &mut [[f64; 2]],
     ext_m: &mut [f64],
+    wall_out: &mut Vec<[f64; 2]>,
     energy: bool,
 ) -> ChunkSums {
+    wall_out.clear();
+    wall_out.resize(wcs.len(), [0.0; 2]);
     for w in &mut walls.walls {
         w.force = [0.0; 2];
         w.active_contacts = 0;
     }
     let mut sums = ChunkSums::default();
-    for wc in wcs.iter_mut() {
+    for (wc, fo) in wcs.iter_mut().zip(wall_out.iter_mut()) {
         let b = wc.ball as usize;
         let wall = &walls.walls[wc.wall as usize];
         let r = p.radius[b];
@@ -378,6 +381,7 @@ pub fn walls(
         };
         let res = laws::linear::force(kn, ks, mu, &k, &mut wc.fs);
         wc.touching = true;
+        *fo = res.f;
         ext_f[b][0] += res.f[0];
         ext_f[b][1] += res.f[1];
         ext_m[b] += res.mj;

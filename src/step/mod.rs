@@ -54,6 +54,27 @@ pub enum StepError {
     Config(String),
 }
 
+/// One force of the last step as a lab or a picture sees it: who pushes whom, where,
+/// and how hard. `from` is None for a wall.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceView {
+    pub from: Option<u32>,
+    pub on: u32,
+    pub point: [f64; 2],
+    /// Force on particle `on` (the other side feels its negative), N.
+    pub force: [f64; 2],
+    /// Its component along the line from `from` to `on`: positive in compression.
+    pub normal: f64,
+    pub kind: ForceKind,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForceKind {
+    Contact,
+    ParallelBond,
+    Wall,
+}
+
 /// Wall-clock time spent in each stage since the simulation was made.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct StageTimes {
@@ -82,6 +103,7 @@ struct Pipeline {
     bond_out: Vec<PairOut>,
     ext_f: Vec<[f64; 2]>,
     ext_m: Vec<f64>,
+    wall_out: Vec<[f64; 2]>,
     indexed: bool,
     times: StageTimes,
 }
@@ -365,6 +387,7 @@ impl Simulation {
             dt,
             &mut self.pipe.ext_f,
             &mut self.pipe.ext_m,
+            &mut self.pipe.wall_out,
             energy,
         );
         self.pipe.times.walls += t.elapsed();
@@ -493,6 +516,62 @@ impl Simulation {
                     self.load_state,
                 ));
             }
+        }
+    }
+
+    /// Visits every force of the last step: touching ball–ball contacts, intact parallel
+    /// bonds and ball–wall contacts, in list order.
+    pub fn for_each_force(&self, mut f: impl FnMut(ForceView)) {
+        let p = &self.particles;
+        let point = |i: usize, j: usize| {
+            let (pi, pj) = (p.pos[i], p.pos[j]);
+            let d = [pj[0] - pi[0], pj[1] - pi[1]];
+            let dist = (d[0] * d[0] + d[1] * d[1]).sqrt().max(1e-300);
+            let n = [d[0] / dist, d[1] / dist];
+            let arm = p.radius[i] - 0.5 * (p.radius[i] + p.radius[j] - dist);
+            ([pi[0] + n[0] * arm, pi[1] + n[1] * arm], n)
+        };
+        let pairs = self
+            .contacts
+            .contacts
+            .iter()
+            .zip(&self.pipe.contact_out)
+            .filter(|(c, _)| c.law != crate::state::Law::Open)
+            .map(|(c, o)| (c.i, c.j, o, ForceKind::Contact));
+        let bonds = self
+            .bonds
+            .bonds
+            .iter()
+            .zip(&self.pipe.bond_out)
+            .filter(|(b, _)| !b.broken)
+            .map(|(b, o)| (b.i, b.j, o, ForceKind::ParallelBond));
+        for (i, j, o, kind) in pairs.chain(bonds) {
+            let (c, n) = point(i as usize, j as usize);
+            f(ForceView {
+                from: Some(i),
+                on: j,
+                point: c,
+                force: o.f,
+                normal: o.f[0] * n[0] + o.f[1] * n[1],
+                kind,
+            });
+        }
+        for (wc, fo) in self.wall_contacts.iter().zip(&self.pipe.wall_out) {
+            if !wc.touching {
+                continue;
+            }
+            let b = wc.ball as usize;
+            let mag = (fo[0] * fo[0] + fo[1] * fo[1]).sqrt().max(1e-300);
+            let n = [fo[0] / mag, fo[1] / mag];
+            let r = p.radius[b];
+            f(ForceView {
+                from: None,
+                on: wc.ball,
+                point: [p.pos[b][0] - n[0] * r, p.pos[b][1] - n[1] * r],
+                force: *fo,
+                normal: mag,
+                kind: ForceKind::Wall,
+            });
         }
     }
 

@@ -1,0 +1,154 @@
+//! The Brazilian disc test: a bonded disc squeezed between two flat platens;
+//! σ_t = 2 F_peak / (π D t). Its ratio σc/σt is the n the Ladanyi–Archambault criterion
+//! needs (paper.md §8).
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use super::common::{LabError, Observer, Progress, invalid};
+use crate::genesis::{self, GenesisReport, GenesisSpec, polygon};
+use crate::material::RockMaterial;
+use crate::state::{THICKNESS_M, Wall};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BrazilianSpec {
+    pub diameter_mm: f64,
+    pub dmin_mm: f64,
+    pub dmax_mm: f64,
+    pub material: RockMaterial,
+    pub platen_velocity_m_s: f64,
+    pub stop_fraction_of_peak: f64,
+    pub isotropic_stress_pa: f64,
+    pub seed: u64,
+}
+
+impl BrazilianSpec {
+    pub fn standard(material: RockMaterial, seed: u64) -> Self {
+        BrazilianSpec {
+            diameter_mm: 42.0,
+            dmin_mm: 0.28,
+            dmax_mm: 0.42,
+            material,
+            platen_velocity_m_s: 0.02,
+            stop_fraction_of_peak: 0.6,
+            isotropic_stress_pa: 0.01 * 27.4e6,
+            seed,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BrazilianRecord {
+    pub platen_displacement_mm: f64,
+    pub load_kn_per_m: f64,
+    pub cracks_tensile: u64,
+    pub cracks_shear: u64,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BrazilianResult {
+    pub tensile_strength_mpa: f64,
+    pub peak_load_kn_per_m: f64,
+    pub cracks_tensile: u64,
+    pub cracks_shear: u64,
+    pub particles: usize,
+    pub steps: u64,
+    pub wall_seconds: f64,
+    pub genesis: GenesisReport,
+    pub records: Vec<BrazilianRecord>,
+}
+
+pub fn run(spec: &BrazilianSpec, obs: &mut dyn Observer) -> Result<BrazilianResult, LabError> {
+    if !(spec.diameter_mm.is_finite() && spec.diameter_mm >= 10.0 * spec.dmax_mm) {
+        return Err(invalid(
+            "diameter_mm",
+            spec.diameter_mm,
+            "must be at least ten particle diameters",
+        ));
+    }
+    if !(spec.platen_velocity_m_s > 0.0 && spec.platen_velocity_m_s <= 10.0) {
+        return Err(invalid(
+            "platen_velocity_m_s",
+            spec.platen_velocity_m_s,
+            "must lie in (0, 10] m/s",
+        ));
+    }
+    let t0 = Instant::now();
+    let d = spec.diameter_mm * 1e-3;
+    let mut ring = polygon::circle([0.0, 0.0], 0.5 * d, 96);
+    ring.push(ring[0]);
+    let mut g = GenesisSpec::new(
+        vec![ring],
+        spec.dmin_mm * 1e-3,
+        spec.dmax_mm * 1e-3,
+        spec.material.clone(),
+        spec.seed,
+    );
+    g.isotropic_stress_pa = spec.isotropic_stress_pa;
+    let (mut sim, genesis) = genesis::generate(&g)?;
+    super::common::remove_walls(&mut sim, &["vessel-0"]);
+    let p = &sim.particles;
+    let top_y = (0..p.len())
+        .map(|k| p.pos[k][1] + p.radius[k])
+        .fold(f64::NEG_INFINITY, f64::max);
+    let bot_y = (0..p.len())
+        .map(|k| p.pos[k][1] - p.radius[k])
+        .fold(f64::INFINITY, f64::min);
+    let kw = 1.1 * spec.material.ball().kn;
+    let half = d;
+    let mut top = Wall::new("top", vec![[half, top_y], [-half, top_y]], kw, kw, 0.0);
+    let mut bot = Wall::new("bottom", vec![[-half, bot_y], [half, bot_y]], kw, kw, 0.0);
+    let v = spec.platen_velocity_m_s;
+    top.velocity = [0.0, -v];
+    bot.velocity = [0.0, v];
+    let (ti, bi) = (sim.walls.add(top), sim.walls.add(bot));
+    sim.invalidate();
+    let every = ((1e-6 / (2.0 * v * sim.dt.max(1e-12))).round() as u64).max(1);
+    let mut records = Vec::new();
+    let mut peak = 0.0f64;
+    let (c0t, c0s) = (sim.cracks.tensile, sim.cracks.shear);
+    let gap0 = top_y - bot_y;
+    loop {
+        sim.run(every)?;
+        let gap = sim.walls.walls[ti].vertices[0][1] - sim.walls.walls[bi].vertices[0][1];
+        let disp = gap0 - gap;
+        sim.load_state = disp;
+        let load = 0.5 * (sim.walls.walls[ti].force[1] - sim.walls.walls[bi].force[1]);
+        peak = peak.max(load);
+        let rec = BrazilianRecord {
+            platen_displacement_mm: disp * 1e3,
+            load_kn_per_m: load / 1e3,
+            cracks_tensile: sim.cracks.tensile - c0t,
+            cracks_shear: sim.cracks.shear - c0s,
+        };
+        records.push(rec);
+        let pr = Progress {
+            fraction: (disp / (0.05 * d)).min(1.0),
+            phase: format!("brazilian: {:.2} kN/m", load / 1e3),
+            step: sim.steps,
+            time_s: sim.time,
+            cracks_tensile: rec.cracks_tensile,
+            cracks_shear: rec.cracks_shear,
+        };
+        if !obs.progress(&sim, &pr) {
+            return Err(LabError::Stopped { at: pr.phase });
+        }
+        if (peak > 0.0 && load < spec.stop_fraction_of_peak * peak) || disp > 0.05 * d {
+            break;
+        }
+    }
+    let last = records.last().copied().unwrap_or_default();
+    Ok(BrazilianResult {
+        tensile_strength_mpa: 2.0 * peak / (std::f64::consts::PI * d * THICKNESS_M) / 1e6,
+        peak_load_kn_per_m: peak / 1e3,
+        cracks_tensile: last.cracks_tensile,
+        cracks_shear: last.cracks_shear,
+        particles: sim.particles.len(),
+        steps: sim.steps,
+        wall_seconds: t0.elapsed().as_secs_f64(),
+        genesis,
+        records,
+    })
+}

@@ -1,0 +1,205 @@
+//! What the labs share: errors, progress reports, platens, sample preparation.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::genesis::{self, GenesisError, GenesisReport, GenesisSpec};
+use crate::material::RockMaterial;
+use crate::state::Wall;
+use crate::{Simulation, StepError};
+
+#[derive(Debug, Error)]
+pub enum LabError {
+    #[error("{0}")]
+    Genesis(#[from] GenesisError),
+    #[error("{0}")]
+    Step(#[from] StepError),
+    #[error("{field} = {value} is invalid: {why}")]
+    Invalid {
+        field: &'static str,
+        value: String,
+        why: String,
+    },
+    #[error("stopped by the user at {at}")]
+    Stopped { at: String },
+}
+
+pub fn invalid(field: &'static str, value: impl ToString, why: &str) -> LabError {
+    LabError::Invalid {
+        field,
+        value: value.to_string(),
+        why: why.to_string(),
+    }
+}
+
+/// A progress report: how far (0..1), what the lab measures now, the cracks so far.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Progress {
+    pub fraction: f64,
+    pub phase: String,
+    pub step: u64,
+    pub time_s: f64,
+    pub cracks_tensile: u64,
+    pub cracks_shear: u64,
+}
+
+/// Receives progress and the model; returning false stops the run.
+pub trait Observer {
+    fn progress(&mut self, sim: &Simulation, p: &Progress) -> bool;
+}
+
+/// An observer that only lets the run go on.
+pub struct Silent;
+
+impl Observer for Silent {
+    fn progress(&mut self, _: &Simulation, _: &Progress) -> bool {
+        true
+    }
+}
+
+impl<F: FnMut(&Simulation, &Progress) -> bool> Observer for F {
+    fn progress(&mut self, sim: &Simulation, p: &Progress) -> bool {
+        self(sim, p)
+    }
+}
+
+/// Sample size and particle size of a rectangular specimen.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SampleSpec {
+    pub width_mm: f64,
+    pub height_mm: f64,
+    pub dmin_mm: f64,
+    pub dmax_mm: f64,
+    #[serde(default = "default_porosity")]
+    pub porosity: f64,
+    pub seed: u64,
+}
+
+fn default_porosity() -> f64 {
+    0.16
+}
+
+impl SampleSpec {
+    pub fn validate(&self) -> Result<(), LabError> {
+        for (name, v) in [("width_mm", self.width_mm), ("height_mm", self.height_mm)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(invalid(name, v, "must be a positive length in mm"));
+            }
+        }
+        if self.width_mm.min(self.height_mm) < 5.0 * self.dmax_mm {
+            return Err(invalid(
+                "dmax_mm",
+                self.dmax_mm,
+                "a specimen must be at least five particles across",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A rectangular bonded sample of `spec` in its vessel, walls named bottom, right, top,
+/// left (the vessel's four sides, in that order).
+pub fn rectangular_sample(
+    spec: &SampleSpec,
+    material: &RockMaterial,
+    isotropic_stress_pa: f64,
+) -> Result<(Simulation, GenesisReport), LabError> {
+    spec.validate()?;
+    let (w, h) = (spec.width_mm * 1e-3, spec.height_mm * 1e-3);
+    let poly = genesis::polygon::rectangle(0.0, 0.0, w, h);
+    let walls = (0..4).map(|k| vec![poly[k], poly[(k + 1) % 4]]).collect();
+    let mut g = GenesisSpec::new(
+        walls,
+        spec.dmin_mm * 1e-3,
+        spec.dmax_mm * 1e-3,
+        material.clone(),
+        spec.seed,
+    );
+    g.porosity = spec.porosity;
+    g.isotropic_stress_pa = isotropic_stress_pa;
+    let (mut sim, report) = genesis::generate(&g)?;
+    for (k, name) in ["bottom", "right", "top", "left"].iter().enumerate() {
+        sim.walls.walls[k].name = (*name).to_string();
+    }
+    Ok((sim, report))
+}
+
+/// Removes the walls with these names.
+pub fn remove_walls(sim: &mut Simulation, names: &[&str]) {
+    let keep: Vec<bool> = sim
+        .walls
+        .walls
+        .iter()
+        .map(|w| !names.contains(&w.name.as_str()))
+        .collect();
+    let mut map = vec![u32::MAX; keep.len()];
+    let mut next = 0u32;
+    for (k, &kp) in keep.iter().enumerate() {
+        if kp {
+            map[k] = next;
+            next += 1;
+        }
+    }
+    let mut k = 0;
+    sim.walls.walls.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
+    sim.wall_contacts.retain(|c| keep[c.wall as usize]);
+    for c in &mut sim.wall_contacts {
+        c.wall = map[c.wall as usize];
+    }
+    sim.invalidate();
+}
+
+pub fn wall<'a>(sim: &'a Simulation, name: &str) -> &'a Wall {
+    &sim.walls.walls[sim.walls.by_name(name).expect("lab wall")]
+}
+
+pub fn wall_mut<'a>(sim: &'a mut Simulation, name: &str) -> &'a mut Wall {
+    let k = sim.walls.by_name(name).expect("lab wall");
+    &mut sim.walls.walls[k]
+}
+
+/// Mean x position of the particles whose centre starts within `band` of x = `edge`,
+/// tracked by id: the lateral displacement of a specimen's side.
+pub struct SideTracker {
+    ids: Vec<u32>,
+}
+
+impl SideTracker {
+    pub fn new(sim: &Simulation, edge: f64, band: f64) -> Self {
+        let p = &sim.particles;
+        let ids = (0..p.len())
+            .filter(|&k| (p.pos[k][0] - edge).abs() < band)
+            .map(|k| p.id[k])
+            .collect();
+        SideTracker { ids }
+    }
+
+    pub fn mean_x(&self, sim: &Simulation, index_of: &[u32]) -> f64 {
+        let p = &sim.particles;
+        let xs: Vec<f64> = self
+            .ids
+            .iter()
+            .filter_map(|&id| index_of.get(id as usize).copied())
+            .filter(|&k| k != u32::MAX)
+            .map(|k| p.pos[k as usize][0])
+            .collect();
+        xs.iter().sum::<f64>() / xs.len().max(1) as f64
+    }
+}
+
+/// Secant value of y/x at the first point where y reaches `frac` of its peak, linearly
+/// interpolated between records; also returns the interpolated x.
+pub fn at_fraction_of_peak(xs: &[f64], ys: &[f64], frac: f64) -> Option<(usize, f64)> {
+    let peak = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let target = frac * peak;
+    let k = ys.iter().position(|&y| y >= target)?;
+    if k == 0 {
+        return Some((0, 0.0));
+    }
+    let t = (target - ys[k - 1]) / (ys[k] - ys[k - 1]);
+    Some((k, xs[k - 1] + t * (xs[k] - xs[k - 1])))
+}

@@ -1,0 +1,11 @@
+//! Laboratory tests on generated samples. Each lab is a spec (serde), a run that steps the
+//! model and records its curve, and a result summary; none of them knows about terminals
+//! or pictures. Progress goes to an observer that may also stop the run.
+
+pub mod biaxial;
+pub mod brazilian;
+pub mod common;
+pub mod servo;
+pub mod uniaxial;
+
+pub use common::{LabError, Observer, Progress};

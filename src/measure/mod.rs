@@ -1,0 +1,7 @@
+//! Measurements on a running model: measurement circles (stress, strain rate, porosity,
+//! coordination number), as PFC's measurement circles and Potyondy & Cundall's genesis
+//! use them.
+
+pub mod circles;
+
+pub use circles::{CircleReading, MeasurementCircle};
