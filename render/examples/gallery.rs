@@ -41,7 +41,7 @@ fn fig14() -> Plot {
     for (k, sn) in [0.5, 1.0, 2.0, 3.0, 4.0, 5.0].into_iter().enumerate() {
         let peak = sn * (30f64 + 25.0 * (1.0 - sn / 8.0)).to_radians().tan();
         let curve = shear_curve(peak, 0.62 * peak, 0.8 + 0.25 * k as f64);
-        plot = plot.with_series(Series::line(format!("σn = {sn} MPa"), curve));
+        plot = plot.with_series(Series::line(format!("σ_{{n}} = {sn} MPa"), curve));
     }
     plot
 }
@@ -90,7 +90,7 @@ fn fig22() -> Plot {
         .map(|p| [p[0], 1800.0 / (1.0 + (-(p[0] - 2.0) / 0.6).exp())])
         .collect();
     Plot::new("Shear displacement (mm)", "Shear stress (MPa)")
-        .title("JRC 18–20 at σn = 4 MPa")
+        .title("JRC 18–20 at σ_{n} = 4 MPa")
         .add_y_axis(Axis::new("Normal displacement (mm)").color(Color::rgb(31, 119, 180)))
         .add_y_axis(Axis::new("Cumulative cracks").color(Color::rgb(214, 39, 40)))
         .with_series(Series::line("Shear stress", stress).color(Color::INK))
@@ -146,7 +146,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let figure = Figure::new(1800)
         .row(FigureRow::new(900, vec![Panel::plot(fig22())]))
         .row(FigureRow::new(420, snapshots.into()))
-        .caption("Fig. 22. Shear stress, normal displacement and cumulative cracks of the JRC 18–20 profile at σn = 4 MPa, with snapshots of the joint band at three shear displacements (red: tensile cracks, blue: shear cracks, green: smooth joints).");
+        .caption("Fig. 22. Shear stress, normal displacement and cumulative cracks of the JRC 18–20 profile at σ_{n} = 4 MPa, with snapshots of the joint band at three shear displacements (red: tensile cracks, blue: shear cracks, green: smooth joints).");
     figure.write_png(out.join("gallery_figure.png"))?;
 
     let frames: Vec<ModelFrame> = (0..6)

@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::color::Color;
-use crate::error::{RenderError, Result, check_positive, check_size};
+use crate::error::{RenderError, Result, check_font, check_size};
 use crate::frame::ModelFrame;
 use crate::image::Image;
 use crate::plot::Plot;
@@ -144,7 +144,7 @@ impl Figure {
 
     fn font(&self) -> Result<f32> {
         match self.font_px {
-            Some(f) => check_positive("font_px", f).map(|_| f),
+            Some(f) => check_font("font_px", f),
             None => Ok((0.016 * self.width as f32).clamp(12.0, 64.0)),
         }
     }

@@ -92,6 +92,23 @@ pub fn check_positive(field: &'static str, value: f32) -> Result<()> {
     }
 }
 
+/// Largest accepted font size in pixels: enough for a poster, small enough that one glyph
+/// row never dominates memory.
+pub const MAX_FONT_PX: f32 = 512.0;
+
+/// Rejects a font size that is not finite, not positive or above `MAX_FONT_PX`.
+pub fn check_font(field: &'static str, value: f32) -> Result<f32> {
+    check_positive(field, value)?;
+    if value > MAX_FONT_PX {
+        return Err(RenderError::InvalidParameter {
+            field,
+            value: value.to_string(),
+            reason: "must be at most 512 pixels",
+        });
+    }
+    Ok(value)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,5 +130,11 @@ mod tests {
     fn nan_parameter_is_rejected() {
         assert!(check_positive("font_px", f32::NAN).is_err());
         assert!(check_positive("font_px", 12.0).is_ok());
+        assert!(
+            check_font("font_px", 1e6)
+                .unwrap_err()
+                .to_string()
+                .contains("512")
+        );
     }
 }

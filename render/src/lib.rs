@@ -4,6 +4,9 @@
 //!
 //! Everything is deterministic (same input, same bytes), non-finite primitives are skipped
 //! rather than fatal, and sizes are checked with errors that name the field.
+//!
+//! All text (titles, axis and series labels, captions) accepts `_{...}` for a subscript and
+//! `^{...}` for a superscript: `"σ_{n} (MPa)"`, `"k_{n} (N/m^{3})"`.
 
 mod anim;
 mod bench;

@@ -53,20 +53,82 @@ pub(crate) struct TextExtent {
     pub descent: f32,
 }
 
-/// Glyph ids and pen positions of a string at `em_px`.
-fn layout(text: &str, em_px: f32) -> (Vec<(GlyphId, f32)>, f32) {
-    let scaled = font().as_scaled(scale_for(em_px));
+/// Sub- and superscripts shrink to this fraction of the em...
+const SCRIPT_SCALE: f32 = 0.7;
+/// ...and sit this far (in em) below or above the baseline.
+const SUB_SHIFT: f32 = 0.22;
+const SUP_SHIFT: f32 = 0.4;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Script {
+    Normal,
+    Sub,
+    Sup,
+}
+
+/// Splits `text` at the markup `_{...}` (subscript) and `^{...}` (superscript), so labels
+/// can read "σ_{n} (MPa)" or "k_{n} (N/m^{2})"; anything else, an unclosed brace included,
+/// is literal text.
+fn script_runs(text: &str) -> Vec<(String, Script)> {
+    let mut runs = vec![(String::new(), Script::Normal)];
+    let mut rest = text;
+    while let Some(ch) = rest.chars().next() {
+        let script = match ch {
+            '_' => Script::Sub,
+            '^' => Script::Sup,
+            _ => Script::Normal,
+        };
+        let opens = script != Script::Normal && rest[1..].starts_with('{');
+        let closing = if opens { rest[2..].find('}') } else { None };
+        if let Some(end) = closing {
+            runs.push((rest[2..2 + end].to_string(), script));
+            runs.push((String::new(), Script::Normal));
+            rest = &rest[3 + end..];
+            continue;
+        }
+        if let Some(last) = runs.last_mut() {
+            last.0.push(ch);
+        }
+        rest = &rest[ch.len_utf8()..];
+    }
+    runs.retain(|(t, _)| !t.is_empty());
+    runs
+}
+
+/// A glyph placed on the pen line: id, pen x, shift below the baseline, its scale.
+struct Placed {
+    id: GlyphId,
+    x: f32,
+    dy: f32,
+    scale: PxScale,
+}
+
+/// Glyphs and pen positions of a string at `em_px`, and its advance width.
+fn layout(text: &str, em_px: f32) -> (Vec<Placed>, f32) {
     let mut glyphs = Vec::with_capacity(text.len());
     let mut x = 0.0;
-    let mut prev: Option<GlyphId> = None;
-    for ch in text.chars() {
-        let id = scaled.glyph_id(ch);
-        if let Some(p) = prev {
-            x += scaled.kern(p, id);
+    for (run, script) in script_runs(text) {
+        let (factor, dy) = match script {
+            Script::Normal => (1.0, 0.0),
+            Script::Sub => (SCRIPT_SCALE, SUB_SHIFT * em_px),
+            Script::Sup => (SCRIPT_SCALE, -SUP_SHIFT * em_px),
+        };
+        let scaled = font().as_scaled(scale_for(factor * em_px));
+        let mut prev: Option<GlyphId> = None;
+        for ch in run.chars() {
+            let id = scaled.glyph_id(ch);
+            if let Some(p) = prev {
+                x += scaled.kern(p, id);
+            }
+            glyphs.push(Placed {
+                id,
+                x,
+                dy,
+                scale: scaled.scale(),
+            });
+            x += scaled.h_advance(id);
+            prev = Some(id);
         }
-        glyphs.push((id, x));
-        x += scaled.h_advance(id);
-        prev = Some(id);
     }
     (glyphs, x)
 }
@@ -87,25 +149,42 @@ pub(crate) fn cap_height(em_px: f32) -> f32 {
     0.729 * em_px // DejaVu Sans: 1493 / 2048 units
 }
 
-/// A rasterised string: coverage 0..=1 per pixel, baseline at `baseline` rows from the top.
+/// Blank columns left and right of a rasterised string (anti-aliased edges spill over).
+const MASK_PAD: i64 = 2;
+
+/// Part of a rasterised string: coverage 0..=1 per pixel; row `baseline` is the baseline and
+/// column 0 is pen position `u_start` along it.
 struct Mask {
     width: usize,
     height: usize,
     baseline: usize,
+    u_start: i64,
     coverage: Vec<f32>,
 }
 
-fn rasterise(text: &str, em_px: f32) -> Mask {
+/// Rasterises the part of `text` between pen positions `u_min` and `u_max` (pixels along
+/// the baseline from the pen start): only what can land on the canvas, so a long title on
+/// a small image costs no more than the image.
+fn rasterise(text: &str, em_px: f32, (u_min, u_max): (f32, f32)) -> Mask {
     let scaled = font().as_scaled(scale_for(em_px));
     let (glyphs, advance) = layout(text, em_px);
-    let pad = 2usize;
+    // Room for scripts reaching above the ascent or below the descent.
+    let pad = MASK_PAD as usize + (0.25 * em_px).ceil() as usize;
     let baseline = scaled.ascent().ceil() as usize + pad;
-    let width = advance.ceil() as usize + 2 * pad;
     let height = baseline + (-scaled.descent()).ceil() as usize + pad;
+    let u_start = (u_min.max(0.0).floor() as i64) - MASK_PAD;
+    let u_end = (u_max.min(advance).ceil() as i64) + MASK_PAD;
+    let width = (u_end - u_start).max(0) as usize;
     let mut coverage = vec![0.0f32; width * height];
-    for (id, x) in glyphs {
-        let glyph =
-            id.with_scale_and_position(scaled.scale(), point(pad as f32 + x, baseline as f32));
+    for g in glyphs {
+        // A glyph's ink stays within about an em of its pen position.
+        if f64::from(g.x) + f64::from(2.0 * em_px) < u_start as f64
+            || f64::from(g.x) - f64::from(em_px) > u_end as f64
+        {
+            continue;
+        }
+        let at = point(g.x - u_start as f32, baseline as f32 + g.dy);
+        let glyph = g.id.with_scale_and_position(g.scale, at);
         let Some(outlined) = font().outline_glyph(glyph) else {
             continue; // spaces and missing glyphs have no outline
         };
@@ -123,6 +202,7 @@ fn rasterise(text: &str, em_px: f32) -> Mask {
         width,
         height,
         baseline,
+        u_start,
         coverage,
     }
 }
@@ -155,30 +235,40 @@ pub(crate) fn draw_text(
         VAlign::Middle => -cap_height(em_px) / 2.0,
         VAlign::Baseline => 0.0,
     };
-    let mask = rasterise(text, em_px);
-    let pad = 2.0;
     let src = color.premultiplied();
-    // Text-frame origin (mask pixel (0, 0)) in canvas pixels.
+    let (w, h) = (canvas.width() as f32, canvas.height() as f32);
+    // Canvas position of text point (u along the baseline, v below it):
+    // upright (pen_x + u, base_y + v); vertical (base_x + v, pen_y - u).
     if vertical {
-        // Mask column u runs up the canvas, mask row v runs right.
-        let ox = (x - mask.baseline as f32 - below).round() as i32;
-        let oy = (y + along + pad).round() as i32;
+        let pen_y = (y + along).round();
+        let base_x = (x - below).round();
+        let mask = rasterise(text, em_px, (pen_y - h, pen_y));
+        let ox = base_x as i64 - mask.baseline as i64;
+        let oy = pen_y as i64 - mask.u_start;
         for my in 0..mask.height {
             for mx in 0..mask.width {
                 let c = mask.coverage[my * mask.width + mx];
                 if c > 0.0 {
-                    canvas.blend_pixel(ox + my as i32, oy - mx as i32 - 1, src, c);
+                    canvas.blend_pixel(
+                        (ox + my as i64) as i32,
+                        (oy - mx as i64 - 1) as i32,
+                        src,
+                        c,
+                    );
                 }
             }
         }
     } else {
-        let ox = (x - along - pad).round() as i32;
-        let oy = (y - mask.baseline as f32 - below).round() as i32;
+        let pen_x = (x - along).round();
+        let base_y = (y - below).round();
+        let mask = rasterise(text, em_px, (-pen_x, w - pen_x));
+        let ox = pen_x as i64 + mask.u_start;
+        let oy = base_y as i64 - mask.baseline as i64;
         for my in 0..mask.height {
             for mx in 0..mask.width {
                 let c = mask.coverage[my * mask.width + mx];
                 if c > 0.0 {
-                    canvas.blend_pixel(ox + mx as i32, oy + my as i32, src, c);
+                    canvas.blend_pixel((ox + mx as i64) as i32, (oy + my as i64) as i32, src, c);
                 }
             }
         }
@@ -271,6 +361,56 @@ mod tests {
             ((ymin + ymax) as f32 / 2.0 - 30.0).abs() < 3.0,
             "{ymin}..{ymax}"
         );
+    }
+
+    #[test]
+    fn scripts_are_parsed_and_narrower_than_plain_text() {
+        let runs = script_runs("σ_{n} (N/m^{2}) a_b ^{x");
+        let texts: Vec<&str> = runs.iter().map(|r| r.0.as_str()).collect();
+        assert_eq!(texts, ["σ", "n", " (N/m", "2", ") a_b ^{x"]);
+        assert_eq!(runs[1].1, Script::Sub);
+        assert_eq!(runs[3].1, Script::Sup);
+        assert!(measure("σ_{n}", 20.0).width < measure("σn", 20.0).width);
+        let mut c = Canvas::new(80, 40, Color::WHITE).unwrap();
+        draw_text(
+            &mut c,
+            "x^{2}_{i}",
+            (5.0, 20.0),
+            16.0,
+            Color::BLACK,
+            HAlign::Left,
+            VAlign::Middle,
+            false,
+        );
+    }
+
+    #[test]
+    fn a_long_string_costs_only_its_visible_part_and_lands_in_place() {
+        let long = "x".repeat(200_000);
+        let mask = rasterise(&long, 20.0, (1000.0, 1100.0));
+        assert!(mask.width < 200, "{}", mask.width);
+        let mut c = Canvas::new(64, 32, Color::WHITE).unwrap();
+        draw_text(
+            &mut c,
+            &long,
+            (-5000.0, 20.0),
+            20.0,
+            Color::BLACK,
+            HAlign::Left,
+            VAlign::Baseline,
+            false,
+        );
+        draw_text(
+            &mut c,
+            &long,
+            (20.0, 5000.0),
+            20.0,
+            Color::BLACK,
+            HAlign::Left,
+            VAlign::Baseline,
+            true,
+        );
+        assert!(c.pixmap.pixels().iter().any(|p| p.red() < 100));
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The frame's footer (scale bar, then a legend of the layers present) and title. The footer
 //! sits below the model rather than over it, so no particle is hidden by a legend box.
 
-use super::draw::{disk_color, force_scale};
+use super::draw::{crack_width_px, disk_color, force_scale};
 use super::{CrackKind, DiskFill, FrameLayout, ModelFrame};
 use crate::color::Color;
 use crate::raster::{Canvas, fill_disk, stroke_segment};
@@ -115,7 +115,8 @@ fn items(frame: &ModelFrame, font_px: f32, px_per_mm: Option<f64>) -> Vec<Item> 
     ] {
         let n = frame.cracks.iter().filter(|c| c.kind == kind).count();
         if n > 0 {
-            out.push(line(color, st.crack_width_pt * pt, format!("{name} ({n})")));
+            let width = crack_width_px(frame, px_per_mm.unwrap_or(1.0), pt);
+            out.push(line(color, width, format!("{name} ({n})")));
         }
     }
     out

@@ -90,7 +90,7 @@ impl ModelFrame {
             st.wall_color,
         );
 
-        let crack_w = (st.crack_width_pt * pt).max(1.5);
+        let crack_w = crack_width_px(self, t.px_per_mm, pt);
         for c in &self.cracks {
             let color = match c.kind {
                 CrackKind::Tensile => st.tensile_crack_color,
@@ -166,21 +166,28 @@ pub(super) fn force_scale(frame: &ModelFrame, px_per_mm: f64) -> (f64, f32) {
         .filter(|w| w.is_finite() && *w > 0.0)
     {
         Some(w) => w,
-        None => {
-            let radii = frame
-                .disks
-                .iter()
-                .map(|d| d.radius_mm)
-                .filter(|r| r.is_finite() && *r > 0.0);
-            let (sum, n) = radii.fold((0.0, 0usize), |(s, n), r| (s + r, n + 1));
-            if n == 0 {
-                3.0
-            } else {
-                (0.5 * 2.0 * sum / n as f64 * px_per_mm).clamp(1.0, 10.0) as f32
-            }
-        }
+        None => mean_diameter_px(frame, px_per_mm).map_or(3.0, |d| (0.5 * d).clamp(1.0, 10.0)),
     };
     (max_force, max_w)
+}
+
+/// The mean particle diameter on screen, `None` without particles.
+pub(super) fn mean_diameter_px(frame: &ModelFrame, px_per_mm: f64) -> Option<f32> {
+    let radii = frame
+        .disks
+        .iter()
+        .map(|d| d.radius_mm)
+        .filter(|r| r.is_finite() && *r > 0.0);
+    let (sum, n) = radii.fold((0.0, 0usize), |(s, n), r| (s + r, n + 1));
+    (n > 0).then(|| (2.0 * sum / n as f64 * px_per_mm) as f32)
+}
+
+/// Crack line width: the style's width, but no more than a third of a particle across (so
+/// a whole-sample view is not all crack) and never below 1.5 px.
+pub(super) fn crack_width_px(frame: &ModelFrame, px_per_mm: f64, pt: f32) -> f32 {
+    let styled = frame.style.crack_width_pt * pt;
+    let by_size = mean_diameter_px(frame, px_per_mm).map_or(styled, |d| d / 3.0);
+    styled.min(by_size).max(1.5)
 }
 
 #[cfg(test)]

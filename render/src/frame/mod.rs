@@ -174,7 +174,8 @@ pub struct FrameStyle {
     pub tension_color: Color,
     pub tensile_crack_color: Color,
     pub shear_crack_color: Color,
-    /// Crack line width; never drawn thinner than 1.5 px.
+    /// Crack line width, capped at a third of the mean particle diameter on screen and
+    /// never thinner than 1.5 px.
     pub crack_width_pt: f32,
     /// Cracks shorter than this on screen are lengthened to it, so that they stay visible
     /// in a whole-sample view.

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{ModelFrame, PointMm, decor};
-use crate::error::{Result, check_positive, check_size};
+use crate::error::{Result, check_font, check_size};
 use crate::raster::Clip;
 
 /// A world rectangle in millimetres.
@@ -132,10 +132,7 @@ impl ModelFrame {
     pub fn layout(&self, width: u32, height: u32) -> Result<FrameLayout> {
         check_size(width, height)?;
         let font_px = match self.style.font_px {
-            Some(f) => {
-                check_positive("style.font_px", f)?;
-                f
-            }
+            Some(f) => check_font("style.font_px", f)?,
             None => auto_font_px(width, height),
         };
         let (w, h) = (width as f32, height as f32);

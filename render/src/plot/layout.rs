@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::legend;
 use super::ticks::{auto_range, decimals_for, next_step, snap, ticks_in};
 use super::{LegendPlacement, Plot};
-use crate::error::{Result, check_positive, check_size};
+use crate::error::{Result, check_font, check_size};
 use crate::frame::PixelRect;
 use crate::text::{self, format_number};
 
@@ -102,10 +102,7 @@ impl Plot {
     pub fn layout(&self, width: u32, height: u32) -> Result<PlotLayout> {
         check_size(width, height)?;
         let em = match self.font_px {
-            Some(f) => {
-                check_positive("font_px", f)?;
-                f
-            }
+            Some(f) => check_font("font_px", f)?,
             None => auto_font_px(width, height),
         };
         let below = matches!(self.legend, LegendPlacement::Below);

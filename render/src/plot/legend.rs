@@ -149,24 +149,39 @@ fn covers_data(plot: &Plot, layout: &PlotLayout, rect: PixelRect) -> bool {
     false
 }
 
-/// Entry positions of the strip below the plot: (row, x offset) and the strip's width.
+/// Entry positions of the strip below the plot, as a grid of as few rows as fit in
+/// `avail_w` (columns as wide as their widest entry, filled row by row): (row, x offset) of
+/// each entry and the width of each row.
 fn below_places(plot: &Plot, avail_w: f32, s: &Sizes) -> (Vec<(usize, f32)>, Vec<f32>) {
     let spacing = 1.5 * s.em;
-    let mut places = Vec::new();
-    let mut row_widths = vec![0.0f32];
-    let (mut row, mut x) = (0usize, 0.0f32);
-    for i in entries(plot) {
-        let w = s.sample_w + s.label_gap + text::measure(&plot.series[i].label, s.em).width;
-        if x > 0.0 && x + w > avail_w {
-            row += 1;
-            x = 0.0;
-            row_widths.push(0.0);
+    let widths: Vec<f32> = entries(plot)
+        .into_iter()
+        .map(|i| s.sample_w + s.label_gap + text::measure(&plot.series[i].label, s.em).width)
+        .collect();
+    let n = widths.len().max(1);
+    let grid = |rows: usize| {
+        let cols = n.div_ceil(rows);
+        let mut col_w = vec![0.0f32; cols];
+        for (k, w) in widths.iter().enumerate() {
+            col_w[k % cols] = col_w[k % cols].max(*w);
         }
-        places.push((row, x));
-        row_widths[row] = x + w;
-        x += w + spacing;
-    }
-    (places, row_widths)
+        let total = col_w.iter().sum::<f32>() + spacing * (cols - 1) as f32;
+        (cols, col_w, total)
+    };
+    let rows = (1..=n).find(|&r| grid(r).2 <= avail_w).unwrap_or(n);
+    let (cols, col_w, total) = grid(rows);
+    let col_x: Vec<f32> = col_w
+        .iter()
+        .scan(0.0, |x, w| {
+            let at = *x;
+            *x += w + spacing;
+            Some(at)
+        })
+        .collect();
+    let places = (0..widths.len())
+        .map(|k| (k / cols, col_x[k % cols]))
+        .collect();
+    (places, vec![total; n.div_ceil(cols)])
 }
 
 pub(super) fn below_height(plot: &Plot, avail_w: f32, m: &Metrics) -> f32 {
@@ -216,7 +231,8 @@ pub(super) fn draw(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, boxed:
             .collect::<Vec<_>>();
         ((rect.x + s.inner, rect.y + s.inner), places)
     } else {
-        let (places, _) = below_places(plot, rect.width + 1.0, &s);
+        let avail = canvas.width() as f32 - 2.0 * Metrics::new(layout.font_px).pad;
+        let (places, _) = below_places(plot, avail, &s);
         ((rect.x, rect.y), places)
     };
     for (i, (row, dx)) in entries(plot).into_iter().zip(places) {
