@@ -7,6 +7,25 @@
 //!
 //! All text (titles, axis and series labels, captions) accepts `_{...}` for a subscript and
 //! `^{...}` for a superscript: `"σ_{n} (MPa)"`, `"k_{n} (N/m^{3})"`.
+//!
+//! ```
+//! use shearbox_render::{Crack, CrackKind, Disk, DiskFill, ModelFrame, Plot, Series};
+//!
+//! let frame = ModelFrame {
+//!     title: Some("u = 1.2 mm".into()),
+//!     disks: vec![Disk { centre: [0.0, 0.0], radius_mm: 0.5, fill: DiskFill::Group(0) }],
+//!     cracks: vec![Crack::across_contact(CrackKind::Tensile, [0.5, 0.0], [1.0, 0.0], 0.8)],
+//!     ..Default::default()
+//! };
+//! let png: Vec<u8> = frame.render_png(800, 400)?;
+//! assert!(png.starts_with(b"\x89PNG"));
+//!
+//! let plot = Plot::new("Shear displacement (mm)", "Shear stress (MPa)")
+//!     .with_series(Series::line("σ_{n} = 2 MPa", vec![[0.0, 0.0], [1.0, 2.1], [4.0, 1.4]]));
+//! let image = plot.render(1200, 800)?;
+//! assert_eq!((image.width, image.height), (1200, 800));
+//! # Ok::<(), shearbox_render::RenderError>(())
+//! ```
 
 mod anim;
 mod bench;
