@@ -3,8 +3,9 @@
 
 use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::draw::{draw_marker_set, series_color_of, stroke_polyline};
+use super::draw::series_color_of;
 use super::layout::{Metrics, PlotLayout};
+use super::marks::{draw_marker_set, stroke_polyline};
 use super::{LegendPlacement, Plot};
 use crate::color::Color;
 use crate::frame::PixelRect;

@@ -9,6 +9,7 @@
 mod draw;
 mod layout;
 mod legend;
+mod marks;
 mod ticks;
 
 pub use layout::{AxisMap, PlotLayout};

@@ -1,0 +1,248 @@
+//! Series marks: polylines clipped to the data area and marker symbols, shared by the data
+//! area and the legend samples.
+
+use tiny_skia::{
+    FillRule, LineCap, LineJoin, Mask, PathBuilder, Pixmap, Stroke, StrokeDash, Transform,
+};
+
+use super::draw::paint;
+use super::{Dash, LineStyle, Marker, MarkerShape};
+use crate::color::Color;
+use crate::frame::PixelRect;
+
+/// Splits a polyline into runs of segments clipped to `area` grown by `margin` (Liang–Barsky
+/// in f64), so that points far outside the range never reach the f32 rasteriser.
+pub(super) fn clipped_runs(
+    px: &[Option<[f64; 2]>],
+    area: PixelRect,
+    margin: f64,
+) -> Vec<Vec<(f32, f32)>> {
+    let (x0, y0) = (f64::from(area.x) - margin, f64::from(area.y) - margin);
+    let (x1, y1) = (
+        f64::from(area.right()) + margin,
+        f64::from(area.bottom()) + margin,
+    );
+    let mut runs: Vec<Vec<(f32, f32)>> = Vec::new();
+    let mut open = false;
+    for pair in px.windows(2) {
+        let (Some(a), Some(b)) = (pair[0], pair[1]) else {
+            open = false;
+            continue;
+        };
+        let Some((p, q, clipped_end)) = clip_segment(a, b, (x0, y0, x1, y1)) else {
+            open = false;
+            continue;
+        };
+        let p = (p[0] as f32, p[1] as f32);
+        let q = (q[0] as f32, q[1] as f32);
+        match runs.last_mut() {
+            Some(run) if open && run.last() == Some(&p) => run.push(q),
+            _ => runs.push(vec![p, q]),
+        }
+        open = !clipped_end;
+    }
+    runs
+}
+
+/// The part of segment a-b inside the rectangle, and whether its end was cut.
+fn clip_segment(
+    a: [f64; 2],
+    b: [f64; 2],
+    (x0, y0, x1, y1): (f64, f64, f64, f64),
+) -> Option<([f64; 2], [f64; 2], bool)> {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, a[0] - x0),
+        (dx, x1 - a[0]),
+        (-dy, a[1] - y0),
+        (dy, y1 - a[1]),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    if t0 > t1 {
+        return None;
+    }
+    let at = |t: f64| [a[0] + t * dx, a[1] + t * dy];
+    Some((at(t0), at(t1), t1 < 1.0))
+}
+
+/// Strokes polylines (pixel coordinates) in a series' line style.
+pub(super) fn stroke_polyline(
+    pixmap: &mut Pixmap,
+    runs: &[Vec<(f32, f32)>],
+    color: Color,
+    line: LineStyle,
+    pt: f32,
+    mask: Option<&Mask>,
+) {
+    let width = (line.width_pt * pt).max(0.5);
+    if !width.is_finite() {
+        return;
+    }
+    let mut pb = PathBuilder::new();
+    for run in runs.iter().filter(|r| r.len() >= 2) {
+        pb.move_to(run[0].0, run[0].1);
+        for &(x, y) in &run[1..] {
+            pb.line_to(x, y);
+        }
+    }
+    let Some(path) = pb.finish() else {
+        return;
+    };
+    // Dash lengths scale with the line width (as in matplotlib) so patterns read at any width.
+    let u = width.max(pt);
+    let (dash, cap) = match line.dash {
+        Dash::Solid => (None, LineCap::Round),
+        Dash::Dashed => (StrokeDash::new(vec![3.7 * u, 1.6 * u], 0.0), LineCap::Butt),
+        Dash::Dotted => (
+            StrokeDash::new(vec![0.01, 2.0 * width.max(1.0)], 0.0),
+            LineCap::Round,
+        ),
+        Dash::DashDot => (
+            StrokeDash::new(vec![3.2 * u, 1.4 * u, 0.01, 1.4 * u], 0.0),
+            LineCap::Round,
+        ),
+    };
+    let stroke = Stroke {
+        width,
+        line_cap: cap,
+        line_join: LineJoin::Round,
+        dash,
+        ..Stroke::default()
+    };
+    pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), mask);
+}
+
+/// Draws one marker at each pixel position.
+pub(super) fn draw_marker_set(
+    pixmap: &mut Pixmap,
+    pts: &[(f32, f32)],
+    color: Color,
+    marker: Marker,
+    pt: f32,
+    mask: Option<&Mask>,
+) {
+    let size = (marker.size_pt * pt).max(2.0);
+    if !size.is_finite() || pts.is_empty() {
+        return;
+    }
+    let r = 0.5 * size;
+    let mut outline = PathBuilder::new();
+    for &(x, y) in pts {
+        push_marker(&mut outline, marker.shape, x, y, r);
+    }
+    let Some(path) = outline.finish() else {
+        return;
+    };
+    let edge = Stroke {
+        width: (0.9 * pt).max(1.0),
+        line_join: LineJoin::Miter,
+        ..Stroke::default()
+    };
+    let solid = !matches!(marker.shape, MarkerShape::Cross | MarkerShape::Plus);
+    if solid {
+        let fill = if marker.filled { color } else { Color::WHITE };
+        pixmap.fill_path(
+            &path,
+            &paint(fill),
+            FillRule::Winding,
+            Transform::identity(),
+            mask,
+        );
+    }
+    let edge = if solid {
+        edge
+    } else {
+        Stroke {
+            width: (1.3 * pt).max(1.0),
+            ..edge
+        }
+    };
+    pixmap.stroke_path(&path, &paint(color), &edge, Transform::identity(), mask);
+}
+
+fn push_marker(pb: &mut PathBuilder, shape: MarkerShape, x: f32, y: f32, r: f32) {
+    let poly = |pb: &mut PathBuilder, pts: &[(f32, f32)]| {
+        pb.move_to(x + pts[0].0, y + pts[0].1);
+        for &(dx, dy) in &pts[1..] {
+            pb.line_to(x + dx, y + dy);
+        }
+        pb.close();
+    };
+    match shape {
+        MarkerShape::Circle => pb.push_circle(x, y, r),
+        MarkerShape::Square => {
+            let s = 0.88 * r; // equal visual weight with the circle
+            poly(pb, &[(-s, -s), (s, -s), (s, s), (-s, s)]);
+        }
+        MarkerShape::Diamond => poly(
+            pb,
+            &[(0.0, -1.15 * r), (r, 0.0), (0.0, 1.15 * r), (-r, 0.0)],
+        ),
+        MarkerShape::TriangleUp => poly(pb, &[(0.0, -1.15 * r), (r, 0.75 * r), (-r, 0.75 * r)]),
+        MarkerShape::TriangleDown => poly(pb, &[(0.0, 1.15 * r), (r, -0.75 * r), (-r, -0.75 * r)]),
+        MarkerShape::Cross => {
+            let s = 0.8 * r;
+            pb.move_to(x - s, y - s);
+            pb.line_to(x + s, y + s);
+            pb.move_to(x - s, y + s);
+            pb.line_to(x + s, y - s);
+        }
+        MarkerShape::Plus => {
+            pb.move_to(x - r, y);
+            pb.line_to(x + r, y);
+            pb.move_to(x, y - r);
+            pb.line_to(x, y + r);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn segments_far_outside_are_clipped_not_lost() {
+        let area = PixelRect {
+            x: 10.0,
+            y: 10.0,
+            width: 100.0,
+            height: 100.0,
+        };
+        let px = [
+            Some([0.0, 60.0]),
+            Some([1e12, 60.0]),
+            None,
+            Some([50.0, 50.0]),
+            Some([60.0, 60.0]),
+        ];
+        let runs = clipped_runs(&px, area, 0.0);
+        assert_eq!(runs.len(), 2);
+        assert_eq!(runs[0], vec![(10.0, 60.0), (110.0, 60.0)]);
+        assert_eq!(runs[1], vec![(50.0, 50.0), (60.0, 60.0)]);
+    }
+
+    #[test]
+    fn a_run_continues_through_inside_points() {
+        let area = PixelRect {
+            x: 0.0,
+            y: 0.0,
+            width: 100.0,
+            height: 100.0,
+        };
+        let px = [Some([1.0, 1.0]), Some([2.0, 2.0]), Some([3.0, 1.0])];
+        assert_eq!(clipped_runs(&px, area, 0.0).len(), 1);
+    }
+}
