@@ -400,3 +400,60 @@ fn frames_round_trip_through_json() {
         serde_json::from_str(r#"{"series":[{"points":[[0,1],[1,2]],"label":"a"}]}"#).unwrap();
     assert!(plot.series[0].line.is_some());
 }
+
+#[test]
+fn absurd_style_values_do_not_panic() {
+    use shearbox_render::{LineStyle, Marker};
+    for v in [f32::NAN, f32::INFINITY, -1.0, 1e30, 0.0] {
+        let mut frame = shearbox_render::synthetic_frame(200, 2);
+        let st = &mut frame.style;
+        (
+            st.bond_width_pt,
+            st.crack_width_pt,
+            st.smooth_joint_width_pt,
+            st.wall_width_pt,
+        ) = (v, v, v, v);
+        st.crack_min_length_px = v;
+        st.disk_outline_min_radius_px = Some(v);
+        frame.force_scale.max_width_px = Some(v);
+        frame.render(300, 200).unwrap();
+
+        let line = LineStyle {
+            width_pt: v,
+            dash: Dash::DashDot,
+        };
+        let marker = Marker {
+            size_pt: v,
+            ..Marker::default()
+        };
+        let mut s = Series::line("a", vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.5]]);
+        s.line = Some(line);
+        s.marker = Some(marker);
+        Plot::new("x", "y").with_series(s).render(300, 200).unwrap();
+    }
+    for font in [0.01, 512.0] {
+        let mut frame = shearbox_render::synthetic_frame(100, 2);
+        frame.style.font_px = Some(font);
+        frame.render(300, 200).unwrap();
+        let plot = Plot {
+            font_px: Some(font),
+            ..Plot::new("x", "y").title("t")
+        };
+        plot.with_series(Series::line("a", vec![[0.0, 1.0], [1.0, 2.0]]))
+            .render(300, 200)
+            .unwrap();
+    }
+    for (lo, hi) in [(-1e308, 1e308), (0.0, 1e-300), (1.0, 1.0 + 1e-15)] {
+        let data = vec![[lo, lo], [hi, hi]];
+        Plot::new("x", "y")
+            .with_series(Series::line("a", data.clone()))
+            .render(300, 200)
+            .unwrap();
+        Plot::new("x", "y")
+            .x_range(lo, hi)
+            .y_range(0, lo, hi)
+            .with_series(Series::line("a", data))
+            .render(300, 200)
+            .unwrap();
+    }
+}

@@ -6,7 +6,7 @@ use std::path::Path;
 use tiny_skia::{FillRule, LineCap, Mask, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 use super::layout::PlotLayout;
-use super::marks::{clipped_runs, draw_marker_set, stroke_polyline};
+use super::marks::{clipped_runs, draw_marker_set, line_width_px, marker_size_px, stroke_polyline};
 use super::{LegendPlacement, Plot, Series, legend};
 use crate::color::{Color, series_color};
 use crate::error::Result;
@@ -78,12 +78,12 @@ impl Plot {
             })
             .collect();
         if let Some(line) = s.line {
-            let margin = f64::from(4.0 * line.width_pt * pt + 2.0);
+            let margin = f64::from(4.0 * line_width_px(line, pt).unwrap_or(1.0) + 2.0);
             let runs = clipped_runs(&px, layout.area, margin);
             stroke_polyline(pixmap, &runs, color, line, pt, mask);
         }
         if let Some(marker) = s.marker {
-            let r = f64::from(marker.size_pt * pt);
+            let r = f64::from(marker_size_px(marker, pt).unwrap_or(2.0));
             let a = layout.area;
             let near = |q: &[f64; 2]| {
                 q[0] >= f64::from(a.x) - r

@@ -78,6 +78,22 @@ fn clip_segment(
     Some((at(t0), at(t1), t1 < 1.0))
 }
 
+/// Widest line or marker drawn, pixels: beyond this a style value is a slip, and far larger
+/// strokes make tiny-skia's rasteriser overflow.
+const MAX_MARK_PX: f32 = 256.0;
+
+/// A series' line width in pixels, `None` for a non-finite width.
+pub(super) fn line_width_px(line: LineStyle, pt: f32) -> Option<f32> {
+    let w = line.width_pt * pt;
+    w.is_finite().then(|| w.clamp(0.5, MAX_MARK_PX))
+}
+
+/// A marker's size in pixels, `None` for a non-finite size.
+pub(super) fn marker_size_px(marker: Marker, pt: f32) -> Option<f32> {
+    let s = marker.size_pt * pt;
+    s.is_finite().then(|| s.clamp(2.0, MAX_MARK_PX))
+}
+
 /// Strokes polylines (pixel coordinates) in a series' line style.
 pub(super) fn stroke_polyline(
     pixmap: &mut Pixmap,
@@ -87,10 +103,9 @@ pub(super) fn stroke_polyline(
     pt: f32,
     mask: Option<&Mask>,
 ) {
-    let width = (line.width_pt * pt).max(0.5);
-    if !width.is_finite() {
+    let Some(width) = line_width_px(line, pt) else {
         return;
-    }
+    };
     let mut pb = PathBuilder::new();
     for run in runs.iter().filter(|r| r.len() >= 2) {
         pb.move_to(run[0].0, run[0].1);
@@ -134,8 +149,10 @@ pub(super) fn draw_marker_set(
     pt: f32,
     mask: Option<&Mask>,
 ) {
-    let size = (marker.size_pt * pt).max(2.0);
-    if !size.is_finite() || pts.is_empty() {
+    let Some(size) = marker_size_px(marker, pt) else {
+        return;
+    };
+    if pts.is_empty() {
         return;
     }
     let r = 0.5 * size;

@@ -29,12 +29,15 @@ pub(crate) fn ticks_in(lo: f64, hi: f64, step: f64) -> Vec<f64> {
     if !(lo.is_finite() && hi.is_finite() && step.is_finite() && step > 0.0) || hi < lo {
         return Vec::new();
     }
+    // More than a thousand ticks, or tick indices beyond f64's exact integers, mean a range
+    // no axis can label; give none rather than nonsense.
+    let span = (hi - lo) / step;
+    if span.is_nan() || span > 1000.0 || (lo / step).abs() > 1e15 || (hi / step).abs() > 1e15 {
+        return Vec::new();
+    }
     let eps = 1e-9 * step;
     let first = ((lo - eps) / step).ceil() as i64;
     let last = ((hi + eps) / step).floor() as i64;
-    if last - first > 1000 {
-        return Vec::new();
-    }
     (first..=last)
         .map(|k| {
             let v = k as f64 * step;
@@ -138,6 +141,9 @@ mod tests {
         let t = ticks_in(-0.2, 0.2, 0.1);
         assert_eq!(t[2], 0.0);
         assert!(ticks_in(0.0, f64::INFINITY, 1.0).is_empty());
+        assert!(ticks_in(-1e308, 1e308, 1.0).is_empty());
+        assert!(ticks_in(1e300, 1e300 + 1e284, 1e283).is_empty());
+        assert_eq!(ticks_in(1e300, 1e300 + 1e290, 1e289).len(), 11);
     }
 
     #[test]
