@@ -43,7 +43,7 @@ pub use anim::{GifOptions, encode_gif, write_gif, write_gif_images};
 pub use bench::{BenchReport, bench_frame, synthetic_frame};
 pub use color::{Color, GROUP_PALETTE, SERIES_PALETTE, group_color, series_color};
 pub use compose::{Figure, FigureRow, Panel, PanelContent};
-pub use error::{MAX_PIXELS, MAX_SIDE_PX, RenderError, Result};
+pub use error::{MAX_FONT_PX, MAX_PIXELS, MAX_SIDE_PX, RenderError, Result};
 pub use frame::{
     Crack, CrackKind, CrackShape, Disk, DiskFill, ForceChain, ForceScale, FrameLayout, FrameStyle,
     ModelFrame, PixelRect, PointMm, Segment, ViewWindow, WorldToPixel,
