@@ -4,6 +4,7 @@
 //! `laws` (contact and bond laws) → `step` (the pipeline). `criteria` and `joints`
 //! (profiles, roughness) are pure functions that import nothing of the engine.
 
+pub mod assets;
 pub mod bench;
 pub mod criteria;
 pub mod genesis;
@@ -12,6 +13,7 @@ pub mod labs;
 pub mod laws;
 pub mod material;
 pub mod measure;
+pub mod output;
 pub mod rng;
 pub mod state;
 pub mod step;

@@ -88,6 +88,7 @@ pub struct GenesisReport {
     pub coordination_number: f64,
     pub floaters_left: usize,
     pub floaters_fixed: usize,
+    pub floaters_removed: usize,
     pub isotropic_stress_mpa: f64,
     pub isotropic_target_mpa: f64,
     pub isotropic_iterations: usize,
@@ -311,10 +312,10 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
     );
 
     // Floater elimination raises the stress a little; the two phases alternate until
-    // both hold (usually one round).
+    // both hold (usually one or two rounds).
     let circles = measurement_circles(&poly, spec.dmax_m);
     let mut sigma = 0.0;
-    for _round in 0..4 {
+    for round in 0..6 {
         let (s, iters) = relax::reach_isotropic_stress(
             &mut sim,
             &circles,
@@ -323,38 +324,29 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
             ball.kn / 2.0,
         )?;
         report.isotropic_iterations += iters;
-        mark(
-            &sim,
-            &mut report,
-            format!(
-                "isotropic stress {:.4} MPa after {iters} radius scalings",
-                s / 1e6
-            ),
-        );
-        let (fixed, left) = floaters::eliminate(
-            &mut sim,
-            &poly,
-            spec.dmax_m,
-            spec.floater_min_contacts,
-            spec.dmax_m,
-        )?;
+        mark(&sim, &mut report, format!("isotropic stress {:.4} MPa after {iters} radius scalings", s / 1e6));
+        let (fixed, left) = floaters::eliminate(&mut sim, &poly, spec.dmax_m, spec.floater_min_contacts, spec.dmax_m)?;
         report.floaters_fixed += fixed;
         report.floaters_left = left;
         report.escaped_removed += placement::remove_escaped(&mut sim, &poly);
         sigma = isotropic_stress(&sim, &circles);
-        mark(
-            &sim,
-            &mut report,
-            format!(
-                "{fixed} floaters grown, {left} left; isotropic stress {:.4} MPa",
-                sigma / 1e6
-            ),
-        );
-        if ((sigma - spec.isotropic_stress_pa) / spec.isotropic_stress_pa).abs()
-            <= spec.isotropic_tolerance
-        {
+        mark(&sim, &mut report, format!("{fixed} floaters grown, {left} left; isotropic stress {:.4} MPa", sigma / 1e6));
+        let stress_ok = ((sigma - spec.isotropic_stress_pa) / spec.isotropic_stress_pa).abs() <= spec.isotropic_tolerance;
+        if stress_ok && (left == 0 || round >= 3) {
             break;
         }
+    }
+    // A disk that growth could not wedge in sits alone in a pore far larger than itself:
+    // it carries nothing and would only be a loose grain. It goes, and the report says so.
+    let stuck = floaters::floaters(&sim, &poly, spec.dmax_m, spec.floater_min_contacts);
+    if !stuck.is_empty() {
+        let set: std::collections::BTreeSet<usize> = stuck.iter().copied().collect();
+        bonding::remove_particles(&mut sim, |k| set.contains(&k));
+        sim.run(1)?;
+        report.floaters_removed = set.len();
+        report.floaters_left = floaters::floaters(&sim, &poly, spec.dmax_m, spec.floater_min_contacts).len();
+        let line = format!("{} unfixable floaters removed, {} left", set.len(), report.floaters_left);
+        mark(&sim, &mut report, line);
     }
     report.isotropic_stress_mpa = sigma / 1e6;
 

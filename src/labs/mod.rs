@@ -4,6 +4,7 @@
 
 pub mod biaxial;
 pub mod brazilian;
+pub mod calibrate;
 pub mod common;
 pub mod servo;
 pub mod uniaxial;

@@ -1,0 +1,111 @@
+//! The command line (clap derive).
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+#[derive(Parser, Debug)]
+#[command(name = "shearbox", version, about = "Numerical direct shear tests on rock joints (2D bonded-particle DEM)")]
+pub struct Cli {
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long, global = true)]
+    pub threads: Option<usize>,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Run a laboratory test on a generated sample (batch): uniaxial, brazilian, biaxial.
+    Lab(LabArgs),
+    /// Calibrate the micro-properties against UCS, E and ν by repeated uniaxial tests.
+    Calibrate(CalibrateArgs),
+    /// Report the roughness (Z2, JRC) of the embedded profiles or of profile files.
+    Profiles(ProfilesArgs),
+    /// Measure speed and scaling (engine, figures).
+    Bench(BenchArgs),
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LabKind {
+    Uniaxial,
+    Brazilian,
+    Biaxial,
+}
+
+#[derive(Args, Debug)]
+pub struct LabArgs {
+    pub test: LabKind,
+    /// Embedded material name or a TOML file.
+    #[arg(long, default_value = shearbox::assets::DEFAULT_MATERIAL)]
+    pub material: String,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Specimen width (uniaxial, biaxial) or disc diameter (brazilian), mm.
+    #[arg(long)]
+    pub width_mm: Option<f64>,
+    /// Specimen height, mm (uniaxial, biaxial).
+    #[arg(long)]
+    pub height_mm: Option<f64>,
+    #[arg(long)]
+    pub dmin_mm: Option<f64>,
+    #[arg(long)]
+    pub dmax_mm: Option<f64>,
+    /// Confining stress of the biaxial test, MPa.
+    #[arg(long, default_value_t = 5.0)]
+    pub confining_mpa: f64,
+    /// Output folder for curve.csv and summary.json.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct CalibrateArgs {
+    /// Starting micro-properties: embedded material name or TOML file.
+    #[arg(long, default_value = shearbox::assets::DEFAULT_MATERIAL)]
+    pub material: String,
+    #[arg(long, default_value_t = 27.4)]
+    pub ucs_mpa: f64,
+    #[arg(long, default_value_t = 4.2)]
+    pub e_gpa: f64,
+    #[arg(long, default_value_t = 0.2)]
+    pub poisson: f64,
+    /// Seeds per iteration.
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u64,
+    #[arg(long, default_value_t = 8)]
+    pub max_iterations: usize,
+    /// Seeds of the final check (the study ran ten).
+    #[arg(long, default_value_t = 10)]
+    pub check_seeds: u64,
+    /// Specimen width and height, mm (the study's 42 × 84 by default).
+    #[arg(long, default_value_t = 42.0)]
+    pub width_mm: f64,
+    #[arg(long, default_value_t = 84.0)]
+    pub height_mm: f64,
+    /// Name of the calibrated material.
+    #[arg(long, default_value = "hawkesbury")]
+    pub name: String,
+    /// Where to write the calibrated material (TOML) and the report beside it.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct ProfilesArgs {
+    /// Embedded profile names or CSV files; all embedded profiles when none is given.
+    pub profiles: Vec<String>,
+}
+
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Particle counts of the dense packings.
+    #[arg(long, value_delimiter = ',', default_value = "10000,40000,160000")]
+    pub sizes: Vec<usize>,
+    /// Steps per size are about this many particle-steps divided by the size.
+    #[arg(long, default_value_t = 8_000_000)]
+    pub work: u64,
+    /// What to measure.
+    #[arg(long, value_delimiter = ',', default_value = "engine,render")]
+    pub what: Vec<String>,
+}

@@ -1,0 +1,208 @@
+//! `shearbox lab …` and `shearbox calibrate`: batch laboratory tests writing their curve
+//! (CSV) and a summary (JSON).
+
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use shearbox::labs::calibrate::{self, CalibrationTargets, MacroProperties};
+use shearbox::labs::common::SampleSpec;
+use shearbox::labs::{Progress, biaxial, brazilian, uniaxial};
+use shearbox::output;
+
+use super::cli::{CalibrateArgs, LabArgs, LabKind};
+
+/// Prints a progress line at most every two seconds.
+pub struct Printer {
+    last: Instant,
+}
+
+impl Printer {
+    pub fn new() -> Self {
+        Printer { last: Instant::now() }
+    }
+
+    pub fn show(&mut self, p: &Progress) -> bool {
+        if self.last.elapsed().as_secs_f64() >= 2.0 {
+            eprintln!(
+                "  {:>5.1}%  {}  step {}  cracks {} tensile, {} shear",
+                100.0 * p.fraction,
+                p.phase,
+                p.step,
+                p.cracks_tensile,
+                p.cracks_shear
+            );
+            self.last = Instant::now();
+        }
+        true
+    }
+}
+
+fn sample(args: &LabArgs, default_w: f64, default_h: f64) -> SampleSpec {
+    SampleSpec {
+        width_mm: args.width_mm.unwrap_or(default_w),
+        height_mm: args.height_mm.unwrap_or(default_h),
+        dmin_mm: args.dmin_mm.unwrap_or(0.28),
+        dmax_mm: args.dmax_mm.unwrap_or(0.42),
+        porosity: 0.16,
+        seed: args.seed,
+    }
+}
+
+pub fn run(args: LabArgs) -> Result<()> {
+    let material = shearbox::assets::material(&args.material)?;
+    let mut printer = Printer::new();
+    let mut obs = |_: &shearbox::Simulation, p: &Progress| printer.show(p);
+    let out = &args.out;
+    match args.test {
+        LabKind::Uniaxial => {
+            let mut spec = uniaxial::UniaxialSpec::study(material, args.seed);
+            spec.sample = sample(&args, 42.0, 84.0);
+            let r = uniaxial::run(&spec, &mut obs)?;
+            output::write_csv(&out.join("curve.csv"), &r.records)?;
+            let mut summary = r.clone();
+            summary.records.clear();
+            output::write_json(&out.join("summary.json"), &summary)?;
+            outln!(
+                "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}; cracks {} tensile, {} shear; {} particles, {:.0} s",
+                r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio, r.cracks_tensile, r.cracks_shear, r.particles, r.wall_seconds
+            );
+        }
+        LabKind::Brazilian => {
+            let mut spec = brazilian::BrazilianSpec::standard(material, args.seed);
+            if let Some(d) = args.width_mm {
+                spec.diameter_mm = d;
+            }
+            spec.dmin_mm = args.dmin_mm.unwrap_or(spec.dmin_mm);
+            spec.dmax_mm = args.dmax_mm.unwrap_or(spec.dmax_mm);
+            let r = brazilian::run(&spec, &mut obs)?;
+            output::write_csv(&out.join("curve.csv"), &r.records)?;
+            let mut summary = r.clone();
+            summary.records.clear();
+            output::write_json(&out.join("summary.json"), &summary)?;
+            outln!(
+                "σt {:.3} MPa (peak load {:.2} kN/m); cracks {} tensile, {} shear; {:.0} s",
+                r.tensile_strength_mpa, r.peak_load_kn_per_m, r.cracks_tensile, r.cracks_shear, r.wall_seconds
+            );
+        }
+        LabKind::Biaxial => {
+            let mut base = uniaxial::UniaxialSpec::study(material, args.seed);
+            base.sample = sample(&args, 42.0, 84.0);
+            let spec = biaxial::BiaxialSpec {
+                base,
+                confining_stress_mpa: args.confining_mpa,
+            };
+            let r = biaxial::run(&spec, &mut obs)?;
+            output::write_csv(&out.join("curve.csv"), &r.records)?;
+            let mut summary = r.clone();
+            summary.records.clear();
+            output::write_json(&out.join("summary.json"), &summary)?;
+            outln!(
+                "σ1 peak {:.2} MPa at σ3 = {} MPa; cracks {} tensile, {} shear; {:.0} s",
+                r.peak_axial_stress_mpa, r.confining_stress_mpa, r.cracks_tensile, r.cracks_shear, r.wall_seconds
+            );
+        }
+    }
+    outln!("wrote {}", out.display());
+    Ok(())
+}
+
+pub fn calibrate(args: CalibrateArgs) -> Result<()> {
+    let start = shearbox::assets::material(&args.material)?;
+    let mut base = uniaxial::UniaxialSpec::study(start.clone(), 1);
+    base.sample.width_mm = args.width_mm;
+    base.sample.height_mm = args.height_mm;
+    base.validate()?;
+    let targets = CalibrationTargets {
+        ucs_mpa: args.ucs_mpa,
+        youngs_modulus_gpa: args.e_gpa,
+        poisson_ratio: args.poisson,
+        ..CalibrationTargets::hawkesbury()
+    };
+    let seeds: Vec<u64> = (1..=args.seeds).collect();
+    eprintln!(
+        "calibrating {} against UCS {} MPa, E {} GPa, ν {} on {} × {} mm samples, {} seeds per iteration",
+        start.name, args.ucs_mpa, args.e_gpa, args.poisson, args.width_mm, args.height_mm, args.seeds
+    );
+    let t0 = Instant::now();
+    let mut log = String::new();
+    let mut on_iteration = |it: &calibrate::Iteration| {
+        let m = &it.measured;
+        let mat = it.material.as_ref().expect("iteration material");
+        let line = format!(
+            "iteration {}: UCS {:.2} ± {:.2} MPa, E {:.3} ± {:.3} GPa, ν {:.3} ± {:.3} | E_c {:.3} GPa, kn/ks {:.3}, bond {} {}",
+            it.number,
+            m.ucs_mpa.mean,
+            m.ucs_mpa.sd,
+            m.youngs_modulus_gpa.mean,
+            m.youngs_modulus_gpa.sd,
+            m.poisson_ratio.mean,
+            m.poisson_ratio.sd,
+            mat.ball_modulus_gpa,
+            mat.ball_kn_over_ks,
+            bond_summary(mat),
+            if it.converged { "(converged)" } else { "" }
+        );
+        eprintln!("{line}  [{:.0} s]", t0.elapsed().as_secs_f64());
+        log.push_str(&line);
+        log.push('\n');
+    };
+    let result = calibrate::calibrate(&base, &start, &targets, &seeds, args.max_iterations, &mut on_iteration, &mut shearbox::labs::common::Silent)?;
+    let mut material = result.material.clone().context("calibration produced no material")?;
+    material.name = args.name.clone();
+    eprintln!("checking with {} seeds …", args.check_seeds);
+    let check_seeds: Vec<u64> = (101..101 + args.check_seeds).collect();
+    let (check, results) = calibrate::measure(&base, &material, &check_seeds)?;
+    let table = check.table(Some(&targets));
+    outln!("{table}");
+    let toml_text = format!(
+        "# Calibrated by `shearbox calibrate` against UCS {} MPa, E {} GPa, ν {} on {} × {} mm\n# samples ({} seeds per iteration, {} iterations, converged: {}).\n# Check on seeds {:?}:\n{}\n{}",
+        args.ucs_mpa,
+        args.e_gpa,
+        args.poisson,
+        args.width_mm,
+        args.height_mm,
+        args.seeds,
+        result.iterations.len(),
+        result.converged,
+        check_seeds,
+        table.lines().map(|l| format!("# {l}\n")).collect::<String>(),
+        toml::to_string(&material)?
+    );
+    output::atomic_write(&args.out, toml_text.as_bytes())?;
+    let report = CalibrationReport {
+        iterations: log,
+        converged: result.converged,
+        check,
+        check_results: results.iter().map(|r| (r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio)).collect(),
+    };
+    output::write_json(&args.out.with_extension("report.json"), &report)?;
+    outln!("wrote {}", args.out.display());
+    Ok(())
+}
+
+#[derive(serde::Serialize)]
+struct CalibrationReport {
+    iterations: String,
+    converged: bool,
+    check: MacroProperties,
+    check_results: Vec<(f64, f64, f64)>,
+}
+
+fn bond_summary(m: &shearbox::material::RockMaterial) -> String {
+    match &m.bond {
+        shearbox::material::BondModel::Parallel {
+            modulus_gpa,
+            tensile_strength_mpa,
+            shear_strength_mpa,
+            ..
+        } => format!(
+            "Ē_c {:.3} GPa, σ̄c {:.2} ± {:.2}, τ̄c {:.2} ± {:.2} MPa",
+            modulus_gpa, tensile_strength_mpa.mean, tensile_strength_mpa.sd, shear_strength_mpa.mean, shear_strength_mpa.sd
+        ),
+        shearbox::material::BondModel::Contact {
+            tensile_strength_mpa,
+            shear_strength_mpa,
+        } => format!("contact bonds {:.2} / {:.2} MPa", tensile_strength_mpa.mean, shear_strength_mpa.mean),
+        shearbox::material::BondModel::None => "unbonded".into(),
+    }
+}

@@ -1,0 +1,61 @@
+//! Presets shipped inside the binary, so every command works from any folder.
+
+use crate::material::RockMaterial;
+
+/// (name, TOML text) of each embedded material.
+pub const MATERIALS: &[(&str, &str)] = &[(
+    "hawkesbury-table1",
+    include_str!("../assets/materials/hawkesbury-table1.toml"),
+)];
+
+/// The material a scene gets when it names none.
+pub const DEFAULT_MATERIAL: &str = "hawkesbury-table1";
+
+#[derive(Debug, thiserror::Error)]
+pub enum AssetError {
+    #[error("material '{name}' is neither an embedded preset ({known}) nor a readable file: {why}")]
+    UnknownMaterial { name: String, known: String, why: String },
+    #[error("{file}: {why}")]
+    Parse { file: String, why: String },
+}
+
+pub fn parse_material(text: &str, file: &str) -> Result<RockMaterial, AssetError> {
+    let m: RockMaterial = toml::from_str(text).map_err(|e| AssetError::Parse {
+        file: file.to_string(),
+        why: e.to_string(),
+    })?;
+    m.validate().map_err(|why| AssetError::Parse {
+        file: file.to_string(),
+        why,
+    })?;
+    Ok(m)
+}
+
+/// An embedded material by name, or a TOML file by path.
+pub fn material(name_or_path: &str) -> Result<RockMaterial, AssetError> {
+    if let Some((_, text)) = MATERIALS.iter().find(|(n, _)| *n == name_or_path) {
+        return parse_material(text, name_or_path);
+    }
+    match std::fs::read_to_string(name_or_path) {
+        Ok(text) => parse_material(&text, name_or_path),
+        Err(e) => Err(AssetError::UnknownMaterial {
+            name: name_or_path.to_string(),
+            known: MATERIALS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+            why: e.to_string(),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn embedded_materials_parse_and_table1_matches_the_study() {
+        for (name, _) in super::MATERIALS {
+            super::material(name).unwrap();
+        }
+        assert_eq!(
+            super::material("hawkesbury-table1").unwrap(),
+            crate::material::RockMaterial::hawkesbury_table1()
+        );
+    }
+}
