@@ -14,7 +14,11 @@ pub const DEFAULT_MATERIAL: &str = "hawkesbury-table1";
 #[derive(Debug, thiserror::Error)]
 pub enum AssetError {
     #[error("material '{name}' is neither an embedded preset ({known}) nor a readable file: {why}")]
-    UnknownMaterial { name: String, known: String, why: String },
+    UnknownMaterial {
+        name: String,
+        known: String,
+        why: String,
+    },
     #[error("{file}: {why}")]
     Parse { file: String, why: String },
 }
@@ -40,7 +44,11 @@ pub fn material(name_or_path: &str) -> Result<RockMaterial, AssetError> {
         Ok(text) => parse_material(&text, name_or_path),
         Err(e) => Err(AssetError::UnknownMaterial {
             name: name_or_path.to_string(),
-            known: MATERIALS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+            known: MATERIALS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", "),
             why: e.to_string(),
         }),
     }

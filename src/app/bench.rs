@@ -20,7 +20,13 @@ fn engine(args: &BenchArgs) -> Result<()> {
     outln!("engine: dense packings, linear contacts with friction, local damping, rotation");
     outln!(
         "{:>9} {:>7} {:>9} {:>11} {:>13} {:>13} {:>14}",
-        "particles", "threads", "contacts", "ms/step", "Mcontacts/s", "per core", "ns/particle"
+        "particles",
+        "threads",
+        "contacts",
+        "ms/step",
+        "Mcontacts/s",
+        "per core",
+        "ns/particle"
     );
     let mut rows: Vec<EngineBench> = Vec::new();
     for &n in &args.sizes {
@@ -48,7 +54,11 @@ fn engine(args: &BenchArgs) -> Result<()> {
     if let (Some(&lo), Some(&hi)) = (args.sizes.iter().min(), args.sizes.iter().max()) {
         for t in [1, 2] {
             if let (Some(a), Some(b)) = (per_particle(lo, t), per_particle(hi, t)) {
-                outln!("scaling ({t} thread{}): time per step per particle at {hi} / at {lo} = {:.2}", if t > 1 { "s" } else { "" }, b / a);
+                outln!(
+                    "scaling ({t} thread{}): time per step per particle at {hi} / at {lo} = {:.2}",
+                    if t > 1 { "s" } else { "" },
+                    b / a
+                );
             }
         }
     }
@@ -75,7 +85,8 @@ fn render() -> Result<()> {
         r.png_encode_ms,
         r.png_bytes as f64 / 1e6,
         r.canvas_bytes as f64 / 1e6,
-        r.peak_rss_growth_bytes.map_or("n/a".into(), |b| format!("{:.1} MB", b as f64 / 1e6))
+        r.peak_rss_growth_bytes
+            .map_or("n/a".into(), |b| format!("{:.1} MB", b as f64 / 1e6))
     );
     Ok(())
 }

@@ -5,7 +5,11 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 #[derive(Parser, Debug)]
-#[command(name = "shearbox", version, about = "Numerical direct shear tests on rock joints (2D bonded-particle DEM)")]
+#[command(
+    name = "shearbox",
+    version,
+    about = "Numerical direct shear tests on rock joints (2D bonded-particle DEM)"
+)]
 pub struct Cli {
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long, global = true)]

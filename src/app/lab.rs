@@ -18,7 +18,9 @@ pub struct Printer {
 
 impl Printer {
     pub fn new() -> Self {
-        Printer { last: Instant::now() }
+        Printer {
+            last: Instant::now(),
+        }
     }
 
     pub fn show(&mut self, p: &Progress) -> bool {
@@ -64,7 +66,13 @@ pub fn run(args: LabArgs) -> Result<()> {
             output::write_json(&out.join("summary.json"), &summary)?;
             outln!(
                 "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}; cracks {} tensile, {} shear; {} particles, {:.0} s",
-                r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio, r.cracks_tensile, r.cracks_shear, r.particles, r.wall_seconds
+                r.ucs_mpa,
+                r.youngs_modulus_gpa,
+                r.poisson_ratio,
+                r.cracks_tensile,
+                r.cracks_shear,
+                r.particles,
+                r.wall_seconds
             );
         }
         LabKind::Brazilian => {
@@ -81,7 +89,11 @@ pub fn run(args: LabArgs) -> Result<()> {
             output::write_json(&out.join("summary.json"), &summary)?;
             outln!(
                 "σt {:.3} MPa (peak load {:.2} kN/m); cracks {} tensile, {} shear; {:.0} s",
-                r.tensile_strength_mpa, r.peak_load_kn_per_m, r.cracks_tensile, r.cracks_shear, r.wall_seconds
+                r.tensile_strength_mpa,
+                r.peak_load_kn_per_m,
+                r.cracks_tensile,
+                r.cracks_shear,
+                r.wall_seconds
             );
         }
         LabKind::Biaxial => {
@@ -98,7 +110,11 @@ pub fn run(args: LabArgs) -> Result<()> {
             output::write_json(&out.join("summary.json"), &summary)?;
             outln!(
                 "σ1 peak {:.2} MPa at σ3 = {} MPa; cracks {} tensile, {} shear; {:.0} s",
-                r.peak_axial_stress_mpa, r.confining_stress_mpa, r.cracks_tensile, r.cracks_shear, r.wall_seconds
+                r.peak_axial_stress_mpa,
+                r.confining_stress_mpa,
+                r.cracks_tensile,
+                r.cracks_shear,
+                r.wall_seconds
             );
         }
     }
@@ -121,7 +137,13 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     let seeds: Vec<u64> = (1..=args.seeds).collect();
     eprintln!(
         "calibrating {} against UCS {} MPa, E {} GPa, ν {} on {} × {} mm samples, {} seeds per iteration",
-        start.name, args.ucs_mpa, args.e_gpa, args.poisson, args.width_mm, args.height_mm, args.seeds
+        start.name,
+        args.ucs_mpa,
+        args.e_gpa,
+        args.poisson,
+        args.width_mm,
+        args.height_mm,
+        args.seeds
     );
     let t0 = Instant::now();
     let mut log = String::new();
@@ -146,8 +168,19 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         log.push_str(&line);
         log.push('\n');
     };
-    let result = calibrate::calibrate(&base, &start, &targets, &seeds, args.max_iterations, &mut on_iteration, &mut shearbox::labs::common::Silent)?;
-    let mut material = result.material.clone().context("calibration produced no material")?;
+    let result = calibrate::calibrate(
+        &base,
+        &start,
+        &targets,
+        &seeds,
+        args.max_iterations,
+        &mut on_iteration,
+        &mut shearbox::labs::common::Silent,
+    )?;
+    let mut material = result
+        .material
+        .clone()
+        .context("calibration produced no material")?;
     material.name = args.name.clone();
     eprintln!("checking with {} seeds …", args.check_seeds);
     let check_seeds: Vec<u64> = (101..101 + args.check_seeds).collect();
@@ -165,7 +198,10 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         result.iterations.len(),
         result.converged,
         check_seeds,
-        table.lines().map(|l| format!("# {l}\n")).collect::<String>(),
+        table
+            .lines()
+            .map(|l| format!("# {l}\n"))
+            .collect::<String>(),
         toml::to_string(&material)?
     );
     output::atomic_write(&args.out, toml_text.as_bytes())?;
@@ -173,7 +209,10 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         iterations: log,
         converged: result.converged,
         check,
-        check_results: results.iter().map(|r| (r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio)).collect(),
+        check_results: results
+            .iter()
+            .map(|r| (r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio))
+            .collect(),
     };
     output::write_json(&args.out.with_extension("report.json"), &report)?;
     outln!("wrote {}", args.out.display());
@@ -197,12 +236,19 @@ fn bond_summary(m: &shearbox::material::RockMaterial) -> String {
             ..
         } => format!(
             "Ē_c {:.3} GPa, σ̄c {:.2} ± {:.2}, τ̄c {:.2} ± {:.2} MPa",
-            modulus_gpa, tensile_strength_mpa.mean, tensile_strength_mpa.sd, shear_strength_mpa.mean, shear_strength_mpa.sd
+            modulus_gpa,
+            tensile_strength_mpa.mean,
+            tensile_strength_mpa.sd,
+            shear_strength_mpa.mean,
+            shear_strength_mpa.sd
         ),
         shearbox::material::BondModel::Contact {
             tensile_strength_mpa,
             shear_strength_mpa,
-        } => format!("contact bonds {:.2} / {:.2} MPa", tensile_strength_mpa.mean, shear_strength_mpa.mean),
+        } => format!(
+            "contact bonds {:.2} / {:.2} MPa",
+            tensile_strength_mpa.mean, shear_strength_mpa.mean
+        ),
         shearbox::material::BondModel::None => "unbonded".into(),
     }
 }

@@ -30,7 +30,9 @@ pub fn main() -> Result<()> {
         if t == 0 || t > 1024 {
             anyhow::bail!("--threads {t}: must be between 1 and 1024");
         }
-        rayon::ThreadPoolBuilder::new().num_threads(t).build_global()?;
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build_global()?;
     }
     match cli.command {
         Command::Lab(args) => lab::run(args),

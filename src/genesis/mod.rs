@@ -324,14 +324,35 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
             ball.kn / 2.0,
         )?;
         report.isotropic_iterations += iters;
-        mark(&sim, &mut report, format!("isotropic stress {:.4} MPa after {iters} radius scalings", s / 1e6));
-        let (fixed, left) = floaters::eliminate(&mut sim, &poly, spec.dmax_m, spec.floater_min_contacts, spec.dmax_m)?;
+        mark(
+            &sim,
+            &mut report,
+            format!(
+                "isotropic stress {:.4} MPa after {iters} radius scalings",
+                s / 1e6
+            ),
+        );
+        let (fixed, left) = floaters::eliminate(
+            &mut sim,
+            &poly,
+            spec.dmax_m,
+            spec.floater_min_contacts,
+            spec.dmax_m,
+        )?;
         report.floaters_fixed += fixed;
         report.floaters_left = left;
         report.escaped_removed += placement::remove_escaped(&mut sim, &poly);
         sigma = isotropic_stress(&sim, &circles);
-        mark(&sim, &mut report, format!("{fixed} floaters grown, {left} left; isotropic stress {:.4} MPa", sigma / 1e6));
-        let stress_ok = ((sigma - spec.isotropic_stress_pa) / spec.isotropic_stress_pa).abs() <= spec.isotropic_tolerance;
+        mark(
+            &sim,
+            &mut report,
+            format!(
+                "{fixed} floaters grown, {left} left; isotropic stress {:.4} MPa",
+                sigma / 1e6
+            ),
+        );
+        let stress_ok = ((sigma - spec.isotropic_stress_pa) / spec.isotropic_stress_pa).abs()
+            <= spec.isotropic_tolerance;
         if stress_ok && (left == 0 || round >= 3) {
             break;
         }
@@ -344,8 +365,13 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
         bonding::remove_particles(&mut sim, |k| set.contains(&k));
         sim.run(1)?;
         report.floaters_removed = set.len();
-        report.floaters_left = floaters::floaters(&sim, &poly, spec.dmax_m, spec.floater_min_contacts).len();
-        let line = format!("{} unfixable floaters removed, {} left", set.len(), report.floaters_left);
+        report.floaters_left =
+            floaters::floaters(&sim, &poly, spec.dmax_m, spec.floater_min_contacts).len();
+        let line = format!(
+            "{} unfixable floaters removed, {} left",
+            set.len(),
+            report.floaters_left
+        );
         mark(&sim, &mut report, line);
     }
     report.isotropic_stress_mpa = sigma / 1e6;

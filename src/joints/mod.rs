@@ -1,6 +1,7 @@
 //! Joint profiles: the file format, the geometry the engine asks of a profile, roughness
 //! (Z2 and JRC), generators, and the profiles shipped in `profiles/` (paper.md §7).
 
+pub mod assembly;
 pub mod builtin;
 pub mod error;
 pub mod format;

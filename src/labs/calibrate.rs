@@ -54,12 +54,19 @@ impl Stats {
         } else {
             0.0
         };
-        Stats { mean, sd: var.sqrt() }
+        Stats {
+            mean,
+            sd: var.sqrt(),
+        }
     }
 
     /// Coefficient of variation in per cent.
     pub fn cv_percent(&self) -> f64 {
-        if self.mean != 0.0 { 100.0 * self.sd / self.mean.abs() } else { 0.0 }
+        if self.mean != 0.0 {
+            100.0 * self.sd / self.mean.abs()
+        } else {
+            0.0
+        }
     }
 }
 
@@ -73,7 +80,8 @@ pub struct MacroProperties {
 
 impl MacroProperties {
     pub fn from_results(results: &[UniaxialResult], seeds: Vec<u64>) -> Self {
-        let pick = |f: fn(&UniaxialResult) -> f64| Stats::of(&results.iter().map(f).collect::<Vec<_>>());
+        let pick =
+            |f: fn(&UniaxialResult) -> f64| Stats::of(&results.iter().map(f).collect::<Vec<_>>());
         MacroProperties {
             ucs_mpa: pick(|r| r.ucs_mpa),
             youngs_modulus_gpa: pick(|r| r.youngs_modulus_gpa),
@@ -86,10 +94,16 @@ impl MacroProperties {
     pub fn table(&self, lab: Option<&CalibrationTargets>) -> String {
         let mut s = String::from("| | UCS (MPa) | E (GPa) | ν |\n|---|---|---|---|\n");
         if let Some(t) = lab {
-            s += &format!("| laboratory | {:.2} | {:.2} | {:.3} |\n", t.ucs_mpa, t.youngs_modulus_gpa, t.poisson_ratio);
+            s += &format!(
+                "| laboratory | {:.2} | {:.2} | {:.3} |\n",
+                t.ucs_mpa, t.youngs_modulus_gpa, t.poisson_ratio
+            );
         }
         let (u, e, n) = (&self.ucs_mpa, &self.youngs_modulus_gpa, &self.poisson_ratio);
-        s += &format!("| model average | {:.2} | {:.3} | {:.3} |\n", u.mean, e.mean, n.mean);
+        s += &format!(
+            "| model average | {:.2} | {:.3} | {:.3} |\n",
+            u.mean, e.mean, n.mean
+        );
         s += &format!("| model SD | {:.2} | {:.3} | {:.4} |\n", u.sd, e.sd, n.sd);
         s += &format!(
             "| model CV (%) | {:.2} | {:.2} | {:.2} |\n",
@@ -117,7 +131,11 @@ pub struct CalibrationResult {
 }
 
 /// Runs the uniaxial test of `base` (its material replaced) once per seed.
-pub fn measure(base: &UniaxialSpec, material: &RockMaterial, seeds: &[u64]) -> Result<(MacroProperties, Vec<UniaxialResult>), LabError> {
+pub fn measure(
+    base: &UniaxialSpec,
+    material: &RockMaterial,
+    seeds: &[u64],
+) -> Result<(MacroProperties, Vec<UniaxialResult>), LabError> {
     let mut results = Vec::new();
     for &seed in seeds {
         let mut spec = base.clone();
@@ -125,7 +143,10 @@ pub fn measure(base: &UniaxialSpec, material: &RockMaterial, seeds: &[u64]) -> R
         spec.sample.seed = seed;
         results.push(uniaxial::run(&spec, &mut Silent)?);
     }
-    Ok((MacroProperties::from_results(&results, seeds.to_vec()), results))
+    Ok((
+        MacroProperties::from_results(&results, seeds.to_vec()),
+        results,
+    ))
 }
 
 fn stiffness_ratio(m: &RockMaterial) -> f64 {
@@ -133,7 +154,12 @@ fn stiffness_ratio(m: &RockMaterial) -> f64 {
 }
 
 /// The three update rules, applied in the study's order.
-fn update(m: &RockMaterial, got: &MacroProperties, t: &CalibrationTargets, nu_history: &[(f64, f64)]) -> RockMaterial {
+fn update(
+    m: &RockMaterial,
+    got: &MacroProperties,
+    t: &CalibrationTargets,
+    nu_history: &[(f64, f64)],
+) -> RockMaterial {
     let mut next = m.clone();
     // 1. E is proportional to the moduli (ball and bond alike).
     let e_scale = t.youngs_modulus_gpa / got.youngs_modulus_gpa.mean.max(1e-6);

@@ -1,8 +1,15 @@
 //! The smooth-joint model (paper.md §2; Bahaaddini et al. 2013 eqs. 10–16): a slip
 //! surface of fixed orientation at a contact. Relative displacement is split along the
-//! joint normal and tangent; F_n += k̄_nj A ΔU_n, F_s' = F_s − k̄_sj A ΔU_s, capped at μ_j F_n.
+//! joint normal and tangent; F_n = k̄_nj A U_n, F_s' = F_s − k̄_sj A ΔU_s, capped at μ_j F_n.
 //! The contact lives while the two circles overlap, so disks slide through each other
 //! along the joint instead of riding over one another.
+//!
+//! U_n is the interpenetration of the two joint surfaces along the joint normal,
+//! R_i + R_j − (x_j − x_i)·n̂_j: the normal displacement accumulated from the moment both
+//! disks touched the joint plane (PFC's surface gap), measured from the centres. Starting
+//! a new contact at U_n = 0 instead would drop the load of every pair that slides apart
+//! and make a block under constant normal load sink without end as it slides; and disk
+//! spin, which moves no surface towards the joint, does not change it.
 
 use serde::{Deserialize, Serialize};
 
@@ -48,8 +55,7 @@ pub fn force(
     let area = props.area(ri, rj);
     let m = s.normal;
     let tm = [-m[1], m[0]];
-    // Approach along the oriented normal is overlap.
-    s.un -= k.du[0] * m[0] + k.du[1] * m[1];
+    s.un = surface_overlap(ri, rj, k, m);
     let du_s = k.du[0] * tm[0] + k.du[1] * tm[1];
     if s.un <= 0.0 {
         s.fs = 0.0;
@@ -64,6 +70,12 @@ pub fn force(
     let mut out = PairForce::at_contact(k, f);
     out.dissipated = dissipated;
     out
+}
+
+/// R_i + R_j − (x_j − x_i)·m, from the pair geometry.
+#[inline]
+pub fn surface_overlap(ri: f64, rj: f64, k: &PairKinematics, m: [f64; 2]) -> f64 {
+    ri + rj - k.dist * (k.n[0] * m[0] + k.n[1] * m[1])
 }
 
 pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJointState) -> f64 {
@@ -90,6 +102,10 @@ pub enum JointRule {
         normal: [f64; 2],
         joint: u16,
     },
+    /// Contacts whose two centres lie on opposite sides of a joint trace y(x) (x
+    /// increasing), oriented along the trace segment under the contact point: the smooth
+    /// joint of one assembly, planar or rough.
+    Trace { profile: Vec<[f64; 2]>, joint: u16 },
     /// Every contact between a particle of group `upper` and one of group `lower`, oriented
     /// along the segment of `profile` (x increasing, attached to the lower block) under the
     /// contact point.
@@ -120,6 +136,14 @@ impl JointRule {
                 }
                 (*normal, sj >= 0.0)
             }
+            JointRule::Trace { profile, .. } => {
+                let si = pi[1] - profile_height(profile, pi[0]);
+                let sj = pj[1] - profile_height(profile, pj[0]);
+                if (si >= 0.0) == (sj >= 0.0) {
+                    return None;
+                }
+                (profile_normal(profile, contact_point[0]), sj >= 0.0)
+            }
             JointRule::BlockInterface {
                 upper,
                 lower,
@@ -137,7 +161,9 @@ impl JointRule {
             }
         };
         let joint = match self {
-            JointRule::Plane { joint, .. } | JointRule::BlockInterface { joint, .. } => *joint,
+            JointRule::Plane { joint, .. }
+            | JointRule::Trace { joint, .. }
+            | JointRule::BlockInterface { joint, .. } => *joint,
         };
         let normal = if j_on_top {
             normal_up
@@ -150,6 +176,26 @@ impl JointRule {
             un: 0.0,
             fs: 0.0,
         })
+    }
+}
+
+/// Height of the profile at `x` (linear between points, flat beyond the ends).
+pub fn profile_height(profile: &[[f64; 2]], x: f64) -> f64 {
+    match profile.len() {
+        0 => 0.0,
+        1 => profile[0][1],
+        n => {
+            if x <= profile[0][0] {
+                return profile[0][1];
+            }
+            if x >= profile[n - 1][0] {
+                return profile[n - 1][1];
+            }
+            let k = profile.partition_point(|p| p[0] <= x).clamp(1, n - 1);
+            let (a, b) = (profile[k - 1], profile[k]);
+            let t = (x - a[0]) / (b[0] - a[0]);
+            a[1] + t * (b[1] - a[1])
+        }
     }
 }
 
@@ -227,7 +273,7 @@ mod tests {
             un: 0.0,
             fs: 0.0,
         };
-        // j above i, pressed down by 1 µm and sheared sideways by 0.1 mm in one step.
+        // j above i, sheared sideways by 0.1 mm in one step.
         let k = PairKinematics::new(
             [0.0, 0.0],
             [0.0, 0.19e-3],
@@ -241,17 +287,20 @@ mod tests {
         );
         let f = force(&props, 1e-4, 1e-4, &k, &mut s);
         let area = 2.0e-4;
-        let fn_ = 200e9 * area * 1e-6; // k̄_n A U_n = 40 N
-        assert!((s.un - 1e-6).abs() < 1e-15);
+        // Centres 0.19 mm apart along the joint normal, radii 0.1 mm: the surfaces
+        // interpenetrate by U_n = 0.2 − 0.19 = 0.01 mm, so k̄_n A U_n = 200e9 × 2e-4 × 1e-5
+        // = 400 N.
+        let fn_ = 200e9 * area * 1e-5;
+        assert!((s.un - 1e-5).abs() < 1e-15);
         assert!((f.f[1] - fn_).abs() < 1e-9);
         assert!(
             (f.f[0] + 0.78 * fn_).abs() < 1e-9,
             "slides at μF_n against +x motion"
         );
-        // Pulled apart past the overlap: no force, no memory of shear.
+        // Surfaces pulled apart: no force, no memory of shear.
         let k = PairKinematics::new(
             [0.0, 0.0],
-            [0.0, 0.19e-3],
+            [0.0, 0.21e-3],
             1e-4,
             1e-4,
             [0.0, 0.0],

@@ -137,6 +137,34 @@ impl ParticleSet {
         map
     }
 
+    /// Appends every particle of `other` (new ids, materials shared where identical) and
+    /// returns the index the first of them got.
+    pub fn append(&mut self, other: &ParticleSet) -> usize {
+        let offset = self.len();
+        let map: Vec<u16> = other
+            .materials
+            .iter()
+            .map(|m| self.add_material(*m))
+            .collect();
+        for k in 0..other.len() {
+            self.id.push(self.next_id);
+            self.next_id += 1;
+            self.pos.push(other.pos[k]);
+            self.vel.push(other.vel[k]);
+            self.omega.push(other.omega[k]);
+            self.radius.push(other.radius[k]);
+            self.mass.push(other.mass[k]);
+            self.inertia.push(other.inertia[k]);
+            self.inv_mass.push(other.inv_mass[k]);
+            self.inv_inertia.push(other.inv_inertia[k]);
+            self.force.push(other.force[k]);
+            self.moment.push(other.moment[k]);
+            self.group.push(other.group[k]);
+            self.material.push(map[other.material[k] as usize]);
+        }
+        offset
+    }
+
     /// Removes the particles for which `remove` is true, keeping the order of the rest.
     /// Returns the old-index → new-index map (u32::MAX for removed ones). Callers remap
     /// or drop the contacts and bonds that referred to them.

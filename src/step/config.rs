@@ -31,6 +31,12 @@ pub struct StepConfig {
     pub density_scaling: Option<f64>,
     pub joints: Vec<SmoothJointProps>,
     pub joint_rules: Vec<JointRule>,
+    /// Reference velocity of local damping per particle group (missing groups: at rest).
+    /// Local damping opposes a particle's velocity; measured from its block's rigid
+    /// motion it removes vibration without dragging a block that is being moved (PFC
+    /// measures from rest, which makes a sheared block pay a drag of α|F| per particle).
+    #[serde(default)]
+    pub damping_frames: Vec<[f64; 2]>,
 }
 
 impl Default for StepConfig {
@@ -46,6 +52,7 @@ impl Default for StepConfig {
             density_scaling: None,
             joints: Vec::new(),
             joint_rules: Vec::new(),
+            damping_frames: Vec::new(),
         }
     }
 }

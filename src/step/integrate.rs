@@ -23,6 +23,7 @@ pub struct IntegrateInputs<'a> {
     pub gravity: Option<[f64; 2]>,
     pub rotation: bool,
     pub energy: bool,
+    pub damping_frames: &'a [[f64; 2]],
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -72,8 +73,10 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
         inv_mass,
         inv_inertia,
         mass,
+        group,
         ..
     } = p;
+    let group = &*group;
     let (inv_mass, inv_inertia, mass) = (&*inv_mass, &*inv_inertia, &*mass);
     let has_bonds = !inp.bond_out.is_empty();
     let parts: Vec<IntegrateSums> = pos

@@ -408,6 +408,7 @@ impl Simulation {
                 gravity: self.config.gravity,
                 rotation: self.config.rotation,
                 energy,
+                damping_frames: &self.config.damping_frames,
             },
         );
         for wc in &self.wall_contacts {

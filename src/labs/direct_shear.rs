@@ -1,0 +1,471 @@
+//! The direct shear rig of the study (paper.md §5, Fig. 2): a fixed lower box, an upper
+//! box pushed sideways at a set velocity, the top platen under servo control holding the
+//! normal stress (constant normal load) or letting it rise with dilation at a set
+//! stiffness (constant normal stiffness). A test is a resumable state machine: `advance`
+//! steps it, and the whole struct is serde, so a run can be checkpointed and resumed.
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use super::common::{LabError, invalid};
+use super::servo::Servo;
+use crate::Simulation;
+use crate::genesis::GenesisReport;
+use crate::joints::assembly::{self, SpecimenSpec};
+use crate::state::Wall;
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum NormalLoading {
+    /// Constant normal load.
+    Cnl,
+    /// Constant normal stiffness: σn = σn0 + K·(normal displacement), K in MPa/mm.
+    Cns { stiffness_mpa_per_mm: f64 },
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShearSpec {
+    pub specimen: SpecimenSpec,
+    pub box_gap_mm: f64,
+    pub normal_stress_mpa: f64,
+    pub loading: NormalLoading,
+    pub shear_velocity_m_s: f64,
+    pub max_shear_mm: f64,
+    pub record_every_mm: f64,
+    pub damping: f64,
+    pub energy: bool,
+    /// Steps allowed to bring the sample to the normal stress before shearing.
+    pub consolidation_max_steps: u64,
+}
+
+impl ShearSpec {
+    pub fn validate(&self) -> Result<(), LabError> {
+        let s = self.normal_stress_mpa;
+        if !(s.is_finite() && s > 0.0 && s <= 200.0) {
+            return Err(invalid("normal_stress_mpa", s, "must lie in (0, 200] MPa"));
+        }
+        let v = self.shear_velocity_m_s;
+        if !(v.is_finite() && v > 0.0 && v <= 100.0) {
+            return Err(invalid("shear_velocity_m_s", v, "must lie in (0, 100] m/s"));
+        }
+        let m = self.max_shear_mm;
+        if !(m.is_finite() && m > 0.0 && m <= 0.5 * self.specimen.length_mm) {
+            return Err(invalid(
+                "max_shear_mm",
+                m,
+                "must be positive and at most half the specimen length",
+            ));
+        }
+        let r = self.record_every_mm;
+        if !(r.is_finite() && r > 0.0 && r <= m) {
+            return Err(invalid(
+                "record_every_mm",
+                r,
+                "must be positive and at most max_shear_mm",
+            ));
+        }
+        let g = self.box_gap_mm;
+        if !(g.is_finite() && g >= 0.0 && g < 0.25 * self.specimen.height_mm) {
+            return Err(invalid(
+                "box_gap_mm",
+                g,
+                "must be ≥ 0 and below a quarter of the specimen height",
+            ));
+        }
+        if !(self.damping >= 0.0 && self.damping < 1.0) {
+            return Err(invalid("damping", self.damping, "must lie in [0, 1)"));
+        }
+        if let NormalLoading::Cns {
+            stiffness_mpa_per_mm: k,
+        } = self.loading
+            && !(k.is_finite() && k >= 0.0 && k <= 1e4)
+        {
+            return Err(invalid(
+                "cns_stiffness_mpa_per_mm",
+                k,
+                "must lie in [0, 10000] MPa/mm",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One row of `history.csv`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ShearRecord {
+    pub shear_disp_mm: f64,
+    pub shear_stress_mpa: f64,
+    pub normal_disp_mm: f64,
+    pub normal_stress_mpa: f64,
+    pub cracks_tensile: u64,
+    pub cracks_shear: u64,
+    pub step: u64,
+    pub time_s: f64,
+    pub kinetic_energy_j: f64,
+    pub boundary_work_j: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    Consolidating,
+    Shearing,
+    Finished,
+}
+
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct RigWalls {
+    bottom: usize,
+    lower_left: usize,
+    lower_right: usize,
+    upper_left: usize,
+    upper_right: usize,
+    top: usize,
+}
+
+#[derive(Serialize, Deserialize)]
+pub struct DirectShear {
+    pub spec: ShearSpec,
+    pub sim: Simulation,
+    pub phase: Phase,
+    pub history: Vec<ShearRecord>,
+    pub genesis: Vec<GenesisReport>,
+    /// The joint trace (m), for pictures.
+    pub trace: Vec<[f64; 2]>,
+    walls: RigWalls,
+    servo: Servo,
+    shear_start_x: f64,
+    normal_start_y: f64,
+    cracks_at_start: (u64, u64),
+    next_record_mm: f64,
+    consolidation_steps: u64,
+    /// Wall-clock seconds spent stepping, over every session of this run.
+    pub wall_seconds: f64,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ShearSummary {
+    pub peak_shear_stress_mpa: f64,
+    pub shear_disp_at_peak_mm: f64,
+    pub peak_dilation_deg: f64,
+    pub residual_shear_stress_mpa: f64,
+    pub max_normal_disp_mm: f64,
+    pub normal_stress_mpa: f64,
+    pub cracks_tensile: u64,
+    pub cracks_shear: u64,
+    pub cracks_tensile_at_peak: u64,
+    pub cracks_shear_at_peak: u64,
+    pub particles: usize,
+    pub bonds: usize,
+    pub steps: u64,
+    pub timestep_s: f64,
+    pub wall_seconds: f64,
+    pub method: String,
+    pub profile: String,
+    pub finished: bool,
+}
+
+impl DirectShear {
+    /// Builds the specimen by its joint method and mounts it in the rig.
+    pub fn prepare(spec: ShearSpec) -> Result<Self, LabError> {
+        spec.validate()?;
+        let t0 = Instant::now();
+        let specimen =
+            assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
+        let mut sim = specimen.sim;
+        let (l, h) = (
+            spec.specimen.length_mm * 1e-3,
+            spec.specimen.height_mm * 1e-3,
+        );
+        let tr = &specimen.trace;
+        let gap = spec.box_gap_mm * 1e-3;
+        let edge = [tr[0][1], tr.last().unwrap()[1]];
+        let lower_top = edge[0].min(edge[1]) - 0.5 * gap;
+        let upper_bottom = edge[0].max(edge[1]) + 0.5 * gap;
+        let kn = 1.1
+            * sim
+                .particles
+                .materials
+                .iter()
+                .map(|m| m.kn)
+                .fold(0.0, f64::max);
+        let ks = kn / spec.specimen.material.ball_kn_over_ks;
+        let margin = 2.0 * spec.specimen.dmax_mm * 1e-3;
+        let above = h + 0.25 * h;
+        // Each wall is listed so its left normal points into the specimen.
+        let mut walls = crate::state::WallSet::default();
+        let mk = |name: &str, a: [f64; 2], b: [f64; 2]| Wall::new(name, vec![a, b], kn, ks, 0.0);
+        let bottom = walls.add(mk("bottom", [-margin, 0.0], [l + margin, 0.0]));
+        let lower_left = walls.add(mk("lower-left", [0.0, lower_top], [0.0, -margin]));
+        let lower_right = walls.add(mk("lower-right", [l, -margin], [l, lower_top]));
+        let upper_left = walls.add(mk("upper-left", [0.0, above], [0.0, upper_bottom]));
+        let upper_right = walls.add(mk("upper-right", [l, upper_bottom], [l, above]));
+        let top = walls.add(mk("top", [l + margin, h], [-margin, h]));
+        sim.walls = walls;
+        sim.wall_contacts.clear();
+        sim.config.damping = spec.damping;
+        sim.config.energy = spec.energy;
+        sim.config.rotation = true;
+        sim.invalidate();
+        let servo = Servo {
+            wall: top,
+            into_material: [0.0, -1.0],
+            area_m2: l,
+            target_pa: spec.normal_stress_mpa * 1e6,
+            alpha: 0.5,
+            max_speed: (10.0 * spec.shear_velocity_m_s).max(0.05),
+            carry: [0.0, 0.0],
+        };
+        let mut ds = DirectShear {
+            phase: Phase::Consolidating,
+            history: Vec::new(),
+            genesis: specimen.genesis,
+            trace: specimen.trace.clone(),
+            walls: RigWalls {
+                bottom,
+                lower_left,
+                lower_right,
+                upper_left,
+                upper_right,
+                top,
+            },
+            servo,
+            shear_start_x: 0.0,
+            normal_start_y: 0.0,
+            cracks_at_start: (0, 0),
+            next_record_mm: 0.0,
+            consolidation_steps: 0,
+            wall_seconds: t0.elapsed().as_secs_f64(),
+            spec,
+            sim,
+        };
+        ds.sim.step()?;
+        Ok(ds)
+    }
+
+    pub fn shear_disp_mm(&self) -> f64 {
+        (self.sim.walls.walls[self.walls.upper_left].displacement[0] - self.shear_start_x) * 1e3
+    }
+
+    pub fn normal_disp_mm(&self) -> f64 {
+        (self.sim.walls.walls[self.walls.top].displacement[1] - self.normal_start_y) * 1e3
+    }
+
+    /// Horizontal force the joint passes to the lower box, over the joint length.
+    pub fn shear_stress_mpa(&self) -> f64 {
+        let w = &self.sim.walls.walls;
+        let fx = w[self.walls.lower_left].force[0]
+            + w[self.walls.lower_right].force[0]
+            + w[self.walls.bottom].force[0];
+        fx / (self.spec.specimen.length_mm * 1e-3) / 1e6
+    }
+
+    pub fn normal_stress_mpa(&self) -> f64 {
+        self.servo.measured_pa(&self.sim) / 1e6
+    }
+
+    /// Fraction of the test done (consolidation counts as the first 5%).
+    pub fn progress(&self) -> f64 {
+        match self.phase {
+            Phase::Consolidating => {
+                0.05 * (self.consolidation_steps as f64 / self.spec.consolidation_max_steps as f64)
+                    .min(1.0)
+            }
+            Phase::Shearing => {
+                0.05 + 0.95 * (self.shear_disp_mm() / self.spec.max_shear_mm).clamp(0.0, 1.0)
+            }
+            Phase::Finished => 1.0,
+        }
+    }
+
+    /// Steps the test by at most `max_steps`; returns the phase it is in afterwards.
+    pub fn advance(&mut self, max_steps: u64) -> Result<Phase, LabError> {
+        let t0 = Instant::now();
+        let result = self.advance_inner(max_steps);
+        self.wall_seconds += t0.elapsed().as_secs_f64();
+        result
+    }
+
+    fn advance_inner(&mut self, max_steps: u64) -> Result<Phase, LabError> {
+        for _ in 0..max_steps {
+            match self.phase {
+                Phase::Finished => break,
+                Phase::Consolidating => self.consolidate_step()?,
+                Phase::Shearing => self.shear_step()?,
+            }
+        }
+        Ok(self.phase)
+    }
+
+    /// Local damping measured from the upper box's motion (see `StepConfig`).
+    fn follow_upper_block(&mut self) {
+        let top = self.sim.walls.walls[self.walls.top].velocity;
+        let frames = &mut self.sim.config.damping_frames;
+        frames.resize(2, [0.0; 2]);
+        frames[assembly::UPPER as usize] = [
+            self.sim.walls.walls[self.walls.upper_left].velocity[0],
+            top[1],
+        ];
+        frames[assembly::LOWER as usize] = [0.0; 2];
+    }
+
+    fn consolidate_step(&mut self) -> Result<(), LabError> {
+        self.servo.update(&mut self.sim);
+        self.follow_upper_block();
+        self.sim.step()?;
+        self.consolidation_steps += 1;
+        if self.consolidation_steps % 100 == 0 {
+            let err = (self.normal_stress_mpa() / self.spec.normal_stress_mpa - 1.0).abs();
+            let settled = err < 0.01 && crate::genesis::relax::unbalanced_ratio(&self.sim) < 1e-3;
+            if settled || self.consolidation_steps >= self.spec.consolidation_max_steps {
+                self.start_shearing();
+            }
+        }
+        Ok(())
+    }
+
+    fn start_shearing(&mut self) {
+        let v = self.spec.shear_velocity_m_s;
+        let w = &mut self.sim.walls.walls;
+        w[self.walls.upper_left].velocity = [v, 0.0];
+        w[self.walls.upper_right].velocity = [v, 0.0];
+        self.servo.carry = [v, 0.0];
+        self.shear_start_x = w[self.walls.upper_left].displacement[0];
+        self.normal_start_y = w[self.walls.top].displacement[1];
+        self.cracks_at_start = (self.sim.cracks.tensile, self.sim.cracks.shear);
+        self.phase = Phase::Shearing;
+        self.next_record_mm = 0.0;
+        self.record();
+        self.next_record_mm = self.spec.record_every_mm;
+    }
+
+    fn shear_step(&mut self) -> Result<(), LabError> {
+        if let NormalLoading::Cns {
+            stiffness_mpa_per_mm,
+        } = self.spec.loading
+        {
+            self.servo.target_pa =
+                (self.spec.normal_stress_mpa + stiffness_mpa_per_mm * self.normal_disp_mm()) * 1e6;
+        }
+        self.servo.update(&mut self.sim);
+        self.follow_upper_block();
+        self.sim.step()?;
+        let s = self.shear_disp_mm();
+        self.sim.load_state = s;
+        if s >= self.next_record_mm - 1e-12 {
+            self.record();
+            while self.next_record_mm <= s + 1e-12 {
+                self.next_record_mm += self.spec.record_every_mm;
+            }
+        }
+        if s >= self.spec.max_shear_mm {
+            let w = &mut self.sim.walls.walls;
+            w[self.walls.upper_left].velocity = [0.0; 2];
+            w[self.walls.upper_right].velocity = [0.0; 2];
+            w[self.walls.top].velocity = [0.0; 2];
+            self.phase = Phase::Finished;
+        }
+        Ok(())
+    }
+
+    fn record(&mut self) {
+        let rec = ShearRecord {
+            shear_disp_mm: self.shear_disp_mm(),
+            shear_stress_mpa: self.shear_stress_mpa(),
+            normal_disp_mm: self.normal_disp_mm(),
+            normal_stress_mpa: self.normal_stress_mpa(),
+            cracks_tensile: self.sim.cracks.tensile - self.cracks_at_start.0,
+            cracks_shear: self.sim.cracks.shear - self.cracks_at_start.1,
+            step: self.sim.steps,
+            time_s: self.sim.time,
+            kinetic_energy_j: self.sim.energy.kinetic,
+            boundary_work_j: self.sim.energy.boundary,
+        };
+        self.history.push(rec);
+    }
+
+    pub fn summary(&self) -> ShearSummary {
+        summarise(
+            &self.history,
+            &self.spec,
+            &self.sim,
+            self.wall_seconds,
+            self.phase == Phase::Finished,
+        )
+    }
+}
+
+/// Peak, shear displacement at the peak, peak dilation angle (the slope of normal against
+/// shear displacement fitted over ±2% of the test's range around the peak), residual
+/// strength (the mean over the last tenth of the shear displacement).
+pub fn summarise(
+    h: &[ShearRecord],
+    spec: &ShearSpec,
+    sim: &Simulation,
+    wall_seconds: f64,
+    finished: bool,
+) -> ShearSummary {
+    let mut s = ShearSummary {
+        particles: sim.particles.len(),
+        bonds: sim.intact_bonds(),
+        steps: sim.steps,
+        timestep_s: sim.dt,
+        wall_seconds,
+        method: spec.specimen.method.name().to_string(),
+        profile: spec.specimen.profile.name.clone(),
+        normal_stress_mpa: spec.normal_stress_mpa,
+        finished,
+        ..ShearSummary::default()
+    };
+    let Some(last) = h.last() else { return s };
+    let (k, peak) = h
+        .iter()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |acc, (k, r)| {
+            if r.shear_stress_mpa > acc.1 {
+                (k, r.shear_stress_mpa)
+            } else {
+                acc
+            }
+        });
+    s.peak_shear_stress_mpa = peak;
+    s.shear_disp_at_peak_mm = h[k].shear_disp_mm;
+    s.cracks_tensile_at_peak = h[k].cracks_tensile;
+    s.cracks_shear_at_peak = h[k].cracks_shear;
+    s.cracks_tensile = last.cracks_tensile;
+    s.cracks_shear = last.cracks_shear;
+    s.max_normal_disp_mm = h
+        .iter()
+        .map(|r| r.normal_disp_mm)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let half = (0.02 * spec.max_shear_mm).max(2.0 * spec.record_every_mm);
+    let window: Vec<&ShearRecord> = h
+        .iter()
+        .filter(|r| (r.shear_disp_mm - s.shear_disp_at_peak_mm).abs() <= half)
+        .collect();
+    s.peak_dilation_deg = slope(&window).map_or(0.0, |m| m.atan().to_degrees());
+    let tail_from = last.shear_disp_mm * 0.9;
+    let tail: Vec<f64> = h
+        .iter()
+        .filter(|r| r.shear_disp_mm >= tail_from)
+        .map(|r| r.shear_stress_mpa)
+        .collect();
+    s.residual_shear_stress_mpa = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
+    s
+}
+
+/// Least-squares slope of normal against shear displacement.
+fn slope(rs: &[&ShearRecord]) -> Option<f64> {
+    if rs.len() < 3 {
+        return None;
+    }
+    let n = rs.len() as f64;
+    let mx = rs.iter().map(|r| r.shear_disp_mm).sum::<f64>() / n;
+    let my = rs.iter().map(|r| r.normal_disp_mm).sum::<f64>() / n;
+    let sxx: f64 = rs.iter().map(|r| (r.shear_disp_mm - mx).powi(2)).sum();
+    let sxy: f64 = rs
+        .iter()
+        .map(|r| (r.shear_disp_mm - mx) * (r.normal_disp_mm - my))
+        .sum();
+    (sxx > 0.0).then(|| sxy / sxx)
+}
