@@ -15,6 +15,7 @@ pub mod material;
 pub mod measure;
 pub mod output;
 pub mod rng;
+pub mod scene;
 pub mod state;
 pub mod step;
 

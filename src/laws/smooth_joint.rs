@@ -25,6 +25,16 @@ pub struct SmoothJointProps {
     pub ks_per_area: f64,
     pub friction: f64,
     pub radius_multiplier: f64,
+    /// Whether the disks' spin enters the joint: slip measured at the contact point with
+    /// ω × r terms, and the joint force applying a moment about each centre (PFC's
+    /// contact-point convention). Off (the default), the joint is a slip surface between
+    /// the two blocks' translations only: with spin, the shear force at the contact point
+    /// rolls the surface disks against their bonds, and a planar joint then mobilises
+    /// only about half of μ_j, far from the study's 37.81° for μ_j = 0.78 (measured with
+    /// `examples/shear_demo.rs`: τ/σn ≈ 0.45–0.55 with spin against 0.69 without, at
+    /// 0.8–1.2 mm particles).
+    #[serde(default)]
+    pub spin: bool,
 }
 
 impl SmoothJointProps {
@@ -35,6 +45,7 @@ impl SmoothJointProps {
             ks_per_area: ks * 1e9,
             friction,
             radius_multiplier: 1.0,
+            spin: false,
         }
     }
 

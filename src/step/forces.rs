@@ -182,10 +182,28 @@ pub fn side_laws(
             ct.fs = 0.0;
             continue;
         }
-        let kin = kinematics(p, i, j, inp.dt);
         let props = &inp.joints[e.state.joint as usize];
+        let kin = if props.spin {
+            kinematics(p, i, j, inp.dt)
+        } else {
+            PairKinematics::new(
+                p.pos[i],
+                p.pos[j],
+                p.radius[i],
+                p.radius[j],
+                p.vel[i],
+                p.vel[j],
+                0.0,
+                0.0,
+                inp.dt,
+            )
+        };
         let (ri, rj) = (p.radius[i], p.radius[j]);
-        let r = laws::smooth_joint::force(props, ri, rj, &kin, &mut e.state);
+        let mut r = laws::smooth_joint::force(props, ri, rj, &kin, &mut e.state);
+        if !props.spin {
+            r.mi = 0.0;
+            r.mj = 0.0;
+        }
         if inp.energy {
             sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, &e.state);
         }

@@ -128,9 +128,14 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
                 let im = inv_mass[q];
                 let v_old = vs[k];
                 let fd = if inp.damping > 0.0 {
+                    let frame = inp
+                        .damping_frames
+                        .get(group[q] as usize)
+                        .copied()
+                        .unwrap_or([0.0; 2]);
                     [
-                        damped(f[0], v_old[0], inp.damping),
-                        damped(f[1], v_old[1], inp.damping),
+                        damped(f[0], v_old[0] - frame[0], inp.damping),
+                        damped(f[1], v_old[1] - frame[1], inp.damping),
                     ]
                 } else {
                     f

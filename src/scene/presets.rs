@@ -1,0 +1,110 @@
+//! The embedded scenes: every case of the study, named `<profile>-<method>` so scripts can
+//! address them, and `default`, the main job of the README.
+
+use super::{JointSection, OutputSection, Quality, Scene, SpecimenSection, TestSection};
+
+pub const PROFILES: &[&str] = &[
+    "planar",
+    "sawtooth15",
+    "sawtooth25",
+    "sawtooth35",
+    "jrc0-2",
+    "jrc2-4",
+    "jrc4-6",
+    "jrc6-8",
+    "jrc8-10",
+    "jrc10-12",
+    "jrc12-14",
+    "jrc14-16",
+    "jrc16-18",
+    "jrc18-20",
+];
+
+pub const METHODS: &[&str] = &["bond-removal", "smooth-joint", "genesis"];
+
+/// The main job: a saw-tooth 15° joint by shear box genesis at 1 MPa, with figures.
+pub const DEFAULT: &str = "default";
+
+fn describe(profile: &str, method: &str) -> String {
+    let p = match profile {
+        "planar" => "planar joint".to_string(),
+        p if p.starts_with("sawtooth") => format!("saw-tooth joint, base angle {}°", &p[8..]),
+        p => format!("synthetic JRC {} profile", &p[3..]),
+    };
+    let m = match method {
+        "bond-removal" => "bond removal",
+        "smooth-joint" => "smooth joint in one assembly",
+        _ => "shear box genesis",
+    };
+    format!("{p}, {m}, CNL 1 MPa")
+}
+
+pub fn names() -> Vec<String> {
+    let mut v = vec![DEFAULT.to_string()];
+    for p in PROFILES {
+        for m in METHODS {
+            v.push(format!("{p}-{m}"));
+        }
+    }
+    v
+}
+
+pub fn preset(name: &str) -> Option<Scene> {
+    if name == DEFAULT {
+        let mut s = preset("sawtooth15-genesis")?;
+        s.name = DEFAULT.to_string();
+        s.description = "saw-tooth 15° joint by shear box genesis, CNL 1 MPa, with figures (the README's main job)".into();
+        s.output.figures = true;
+        return Some(s);
+    }
+    let (profile, method) = METHODS
+        .iter()
+        .find_map(|m| name.strip_suffix(&format!("-{m}")).map(|p| (p, *m)))?;
+    if !PROFILES.contains(&profile) {
+        return None;
+    }
+    Some(Scene {
+        name: name.to_string(),
+        description: describe(profile, method),
+        seed: 1,
+        quality: Quality::Standard,
+        specimen: SpecimenSection::default(),
+        joint: JointSection {
+            profile: profile.to_string(),
+            method: method.to_string(),
+            band_width_mm: None,
+            joint_friction: 0.005,
+            sj_normal_stiffness_mpa_per_mm: 200.0,
+            sj_shear_stiffness_mpa_per_mm: 50.0,
+            sj_friction: 0.78,
+            sj_spin: false,
+        },
+        test: TestSection::default(),
+        output: OutputSection::default(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_resolves_and_is_named_profile_method() {
+        let names = names();
+        assert_eq!(names.len(), 1 + PROFILES.len() * METHODS.len());
+        for n in &names {
+            let s = preset(n).unwrap();
+            assert_eq!(&s.name, n);
+            s.resolve(n).unwrap();
+        }
+        assert!(preset("jrc16-18-genesis").is_some());
+        assert!(preset("jrc16-18-nothing").is_none());
+    }
+
+    #[test]
+    fn a_preset_round_trips_through_toml() {
+        let s = preset("sawtooth25-bond-removal").unwrap();
+        let text = toml::to_string(&s).unwrap();
+        assert_eq!(Scene::parse(&text, "x").unwrap(), s);
+    }
+}
