@@ -1,10 +1,20 @@
 fn main() {
-    let args: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
-    let sizes = if args.is_empty() { vec![10_000, 40_000, 160_000] } else { args };
+    let args: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let sizes = if args.is_empty() {
+        vec![10_000, 40_000, 160_000]
+    } else {
+        args
+    };
     for &n in &sizes {
         for &t in &[1usize, 2] {
             let steps = (4_000_000 / n as u64).max(20);
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build().unwrap();
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .unwrap();
             pool.install(|| {
                 let mut sim = shearbox::bench::dense_packing(n, 1);
                 sim.run(200).unwrap();

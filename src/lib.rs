@@ -7,6 +7,8 @@
 pub mod assets;
 pub mod bench;
 pub mod criteria;
+#[cfg(feature = "figures")]
+pub mod figures;
 pub mod genesis;
 pub mod joints;
 pub mod labs;
@@ -16,6 +18,8 @@ pub mod measure;
 pub mod output;
 pub mod rng;
 pub mod scene;
+#[cfg(feature = "figures")]
+pub mod snapshot;
 pub mod state;
 pub mod step;
 

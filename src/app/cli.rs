@@ -20,6 +20,12 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// List the embedded scenes, one per line, the name first.
+    Presets,
+    /// Run a direct shear test: an embedded preset by name or a TOML scene file.
+    Run(RunArgs),
+    /// Continue an interrupted batch run from its checkpoint.
+    Resume(ResumeArgs),
     /// Run a laboratory test on a generated sample (batch): uniaxial, brazilian, biaxial.
     Lab(LabArgs),
     /// Calibrate the micro-properties against UCS, E and ν by repeated uniaxial tests.
@@ -112,4 +118,39 @@ pub struct BenchArgs {
     /// What to measure.
     #[arg(long, value_delimiter = ',', default_value = "engine,render")]
     pub what: Vec<String>,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct RunArgs {
+    /// Preset name (`shearbox presets`) or scene file.
+    pub scene: String,
+    /// Headless: no terminal interface, progress lines on stderr.
+    #[arg(long)]
+    pub batch: bool,
+    /// Output folder (history.csv, summary.json, figures). Default: out/<scene name>.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Normal stress, MPa.
+    #[arg(long)]
+    pub normal_stress: Option<f64>,
+    /// Maximum shear displacement, mm.
+    #[arg(long)]
+    pub max_shear_mm: Option<f64>,
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Particle size and loading rate together: draft, standard or paper.
+    #[arg(long)]
+    pub quality: Option<String>,
+    /// Write the figures (curves, model frames at the peak and the end).
+    #[arg(long)]
+    pub figures: bool,
+    /// Write a checkpoint every this many mm of shear.
+    #[arg(long)]
+    pub checkpoint_every: Option<f64>,
+}
+
+#[derive(Args, Debug)]
+pub struct ResumeArgs {
+    /// Output folder of the interrupted run (it holds checkpoint.json).
+    pub dir: PathBuf,
 }

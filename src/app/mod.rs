@@ -17,7 +17,10 @@ macro_rules! outln {
 mod bench;
 mod cli;
 mod lab;
+mod presets;
 mod profiles;
+mod run;
+mod run_outputs;
 
 use anyhow::Result;
 use clap::Parser;
@@ -26,15 +29,29 @@ pub use cli::{Cli, Command};
 
 pub fn main() -> Result<()> {
     let cli = Cli::parse();
-    if let Some(t) = cli.threads {
-        if t == 0 || t > 1024 {
-            anyhow::bail!("--threads {t}: must be between 1 and 1024");
-        }
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build_global()?;
+    let threads = cli.threads.unwrap_or(0);
+    if threads > 1024 {
+        anyhow::bail!("--threads {threads}: must be between 1 and 1024");
     }
-    match cli.command {
+    // Everything runs inside the pool, so the engine's parallel stages start from a
+    // worker thread: a small model then never hands work across threads.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    pool.install(|| dispatch(cli.command))
+}
+
+fn dispatch(command: Command) -> Result<()> {
+    match command {
+        Command::Presets => presets::run(),
+        Command::Run(args) => {
+            if args.batch {
+                run::batch(args)
+            } else {
+                anyhow::bail!("the terminal interface is not wired up yet: add --batch")
+            }
+        }
+        Command::Resume(args) => run::resume(args),
         Command::Lab(args) => lab::run(args),
         Command::Calibrate(args) => lab::calibrate(args),
         Command::Profiles(args) => profiles::run(args),

@@ -73,7 +73,7 @@ pub fn force(
         return PairForce::default();
     }
     let ksa = props.ks_per_area * area;
-    let fn_ = props.kn_per_area * area * s.un;
+    let fn_ = props.kn_per_area * area * onset(ri, rj, k.overlap) * s.un;
     let (fs_new, dissipated) =
         coulomb_slip(s.fs, s.fs - ksa * du_s, props.friction * fn_, ksa, du_s);
     s.fs = fs_new;
@@ -81,6 +81,16 @@ pub fn force(
     let mut out = PairForce::at_contact(k, f);
     out.dissipated = dissipated;
     out
+}
+
+/// The joint force fades in over the first tenth of the smaller radius of circle
+/// overlap. The contact exists only while the circles overlap, but U_n is already the
+/// surfaces' interpenetration when they start to: without the ramp the force would jump
+/// from zero to k̄_n A U_n at that instant, and pairs at the edge of overlap would chatter
+/// on and off, pumping kinetic energy into a sample that should settle.
+#[inline]
+pub fn onset(ri: f64, rj: f64, circle_overlap: f64) -> f64 {
+    (circle_overlap / (0.1 * ri.min(rj))).clamp(0.0, 1.0)
 }
 
 /// R_i + R_j − (x_j − x_i)·m, from the pair geometry.
@@ -97,6 +107,7 @@ pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJoint
     let kn = props.kn_per_area * area;
     let ks = props.ks_per_area * area;
     let fn_ = kn * s.un;
+    // (Strain energy of the full spring: the onset ramp acts over a sliver of overlap.)
     0.5 * fn_ * fn_ / kn + 0.5 * s.fs * s.fs / ks
 }
 

@@ -10,6 +10,10 @@ use crate::state::{BondSet, ContactSet, Law, ParticleSet, WallContact, WallSet};
 
 pub const CHUNK: usize = 2048;
 
+/// A task gets at least this many chunks: a small model runs on the calling thread
+/// instead of paying a wake-up of the pool for a few microseconds of work.
+pub const MIN_CHUNKS_PER_TASK: usize = 4;
+
 /// What a pair contributes to its two particles.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PairOut {
@@ -86,6 +90,7 @@ pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs
         .contacts
         .par_chunks_mut(CHUNK)
         .zip(out.par_chunks_mut(CHUNK))
+        .with_min_len(MIN_CHUNKS_PER_TASK)
         .enumerate()
         .map(|(chunk, (cc, oo))| {
             let mut sums = ChunkSums::default();
@@ -263,6 +268,7 @@ pub fn bonds(
         .bonds
         .par_chunks_mut(CHUNK)
         .zip(out.par_chunks_mut(CHUNK))
+        .with_min_len(MIN_CHUNKS_PER_TASK)
         .enumerate()
         .map(|(chunk, (bb, oo))| {
             let mut sums = ChunkSums::default();

@@ -85,6 +85,7 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
         .zip(omega.par_chunks_mut(CHUNK))
         .zip(force.par_chunks_mut(CHUNK))
         .zip(moment.par_chunks_mut(CHUNK))
+        .with_min_len(super::forces::MIN_CHUNKS_PER_TASK)
         .enumerate()
         .map(|(c, ((((xs, vs), ws), fs), ms))| {
             let mut s = IntegrateSums::default();

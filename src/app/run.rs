@@ -1,0 +1,217 @@
+//! `shearbox run SCENE --batch`: a direct shear test without a terminal interface, and
+//! `shearbox resume DIR`. Results are written atomically; Ctrl-C writes a checkpoint and
+//! the partial results before it exits.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use shearbox::labs::direct_shear::{DirectShear, Phase};
+use shearbox::output;
+use shearbox::scene::{Overrides, Quality, Scene};
+
+use super::cli::{ResumeArgs, RunArgs};
+use super::run_outputs::{Outputs, write_results};
+
+/// A scene with the command line's overrides applied and checked.
+pub fn load_scene(args: &RunArgs) -> Result<Scene> {
+    let mut scene = Scene::load(&args.scene)?;
+    let quality = match &args.quality {
+        None => None,
+        Some(q) => Some(
+            Quality::parse(q)
+                .with_context(|| format!("--quality {q}: must be draft, standard or paper"))?,
+        ),
+    };
+    if let Some(s) = args.normal_stress
+        && !(s.is_finite() && s > 0.0)
+    {
+        bail!("--normal-stress {s}: must be a positive stress in MPa");
+    }
+    if let Some(m) = args.max_shear_mm
+        && !(m.is_finite() && m > 0.0)
+    {
+        bail!("--max-shear-mm {m}: must be a positive displacement in mm");
+    }
+    scene.apply(&Overrides {
+        normal_stress_mpa: args.normal_stress,
+        max_shear_mm: args.max_shear_mm,
+        seed: args.seed,
+        quality,
+        figures: args.figures.then_some(true),
+        checkpoint_every_mm: args.checkpoint_every,
+    });
+    scene.resolve(&args.scene)?;
+    Ok(scene)
+}
+
+pub fn out_dir(args: &RunArgs, scene: &Scene) -> PathBuf {
+    args.out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&scene.name))
+}
+
+/// Set by Ctrl-C; the run loop checks it between steps.
+fn interrupt_flag() -> Result<Arc<AtomicBool>> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let f = flag.clone();
+    ctrlc::set_handler(move || f.store(true, Ordering::SeqCst))
+        .context("cannot install the Ctrl-C handler")?;
+    Ok(flag)
+}
+
+pub fn batch(args: RunArgs) -> Result<()> {
+    let scene = load_scene(&args)?;
+    let dir = out_dir(&args, &scene);
+    let spec = scene.resolve(&args.scene)?;
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    output::atomic_write(&dir.join("scene.toml"), toml::to_string(&scene)?.as_bytes())?;
+    let stop = interrupt_flag()?;
+    eprintln!(
+        "{}: {} — {} quality, σn = {} MPa, up to {} mm of shear → {}",
+        scene.name,
+        scene.description,
+        scene.quality.name(),
+        spec.normal_stress_mpa,
+        spec.max_shear_mm,
+        dir.display()
+    );
+    let t0 = Instant::now();
+    let test = DirectShear::prepare(spec)?;
+    for (k, g) in test.genesis.iter().enumerate() {
+        eprintln!(
+            "  genesis of block {k}: {} particles, porosity {:.3}, {} bonds",
+            g.particles,
+            g.porosity,
+            g.parallel_bonds + g.contact_bonds
+        );
+        for ph in &g.phases {
+            eprintln!("    {ph}");
+        }
+    }
+    eprintln!(
+        "  specimen ready in {:.0} s: {} particles, Δt = {:.3e} s",
+        t0.elapsed().as_secs_f64(),
+        test.sim.particles.len(),
+        test.sim.dt
+    );
+    drive(test, &scene, &dir, &stop)
+}
+
+pub fn resume(args: ResumeArgs) -> Result<()> {
+    let dir = args.dir;
+    let scene_path = dir.join("scene.toml");
+    let text = std::fs::read_to_string(&scene_path)
+        .with_context(|| format!("cannot read {}", scene_path.display()))?;
+    let scene = Scene::parse(&text, &scene_path.display().to_string())?;
+    let test = read_checkpoint(&dir.join("checkpoint.json"))?;
+    eprintln!(
+        "{}: resuming at {:.3} mm of shear, step {}",
+        scene.name,
+        test.shear_disp_mm(),
+        test.sim.steps
+    );
+    let stop = interrupt_flag()?;
+    drive(test, &scene, &dir, &stop)
+}
+
+pub fn read_checkpoint(path: &Path) -> Result<DirectShear> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
+    serde_json::from_str(&text)
+        .with_context(|| format!("{} is not a Shearbox checkpoint", path.display()))
+}
+
+pub fn write_checkpoint(test: &DirectShear, dir: &Path) -> Result<PathBuf> {
+    let path = dir.join("checkpoint.json");
+    output::atomic_write(&path, serde_json::to_string(test)?.as_bytes())?;
+    Ok(path)
+}
+
+/// Steps the test to the end, printing progress, writing checkpoints and frames as the
+/// scene asks, then the results.
+fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) -> Result<()> {
+    let mut outputs = Outputs::new(scene, dir);
+    let every_ckpt = scene.output.checkpoint_every_mm;
+    let mut next_ckpt = if every_ckpt > 0.0 {
+        (test.shear_disp_mm() / every_ckpt).floor() * every_ckpt + every_ckpt
+    } else {
+        f64::INFINITY
+    };
+    let (mut last_print, mut last_steps, mut last_t) =
+        (Instant::now(), test.sim.steps, Instant::now());
+    let started = Instant::now();
+    let p0 = test.progress();
+    loop {
+        let phase = test.advance(200)?;
+        outputs.observe(&test)?;
+        if stop.load(Ordering::SeqCst) {
+            let ck = write_checkpoint(&test, dir)?;
+            write_results(&test, &mut outputs, dir)?;
+            eprintln!(
+                "interrupted: checkpoint {} and partial results written; continue with `shearbox resume {}`",
+                ck.display(),
+                dir.display()
+            );
+            std::process::exit(130);
+        }
+        if test.phase == Phase::Shearing && test.shear_disp_mm() >= next_ckpt {
+            write_checkpoint(&test, dir)?;
+            next_ckpt += every_ckpt;
+        }
+        if last_print.elapsed().as_secs_f64() >= 2.0 || phase == Phase::Finished {
+            let rate =
+                (test.sim.steps - last_steps) as f64 / last_t.elapsed().as_secs_f64().max(1e-9);
+            let done = test.progress();
+            let eta = if done > p0 {
+                started.elapsed().as_secs_f64() * (1.0 - done) / (done - p0)
+            } else {
+                f64::NAN
+            };
+            let r = test.history.last().copied().unwrap_or_default();
+            eprintln!(
+                "  {:>5.1}%  {:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
+                100.0 * done,
+                test.phase,
+                r.shear_disp_mm,
+                r.shear_stress_mpa,
+                test.normal_stress_mpa(),
+                r.normal_disp_mm,
+                r.cracks_tensile,
+                r.cracks_shear,
+                rate,
+                if eta.is_finite() {
+                    format!("{eta:.0} s")
+                } else {
+                    "—".into()
+                }
+            );
+            last_print = Instant::now();
+            last_steps = test.sim.steps;
+            last_t = Instant::now();
+        }
+        if phase == Phase::Finished {
+            break;
+        }
+    }
+    write_results(&test, &mut outputs, dir)?;
+    if every_ckpt > 0.0 {
+        write_checkpoint(&test, dir)?;
+    }
+    let s = test.summary();
+    outln!(
+        "peak τ {:.3} MPa at {:.3} mm, peak dilation {:.2}°, residual {:.3} MPa, cracks {} tensile / {} shear, {} particles, {:.0} s → {}",
+        s.peak_shear_stress_mpa,
+        s.shear_disp_at_peak_mm,
+        s.peak_dilation_deg,
+        s.residual_shear_stress_mpa,
+        s.cracks_tensile,
+        s.cracks_shear,
+        s.particles,
+        s.wall_seconds,
+        dir.display()
+    );
+    Ok(())
+}
