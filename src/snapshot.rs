@@ -23,9 +23,9 @@ use crate::step::{ForceKind, ForceView};
 pub enum FrameView {
     /// Everything: particles and walls.
     Whole,
-    /// The joint and `half_height_mm` above its highest and below its lowest point, over
-    /// the particles' horizontal extent (the sheared upper block included): the band
-    /// where the study's asperities slide, wear and shear off.
+    /// The joint and `half_height_mm` above its highest and below its lowest point,
+    /// across the trace and the specimen's particles (the sheared upper block included):
+    /// the band where the study's asperities slide, wear and shear off.
     JointBand { half_height_mm: f64 },
 }
 
@@ -56,6 +56,8 @@ pub struct FrameOptions {
     pub smooth_joints: bool,
     pub cracks: bool,
     pub crack_placement: CrackPlacement,
+    /// Only cracks that broke at or after this step (0: all of them).
+    pub cracks_from_step: u64,
     pub walls: bool,
     pub colouring: Colouring,
     pub title: Option<String>,
@@ -72,6 +74,7 @@ impl Default for FrameOptions {
             smooth_joints: true,
             cracks: true,
             crack_placement: CrackPlacement::FollowParticles,
+            cracks_from_step: 0,
             walls: true,
             colouring: Colouring::ByBlock,
             title: None,
@@ -221,7 +224,7 @@ pub fn model_frame(sim: &Simulation, trace_m: &[[f64; 2]], opts: &FrameOptions) 
         frame.smooth_joints = smooth_joints(sim, keep);
     }
     if opts.cracks {
-        frame.cracks = cracks(sim, opts.crack_placement, keep);
+        frame.cracks = cracks(sim, opts.crack_placement, opts.cracks_from_step, keep);
     }
     if opts.walls {
         frame.walls = walls(sim, keep);
@@ -229,10 +232,16 @@ pub fn model_frame(sim: &Simulation, trace_m: &[[f64; 2]], opts: &FrameOptions) 
     frame
 }
 
-/// The frame of a direct shear test, titled with its shear displacement unless the
-/// options carry a title.
+/// The frame of a direct shear test, titled with its normal stress and shear
+/// displacement unless the options carry a title. Its cracks are those of the shear
+/// phase, as the test's history counts them (bonds broken while the specimen was made and
+/// consolidated are left out), unless the options start them later still.
 pub fn shear_frame(test: &DirectShear, opts: &FrameOptions) -> ModelFrame {
-    let mut frame = model_frame(&test.sim, &test.trace, opts);
+    let mut opts = opts.clone();
+    if let Some(first) = test.history.first() {
+        opts.cracks_from_step = opts.cracks_from_step.max(first.step);
+    }
+    let mut frame = model_frame(&test.sim, &test.trace, &opts);
     if frame.title.is_none() {
         frame.title = Some(format!(
             "σ_{{n}} = {} MPa, u = {:.2} mm",
@@ -348,7 +357,12 @@ fn smooth_joints(sim: &Simulation, keep: Keep) -> Vec<Segment> {
     out
 }
 
-fn cracks(sim: &Simulation, placement: CrackPlacement, keep: Keep) -> Vec<DrawnCrack> {
+fn cracks(
+    sim: &Simulation,
+    placement: CrackPlacement,
+    from_step: u64,
+    keep: Keep,
+) -> Vec<DrawnCrack> {
     let log = &sim.cracks.cracks;
     if log.is_empty() {
         return Vec::new();
@@ -374,7 +388,7 @@ fn cracks(sim: &Simulation, placement: CrackPlacement, keep: Keep) -> Vec<DrawnC
             .map(|k| k as usize)
     };
     let mut out = Vec::with_capacity(log.len());
-    for c in log {
+    for c in log.iter().filter(|c| c.step >= from_step) {
         let kind = match c.kind {
             CrackKind::Tensile => DrawnKind::Tensile,
             CrackKind::Shear => DrawnKind::Shear,

@@ -78,7 +78,7 @@ pub(super) fn stress_range<'a>(
         .map(|r| r.shear_stress_mpa)
         .filter(|t| t.is_finite())
         .fold((0.0f64, 0.0f64), |(a, b), t| (a.min(t), b.max(t)));
-    (hi > 0.0 && lo >= -0.05 * hi).then(|| [0.0, upper_end(1.03 * hi)])
+    (hi > 0.0 && lo >= -0.02 * hi).then(|| [0.0, upper_end(1.03 * hi)])
 }
 
 /// Applies the shared axes to a (shear stress, normal displacement) pair of plots.

@@ -105,6 +105,64 @@ fn aspect(frame: &ModelFrame) -> f64 {
     if a.is_finite() && a > 0.0 { a } else { 1.0 }
 }
 
+/// Rows of snapshots, one or two to a row by their shape, each row as tall as its
+/// frames need at the cell width; fonts follow the figure's `em`.
+fn snapshot_rows(snapshots: &[Snapshot], em: f32, opts: &FigureOptions) -> Result<Vec<FigureRow>> {
+    let wide = snapshots
+        .iter()
+        .any(|s| aspect(&s.frame) >= ONE_PER_ROW_ASPECT);
+    let columns = if wide || snapshots.len() < 2 { 1 } else { 2 };
+    // The cell width as `Figure` lays it out: a gap of 0.6 em around and between cells.
+    let gap = (0.6 * em).round() as u32;
+    let inner = opts.width_px.saturating_sub(2 * gap);
+    let cell_w = (inner.saturating_sub(gap * (columns as u32 - 1)) / columns as u32).max(1);
+    let mut rows = Vec::new();
+    for (row, chunk) in snapshots.chunks(columns).enumerate() {
+        let mut height = 1;
+        let mut panels = Vec::with_capacity(columns);
+        for (k, s) in chunk.iter().enumerate() {
+            let last = row * columns + k + 1 == snapshots.len();
+            let mut frame = s.frame.clone();
+            frame.style.font_px.get_or_insert(0.9 * em);
+            // One legend, under the last snapshot: the same keys repeated would crowd
+            // the snapshots, and the counts are on the plot.
+            frame.style.legend &= last;
+            height = height.max(fitted_height(&frame, cell_w, opts.frame_height_px)?);
+            panels.push(Panel::frame(frame));
+        }
+        while panels.len() < columns {
+            panels.push(Panel {
+                content: PanelContent::Empty,
+                weight: 1.0,
+            });
+        }
+        rows.push(FigureRow::new(height, panels));
+    }
+    Ok(rows)
+}
+
+fn caption_text(snapshots: usize, title: Option<&str>) -> String {
+    let views = match snapshots {
+        0 => String::new(),
+        n => {
+            let letters = if n == 1 {
+                "(b)".to_string()
+            } else {
+                format!("(b)–({})", (b'a' + n.min(25) as u8) as char)
+            };
+            format!(
+                "; {letters} the model at the shear displacements marked ◆ (tensile cracks red, shear cracks blue, smooth joints green, contact forces black with width ∝ force)"
+            )
+        }
+    };
+    caption(
+        title,
+        &format!(
+            "(a) shear stress, normal displacement and cumulative tensile and shear cracks against shear displacement{views}."
+        ),
+    )
+}
+
 /// Fig. 22 of one run. Snapshots may be empty (the plot alone); an empty history is an
 /// error.
 pub fn fig22(
@@ -128,53 +186,8 @@ pub fn fig22(
         opts.plot_height_px,
         vec![Panel::plot(curves(history, snapshots))],
     ));
-    let wide = snapshots
-        .iter()
-        .any(|s| aspect(&s.frame) >= ONE_PER_ROW_ASPECT);
-    let columns = if wide || snapshots.len() < 2 { 1 } else { 2 };
-    let gap = (0.6 * em).round() as u32;
-    let inner = opts.width_px.saturating_sub(2 * gap);
-    let cell_w = (inner.saturating_sub(gap * (columns as u32 - 1)) / columns as u32).max(1);
-    for (row, chunk) in snapshots.chunks(columns).enumerate() {
-        let mut height = 1;
-        let mut panels = Vec::with_capacity(columns);
-        for (k, s) in chunk.iter().enumerate() {
-            let last = row * columns + k + 1 == snapshots.len();
-            let mut frame = s.frame.clone();
-            frame.style.font_px.get_or_insert(0.9 * em);
-            // One legend, under the last snapshot: the same keys repeated would crowd
-            // the snapshots, and the counts are on the plot.
-            frame.style.legend &= last;
-            height = height.max(fitted_height(&frame, cell_w, opts.frame_height_px)?);
-            panels.push(Panel::frame(frame));
-        }
-        while panels.len() < columns {
-            panels.push(Panel {
-                content: PanelContent::Empty,
-                weight: 1.0,
-            });
-        }
-        figure = figure.row(FigureRow::new(height, panels));
-    }
-    let letters = match snapshots.len() {
-        0 => String::new(),
-        1 => "(b)".into(),
-        n => format!("(b)–({})", (b'a' + n.min(25) as u8) as char),
-    };
-    let views = if snapshots.is_empty() {
-        String::new()
-    } else {
-        format!(
-            "; {letters} the model at the shear displacements marked ◆ (tensile cracks red, shear cracks blue, smooth joints green, contact forces black with width ∝ force)"
-        )
-    };
-    let text = caption(
-        opts.title.as_deref(),
-        &format!(
-            "(a) shear stress, normal displacement and cumulative tensile and shear cracks against shear displacement{views}."
-        ),
-    );
-    Ok(figure.caption(text))
+    figure.rows.extend(snapshot_rows(snapshots, em, opts)?);
+    Ok(figure.caption(caption_text(snapshots.len(), opts.title.as_deref())))
 }
 
 #[cfg(test)]
