@@ -1,34 +1,131 @@
 //! What a run writes: history.csv, cracks.csv, summary.json, and the figures the scene
-//! asks for.
+//! asks for (shear curves, a Fig. 22-like figure, model frames at the peak, the end and
+//! any displacement asked, an animation).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use serde::Serialize;
+use shearbox::figures::{self, FigureOptions, Snapshot};
 use shearbox::genesis::GenesisReport;
-use shearbox::labs::direct_shear::{DirectShear, ShearSummary};
+use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSummary};
 use shearbox::output;
 use shearbox::scene::Scene;
+use shearbox::snapshot::{self, FrameOptions, FrameView};
+use shearbox_render::ModelFrame;
 
-/// Everything a run observes while it goes (frames to draw later).
+/// Half-height of the joint-band view of frames, mm (the study's Figs. 5 and 10 show a few
+/// millimetres either side of the joint).
+const BAND_HALF_HEIGHT_MM: f64 = 6.0;
+
+/// What a run observes while it goes: the frames it will draw.
 pub struct Outputs {
-    pub figures: bool,
+    figures: bool,
     scene: String,
     quality: &'static str,
+    frames_at: Vec<f64>,
+    frame_every: f64,
+    next_series: f64,
+    peak: Option<(f64, Snapshot)>,
+    extra: Vec<Snapshot>,
+    series: Vec<ModelFrame>,
+    opts: FigureOptions,
+    frame_opts: FrameOptions,
 }
 
 impl Outputs {
     pub fn new(scene: &Scene, _dir: &Path) -> Self {
+        let o = &scene.output;
+        let mut frames_at = o.frames_at_mm.clone();
+        frames_at.sort_by(|a, b| b.total_cmp(a));
+        let opts = FigureOptions {
+            frame_width_px: o.frame_width_px,
+            frame_height_px: o.frame_height_px,
+            title: Some(format!("{} ({})", scene.description, scene.name)),
+            ..FigureOptions::default()
+        };
         Outputs {
-            figures: scene.output.figures,
+            figures: o.figures || !o.frames_at_mm.is_empty() || o.frame_every_mm > 0.0,
             scene: scene.name.clone(),
             quality: scene.quality.name(),
+            frames_at,
+            frame_every: if o.animation || o.frame_every_mm > 0.0 {
+                o.frame_every_mm.max(0.0)
+            } else {
+                0.0
+            },
+            next_series: 0.0,
+            peak: None,
+            extra: Vec::new(),
+            series: Vec::new(),
+            opts,
+            frame_opts: FrameOptions {
+                view: FrameView::JointBand {
+                    half_height_mm: BAND_HALF_HEIGHT_MM,
+                },
+                ..FrameOptions::default()
+            },
         }
     }
 
-    /// Called after every `advance`.
-    pub fn observe(&mut self, _test: &DirectShear) -> Result<()> {
+    fn snap(&self, test: &DirectShear) -> Snapshot {
+        Snapshot {
+            shear_disp_mm: test.shear_disp_mm().max(0.0),
+            frame: snapshot::shear_frame(test, &self.frame_opts),
+        }
+    }
+
+    /// Called after every `advance`: captures the frames asked for as the test passes them.
+    pub fn observe(&mut self, test: &DirectShear) -> Result<()> {
+        if !self.figures || test.phase != Phase::Shearing {
+            return Ok(());
+        }
+        let u = test.shear_disp_mm();
+        // The peak frame follows the peak: a new one whenever the stress beats the last
+        // captured peak by 1%, so a slowly rising curve is not drawn at every record.
+        if let Some(r) = test.history.last() {
+            let beat = self
+                .peak
+                .as_ref()
+                .is_none_or(|(tau, _)| r.shear_stress_mpa > 1.01 * tau);
+            if beat && r.shear_stress_mpa > 0.0 {
+                self.peak = Some((r.shear_stress_mpa, self.snap(test)));
+            }
+        }
+        while self.frames_at.last().is_some_and(|&x| u >= x) {
+            self.frames_at.pop();
+            let s = self.snap(test);
+            self.extra.push(s);
+        }
+        if self.frame_every > 0.0 && u >= self.next_series {
+            self.series.push(self.snap(test).frame);
+            self.next_series += self.frame_every;
+        }
         Ok(())
+    }
+
+    fn write_figures(&mut self, test: &DirectShear, dir: &Path) -> Result<Vec<PathBuf>> {
+        let mut snaps: Vec<Snapshot> = Vec::new();
+        if let Some((_, p)) = &self.peak {
+            snaps.push(Snapshot {
+                shear_disp_mm: p.shear_disp_mm,
+                frame: p.frame.clone(),
+            });
+        }
+        snaps.extend(self.extra.iter().map(|s| Snapshot {
+            shear_disp_mm: s.shear_disp_mm,
+            frame: s.frame.clone(),
+        }));
+        if test.history.len() > 1 {
+            snaps.push(self.snap(test));
+        }
+        snaps.sort_by(|a, b| a.shear_disp_mm.total_cmp(&b.shear_disp_mm));
+        snaps.dedup_by(|a, b| (a.shear_disp_mm - b.shear_disp_mm).abs() < 1e-9);
+        let mut written =
+            figures::write_run_figures(dir, &test.history, &snaps, &self.series, &self.opts)?;
+        let whole = snapshot::shear_frame(test, &FrameOptions::default());
+        written.push(figures::write_frame(dir, "whole", &whole, &self.opts)?);
+        Ok(written)
     }
 }
 
@@ -82,6 +179,20 @@ pub fn write_results(test: &DirectShear, outputs: &mut Outputs, dir: &Path) -> R
         genesis: &test.genesis,
     };
     output::write_json(&dir.join("summary.json"), &summary)?;
-    let _ = outputs.figures;
+    if outputs.figures && !test.history.is_empty() {
+        let files = outputs.write_figures(test, dir)?;
+        eprintln!(
+            "  figures: {}",
+            files
+                .iter()
+                .map(|f| f
+                    .file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
     Ok(())
 }
