@@ -6,7 +6,9 @@ pub mod biaxial;
 pub mod brazilian;
 pub mod calibrate;
 pub mod common;
+pub mod joint_calibration;
 pub mod direct_shear;
+pub mod normal_deformability;
 pub mod servo;
 pub mod uniaxial;
 

@@ -8,12 +8,6 @@ use crate::laws::{self, Breakage, JointRule, PairKinematics, SmoothJointProps};
 use crate::state::contacts::SideEntry;
 use crate::state::{BondSet, ContactSet, Law, ParticleSet, WallContact, WallSet};
 
-pub const CHUNK: usize = 2048;
-
-/// A task gets at least this many chunks: a small model runs on the calling thread
-/// instead of paying a wake-up of the pool for a few microseconds of work.
-pub const MIN_CHUNKS_PER_TASK: usize = 4;
-
 /// What a pair contributes to its two particles.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PairOut {
@@ -84,15 +78,16 @@ fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
 /// are handed to it too.
 pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
+    let chunk = super::parallel::chunk();
     let props = &cs.pair_props;
     let p = inp.p;
     let parts: Vec<ChunkSums> = cs
         .contacts
-        .par_chunks_mut(CHUNK)
-        .zip(out.par_chunks_mut(CHUNK))
-        .with_min_len(MIN_CHUNKS_PER_TASK)
+        .par_chunks_mut(chunk)
+        .zip(out.par_chunks_mut(chunk))
+        .with_min_len(super::parallel::min_chunks_per_task())
         .enumerate()
-        .map(|(chunk, (cc, oo))| {
+        .map(|(ci, (cc, oo))| {
             let mut sums = ChunkSums::default();
             for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
                 *o = PairOut::default();
@@ -111,7 +106,7 @@ pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs
                 let kin = kinematics(p, i, j, inp.dt);
                 if c.law == Law::Open {
                     if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
-                        sums.new_joints.push((chunk * CHUNK + k) as u32);
+                        sums.new_joints.push((ci * chunk + k) as u32);
                         continue;
                     }
                     c.law = Law::Linear;
@@ -264,13 +259,14 @@ pub fn bonds(
     energy: bool,
 ) -> ChunkSums {
     out.resize(bs.len(), PairOut::default());
+    let chunk = super::parallel::chunk();
     let parts: Vec<ChunkSums> = bs
         .bonds
-        .par_chunks_mut(CHUNK)
-        .zip(out.par_chunks_mut(CHUNK))
-        .with_min_len(MIN_CHUNKS_PER_TASK)
+        .par_chunks_mut(chunk)
+        .zip(out.par_chunks_mut(chunk))
+        .with_min_len(super::parallel::min_chunks_per_task())
         .enumerate()
-        .map(|(chunk, (bb, oo))| {
+        .map(|(c, (bb, oo))| {
             let mut sums = ChunkSums::default();
             for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
                 *o = PairOut::default();
@@ -280,7 +276,7 @@ pub fn bonds(
                 let kin = kinematics(p, b.i as usize, b.j as usize, dt);
                 let r = laws::parallel_bond::force(b, &kin);
                 if r.event != Breakage::None {
-                    sums.events.push(((chunk * CHUNK + k) as u32, r.event));
+                    sums.events.push(((c * chunk + k) as u32, r.event));
                 } else if energy {
                     sums.strain += laws::parallel_bond::strain_energy(b);
                 }

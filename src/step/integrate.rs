@@ -8,8 +8,6 @@ use super::forces::PairOut;
 use super::pair_index::PairIndex;
 use crate::state::ParticleSet;
 
-const CHUNK: usize = 2048;
-
 pub struct IntegrateInputs<'a> {
     pub contacts: &'a PairIndex,
     pub contact_out: &'a [PairOut],
@@ -63,7 +61,6 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
 }
 
 pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
-    let n = p.len();
     let ParticleSet {
         pos,
         vel,
@@ -79,17 +76,18 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
     let group = &*group;
     let (inv_mass, inv_inertia, mass) = (&*inv_mass, &*inv_inertia, &*mass);
     let has_bonds = !inp.bond_out.is_empty();
+    let chunk = super::parallel::chunk();
     let parts: Vec<IntegrateSums> = pos
-        .par_chunks_mut(CHUNK)
-        .zip(vel.par_chunks_mut(CHUNK))
-        .zip(omega.par_chunks_mut(CHUNK))
-        .zip(force.par_chunks_mut(CHUNK))
-        .zip(moment.par_chunks_mut(CHUNK))
-        .with_min_len(super::forces::MIN_CHUNKS_PER_TASK)
+        .par_chunks_mut(chunk)
+        .zip(vel.par_chunks_mut(chunk))
+        .zip(omega.par_chunks_mut(chunk))
+        .zip(force.par_chunks_mut(chunk))
+        .zip(moment.par_chunks_mut(chunk))
+        .with_min_len(super::parallel::min_chunks_per_task())
         .enumerate()
         .map(|(c, ((((xs, vs), ws), fs), ms))| {
             let mut s = IntegrateSums::default();
-            let base = c * CHUNK;
+            let base = c * chunk;
             for k in 0..xs.len() {
                 let q = base + k;
                 let mut f = inp.ext_f[q];
@@ -190,10 +188,6 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
             s
         })
         .collect();
-    debug_assert_eq!(
-        n.div_ceil(CHUNK).max(usize::from(n == 0)) >= parts.len(),
-        true
-    );
     parts
         .into_iter()
         .fold(IntegrateSums::default(), IntegrateSums::add)

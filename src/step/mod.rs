@@ -9,6 +9,7 @@ pub mod grid;
 pub mod integrate;
 pub mod neighbours;
 pub mod pair_index;
+pub mod parallel;
 pub mod timestep;
 
 use std::time::{Duration, Instant};

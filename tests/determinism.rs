@@ -1,0 +1,92 @@
+//! Determinism and exact resumption (issues 2 and 8): the same scene and seed give
+//! bit-identical results on one thread and on two, through genesis, bonding and crack
+//! formation; a run stopped, written to a checkpoint and resumed continues exactly as one
+//! that never stopped.
+
+use shearbox::labs::common::Silent;
+use shearbox::labs::direct_shear::{DirectShear, Phase};
+use shearbox::labs::uniaxial::{self, UniaxialSpec};
+use shearbox::material::RockMaterial;
+use shearbox::scene::{Quality, presets};
+
+fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    // Chunks of 64 items, one per task, so a sample of a thousand disks is really shared
+    // between two threads.
+    shearbox::step::parallel::set_granularity(64, 1);
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+#[test]
+fn a_bonded_sample_cracks_identically_on_one_and_two_threads() {
+    let run = || {
+        let mut spec = UniaxialSpec::study(RockMaterial::hawkesbury_table1(), 5);
+        spec.sample.width_mm = 6.0;
+        spec.sample.height_mm = 12.0;
+        uniaxial::run(&spec, &mut Silent).unwrap()
+    };
+    let a = in_pool(1, run);
+    let b = in_pool(2, run);
+    assert!(
+        a.cracks_tensile + a.cracks_shear > 20,
+        "the test must break bonds"
+    );
+    assert_eq!(a.records.len(), b.records.len());
+    for (x, y) in a.records.iter().zip(&b.records) {
+        assert_eq!(x.axial_stress_mpa.to_bits(), y.axial_stress_mpa.to_bits());
+        assert_eq!(x.lateral_strain.to_bits(), y.lateral_strain.to_bits());
+        assert_eq!(
+            (x.cracks_tensile, x.cracks_shear),
+            (y.cracks_tensile, y.cracks_shear)
+        );
+    }
+    assert_eq!(a.ucs_mpa.to_bits(), b.ucs_mpa.to_bits());
+}
+
+fn small_shear() -> DirectShear {
+    let mut s = presets::preset("sawtooth25-genesis").unwrap();
+    s.quality = Quality::Draft;
+    s.specimen.length_mm = 40.0;
+    s.specimen.height_mm = 16.0;
+    s.test.normal_stress_mpa = 3.0;
+    s.test.max_shear_mm = 0.6;
+    s.output.energy = true;
+    DirectShear::prepare(s.resolve("test").unwrap()).unwrap()
+}
+
+#[test]
+fn a_shear_test_resumed_from_a_checkpoint_matches_one_that_never_stopped() {
+    in_pool(2, || {
+        let mut a = small_shear();
+        while a.phase != Phase::Shearing || a.history.len() < 10 {
+            a.advance(1_000).unwrap();
+        }
+        assert_eq!(a.phase, Phase::Shearing, "stop mid-shear");
+        let saved = serde_json::to_string(&a).unwrap();
+        while a.advance(50_000).unwrap() != Phase::Finished {}
+        let mut b: DirectShear = serde_json::from_str(&saved).unwrap();
+        // Resumed in chunks of another size: records fall on fixed steps, not on calls.
+        while b.advance(7_777).unwrap() != Phase::Finished {}
+        assert!(a.history.len() > 20);
+        assert_eq!(a.history, b.history, "history after resuming");
+        assert_eq!(a.sim.particles.pos, b.sim.particles.pos);
+        assert_eq!(a.sim.cracks.cracks, b.sim.cracks.cracks);
+        assert_eq!(a.sim.energy, b.sim.energy);
+    });
+}
+
+#[test]
+fn a_shear_test_is_identical_on_one_and_two_threads() {
+    let run = || {
+        let mut t = small_shear();
+        while t.advance(100_000).unwrap() != Phase::Finished {}
+        (t.history, t.sim.cracks.cracks)
+    };
+    let (h1, c1) = in_pool(1, run);
+    let (h2, c2) = in_pool(2, run);
+    assert_eq!(h1, h2);
+    assert_eq!(c1, c2);
+}
