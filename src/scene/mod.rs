@@ -250,10 +250,7 @@ pub struct Overrides {
 
 impl Scene {
     pub fn parse(text: &str, file: &str) -> Result<Scene, SceneError> {
-        toml::from_str(text).map_err(|e| SceneError::Parse {
-            file: file.to_string(),
-            why: e.to_string().trim().replace('\n', " "),
-        })
+        toml::from_str(text).map_err(|e| toml_error(&e, text, file))
     }
 
     /// An embedded preset by name, or a TOML file.
@@ -536,6 +533,25 @@ impl Scene {
             energy: o.energy,
             consolidation_max_steps: t.consolidation_max_steps,
         })
+    }
+}
+
+/// A TOML error as one line: `file:line:column: message`.
+pub fn toml_error(e: &toml::de::Error, text: &str, file: &str) -> SceneError {
+    let at = e.span().map(|s| {
+        let before = &text[..s.start.min(text.len())];
+        let line = before.matches('\n').count() + 1;
+        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        let source = text.lines().nth(line - 1).unwrap_or("").trim();
+        format!("line {line}, column {col} (`{source}`): ")
+    });
+    SceneError::Parse {
+        file: file.to_string(),
+        why: format!(
+            "{}{}",
+            at.unwrap_or_default(),
+            e.message().trim().replace('\n', " ")
+        ),
     }
 }
 
