@@ -144,8 +144,11 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) ->
         (Instant::now(), test.sim.steps, Instant::now());
     let started = Instant::now();
     let p0 = test.progress();
+    let mut last_phase = test.phase;
     loop {
         let phase = test.advance(200)?;
+        let phase_changed = phase != last_phase;
+        last_phase = phase;
         outputs.observe(&test)?;
         if stop.load(Ordering::SeqCst) {
             let ck = write_checkpoint(&test, dir)?;
@@ -161,7 +164,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) ->
             write_checkpoint(&test, dir)?;
             next_ckpt += every_ckpt;
         }
-        if last_print.elapsed().as_secs_f64() >= 2.0 || phase == Phase::Finished {
+        if last_print.elapsed().as_secs_f64() >= 2.0 || phase_changed {
             let rate =
                 (test.sim.steps - last_steps) as f64 / last_t.elapsed().as_secs_f64().max(1e-9);
             let done = test.progress();

@@ -1,0 +1,202 @@
+//! The command-line contract (issues 4 and 8), through the real binary: the result files
+//! and their columns, one clear error line for bad input, and Ctrl-C in batch mode leaving
+//! a checkpoint and valid partial results from which `resume` finishes the run exactly as
+//! an uninterrupted one (also across thread counts).
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_shearbox");
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("shearbox-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A small, coarse saw-tooth scene: seconds of genesis, a few seconds of shear.
+fn scene(dir: &Path) -> PathBuf {
+    let p = dir.join("scene.toml");
+    std::fs::write(
+        &p,
+        "name = \"cli\"\nquality = \"draft\"\n[specimen]\nlength_mm = 40.0\nheight_mm = 16.0\n\
+         [joint]\nprofile = \"sawtooth25\"\nmethod = \"genesis\"\n[test]\nnormal_stress_mpa = 2.0\nmax_shear_mm = 1.6\n",
+    )
+    .unwrap();
+    p
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+#[test]
+fn batch_run_writes_the_promised_files_and_columns() {
+    let d = temp_dir("files");
+    let out = d.join("out");
+    let st = Command::new(BIN)
+        .args([
+            "run",
+            scene(&d).to_str().unwrap(),
+            "--batch",
+            "--max-shear-mm",
+            "0.3",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let header = read(&out.join("history.csv"))
+        .lines()
+        .next()
+        .unwrap()
+        .to_string();
+    for col in [
+        "shear_disp_mm",
+        "shear_stress_mpa",
+        "normal_disp_mm",
+        "normal_stress_mpa",
+        "cracks_tensile",
+        "cracks_shear",
+    ] {
+        assert!(
+            header.split(',').any(|c| c == col),
+            "history.csv lacks {col}: {header}"
+        );
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&out.join("summary.json"))).unwrap();
+    for key in [
+        "peak_shear_stress_mpa",
+        "shear_disp_at_peak_mm",
+        "peak_dilation_deg",
+        "residual_shear_stress_mpa",
+        "cracks_tensile",
+        "cracks_shear",
+        "particles",
+        "steps",
+        "wall_seconds",
+    ] {
+        assert!(
+            summary.get(key).is_some_and(|v| v.is_number()),
+            "summary.json lacks {key}"
+        );
+    }
+    assert_eq!(summary["finished"], true);
+}
+
+#[test]
+fn bad_input_exits_nonzero_with_one_line_naming_the_field() {
+    for (args, word) in [
+        (vec!["run", "nope-genesis", "--batch"], "nope-genesis"),
+        (
+            vec!["run", "planar-genesis", "--batch", "--quality", "ultra"],
+            "--quality",
+        ),
+        (
+            vec!["run", "planar-genesis", "--batch", "--max-shear-mm", "0"],
+            "--max-shear-mm",
+        ),
+        (
+            vec!["run", "planar-genesis", "--batch", "--max-shear-mm", "90"],
+            "max_shear_mm",
+        ),
+        (
+            vec!["run", "tests/scenes/bad/nan_velocity.toml", "--batch"],
+            "shear_velocity_m_s",
+        ),
+    ] {
+        let o = Command::new(BIN).args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?} should fail");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: one line: {err}");
+        assert!(err.contains(word), "{args:?}: should name {word}: {err}");
+    }
+}
+
+#[test]
+fn ctrl_c_checkpoints_and_resume_matches_an_uninterrupted_run() {
+    let d = temp_dir("resume");
+    let sc = scene(&d);
+    let whole = d.join("whole");
+    let st = Command::new(BIN)
+        .args([
+            "--threads",
+            "1",
+            "run",
+            sc.to_str().unwrap(),
+            "--batch",
+            "--out",
+            whole.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+
+    let cut = d.join("cut");
+    let mut child = Command::new(BIN)
+        .args([
+            "--threads",
+            "2",
+            "run",
+            sc.to_str().unwrap(),
+            "--batch",
+            "--out",
+            cut.to_str().unwrap(),
+        ])
+        .stderr(Stdio::piped())
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let pid = child.id().to_string();
+    let err = BufReader::new(child.stderr.take().unwrap());
+    let mut interrupted = false;
+    let mut log = Vec::new();
+    for line in err.lines() {
+        let line = line.unwrap();
+        if !interrupted && line.contains("Shearing") {
+            // Ctrl-C arrives as SIGINT.
+            Command::new("kill").args(["-INT", &pid]).status().unwrap();
+            interrupted = true;
+        }
+        log.push(line);
+    }
+    let status = child.wait().unwrap();
+    assert!(interrupted, "never saw the shearing phase: {log:?}");
+    assert_eq!(status.code(), Some(130), "{log:?}");
+    assert!(cut.join("checkpoint.json").exists());
+    let partial: serde_json::Value =
+        serde_json::from_str(&read(&cut.join("summary.json"))).unwrap();
+    assert_eq!(partial["finished"], false);
+    assert!(read(&cut.join("history.csv")).lines().count() >= 2);
+
+    let st = Command::new(BIN)
+        .args(["resume", cut.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    assert_eq!(
+        read(&whole.join("history.csv")),
+        read(&cut.join("history.csv")),
+        "resumed history differs"
+    );
+    assert_eq!(
+        read(&whole.join("cracks.csv")),
+        read(&cut.join("cracks.csv"))
+    );
+}
