@@ -78,6 +78,16 @@ pub fn batch(args: RunArgs) -> Result<()> {
         spec.max_shear_mm,
         dir.display()
     );
+    let inertial = shearbox::labs::direct_shear::inertial_number(
+        spec.shear_velocity_m_s,
+        spec.normal_stress_mpa * 1e6,
+        spec.specimen.material.density_kg_m3,
+    );
+    if inertial >= shearbox::labs::direct_shear::DYNAMIC_INERTIAL_NUMBER {
+        eprintln!(
+            "warning: inertial number {inertial:.2e}: this shear velocity is too fast for a quasi-static test; the summary will say so"
+        );
+    }
     let t0 = Instant::now();
     let test = DirectShear::prepare(spec)?;
     for (k, g) in test.genesis.iter().enumerate() {
@@ -204,6 +214,9 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) ->
         write_checkpoint(&test, dir)?;
     }
     let s = test.summary();
+    for w in &s.warnings {
+        eprintln!("warning: {w}");
+    }
     outln!(
         "peak τ {:.3} MPa at {:.3} mm, peak dilation {:.2}°, residual {:.3} MPa, cracks {} tensile / {} shear, {} particles, {:.0} s → {}",
         s.peak_shear_stress_mpa,

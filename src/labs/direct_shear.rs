@@ -163,6 +163,23 @@ pub struct ShearSummary {
     pub method: String,
     pub profile: String,
     pub finished: bool,
+    /// Inertial number of the shear, I = γ̇ d̄ √(ρ/σn) with γ̇ = v/(10 d̄) (a shear zone
+    /// ten disks thick): below 10⁻³ the test is quasi-static (GDR MiDi 2004), above 10⁻²
+    /// it measures inertia as much as strength.
+    pub inertial_number: f64,
+    pub quasi_static: bool,
+    /// What a reader of the numbers must know (a test too fast to be quasi-static, a run
+    /// that stopped early).
+    pub warnings: Vec<String>,
+}
+
+/// Above this inertial number a shear test is dynamic and its strength not a property
+/// of the joint.
+pub const DYNAMIC_INERTIAL_NUMBER: f64 = 1e-2;
+
+/// The inertial number of shearing at `v` under `sigma_n` (Pa) for rock of density `rho`.
+pub fn inertial_number(v: f64, sigma_n: f64, rho: f64) -> f64 {
+    0.1 * v * (rho / sigma_n).sqrt()
 }
 
 impl DirectShear {
@@ -417,6 +434,22 @@ pub fn summarise(
         finished,
         ..ShearSummary::default()
     };
+    s.inertial_number = inertial_number(
+        spec.shear_velocity_m_s,
+        spec.normal_stress_mpa * 1e6,
+        spec.specimen.material.density_kg_m3,
+    );
+    s.quasi_static = s.inertial_number < DYNAMIC_INERTIAL_NUMBER;
+    if !s.quasi_static {
+        s.warnings.push(format!(
+            "not quasi-static: inertial number {:.2e} ≥ {DYNAMIC_INERTIAL_NUMBER:.0e} (shear velocity {} m/s under {} MPa); the peak measures inertia, not the joint's strength — shear slower",
+            s.inertial_number, spec.shear_velocity_m_s, spec.normal_stress_mpa
+        ));
+    }
+    if !finished {
+        s.warnings
+            .push("the run stopped before the maximum shear displacement: partial results".into());
+    }
     let Some(last) = h.last() else { return s };
     let (k, peak) = h
         .iter()

@@ -215,8 +215,10 @@ impl Simulation {
         self.reindex();
         self.pos_ref.clone_from(&self.particles.pos);
         self.wall_ref = self.walls.walls.iter().map(|w| w.displacement).collect();
-        self.needs_rebuild = false;
+        // A refused step leaves the lists marked stale, so no later step can run on an
+        // unchecked time step.
         self.update_timestep()?;
+        self.needs_rebuild = false;
         self.pipe.times.neighbours += t0.elapsed();
         self.pipe.times.rebuilds += 1;
         Ok(())

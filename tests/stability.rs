@@ -1,0 +1,245 @@
+//! Numerical stability at the extremes (issue 8): every case runs to its end with finite
+//! numbers and bounded energy, or is refused up front with the critical value named; where
+//! the physics must fail (a shear far too fast to be quasi-static) the run says so.
+
+use shearbox::genesis::{self, GenesisSpec, polygon};
+use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSummary};
+use shearbox::material::{BondModel, RockMaterial};
+use shearbox::scene::{Quality, Scene, presets};
+use shearbox::state::{BallMaterial, ParticleSet, Wall, WallSet};
+use shearbox::{Simulation, StepConfig, StepError, TimeStep};
+
+fn boxed(w: f64, h: f64, kw: f64) -> WallSet {
+    let mut walls = WallSet::default();
+    walls.add_vessel("box", &polygon::rectangle(0.0, 0.0, w, h), kw, kw);
+    walls
+}
+
+fn finite(sim: &Simulation) -> bool {
+    sim.particles
+        .pos
+        .iter()
+        .chain(&sim.particles.vel)
+        .all(|v| v[0].is_finite() && v[1].is_finite())
+}
+
+/// A jiggling frictional packing of 400 disks squeezed by its own overlaps.
+fn packing(kn_over_ks: f64, friction: f64, safety: f64) -> Simulation {
+    let mut p = ParticleSet::default();
+    let m = p.add_material(BallMaterial::from_modulus(
+        2.8e9, kn_over_ks, friction, 2205.0,
+    ));
+    let mut rng = shearbox::rng::Rng::new(4);
+    for iy in 0..20 {
+        for ix in 0..20 {
+            let k = p.add(
+                [0.5e-3 * (ix as f64 + 0.5), 0.5e-3 * (iy as f64 + 0.5)],
+                0.26e-3 * rng.uniform_in(0.95, 1.05),
+                m,
+                0,
+            );
+            p.vel[k] = [rng.uniform_in(-0.1, 0.1), rng.uniform_in(-0.1, 0.1)];
+        }
+    }
+    let cfg = StepConfig {
+        timestep: TimeStep::Auto { safety },
+        damping: 0.0,
+        energy: true,
+        ..StepConfig::default()
+    };
+    Simulation::new(p, boxed(10e-3, 10e-3, 5.6e9), cfg)
+}
+
+/// Energy never exceeds what the start held (no walls move, nothing feeds energy in);
+/// 2% allows the leapfrog's bounded oscillation at the largest steps.
+fn assert_bounded(sim: &mut Simulation, steps: u64, what: &str) {
+    sim.step().unwrap();
+    let e0 = sim.energy.total_held();
+    for _ in 0..steps / 100 {
+        sim.run(100).unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert!(finite(sim), "{what}: non-finite state");
+        assert!(
+            sim.energy.total_held() <= 1.02 * e0,
+            "{what}: energy grew from {e0} to {}",
+            sim.energy.total_held()
+        );
+    }
+}
+
+#[test]
+fn time_step_safety_from_a_tenth_to_almost_critical() {
+    for safety in [0.1, 0.5, 0.9, 0.99] {
+        let mut sim = packing(1.45, 0.5, safety);
+        assert_bounded(&mut sim, 3000, &format!("safety {safety}"));
+    }
+}
+
+#[test]
+fn stiffness_ratios_and_frictions_at_the_extremes() {
+    for ratio in [0.5, 1.0, 10.0] {
+        assert_bounded(
+            &mut packing(ratio, 0.5, 0.8),
+            3000,
+            &format!("kn/ks {ratio}"),
+        );
+    }
+    for mu in [0.0, 10.0] {
+        assert_bounded(&mut packing(1.45, mu, 0.8), 3000, &format!("friction {mu}"));
+    }
+}
+
+#[test]
+fn a_step_above_the_critical_one_is_refused_naming_it() {
+    let mut sim = packing(1.45, 0.5, 0.8);
+    sim.config.timestep = TimeStep::Fixed(1e-3);
+    match sim.step() {
+        Err(StepError::TimestepAboveCritical { dt, critical, .. }) => {
+            assert_eq!(dt, 1e-3);
+            assert!(critical > 0.0 && critical < 1e-6, "critical {critical}");
+            let msg = sim.step().unwrap_err().to_string();
+            assert!(msg.contains("critical"), "{msg}");
+        }
+        other => panic!("expected a refusal, got {other:?}"),
+    }
+}
+
+#[test]
+fn bonds_a_hundred_times_stiffer_than_contacts_stay_stable() {
+    let mut m = RockMaterial::hawkesbury_table1();
+    if let BondModel::Parallel { modulus_gpa, .. } = &mut m.bond {
+        *modulus_gpa *= 100.0;
+    }
+    let poly = polygon::rectangle(0.0, 0.0, 4e-3, 8e-3);
+    let walls = (0..4).map(|k| vec![poly[k], poly[(k + 1) % 4]]).collect();
+    let (mut sim, rep) =
+        genesis::generate(&GenesisSpec::new(walls, 0.28e-3, 0.42e-3, m, 2)).unwrap();
+    assert!(rep.parallel_bonds > 100);
+    // Squeeze it with the top wall: the critical step re-estimated with the bonds keeps
+    // the explicit scheme stable.
+    sim.walls.walls[2].velocity = [0.0, -0.05];
+    sim.config.energy = true;
+    for _ in 0..40 {
+        sim.run(100).unwrap();
+        assert!(finite(&sim));
+    }
+    assert!(
+        sim.dt < 0.2 * 7.8e-8,
+        "the bonds must shorten the step: {}",
+        sim.dt
+    );
+    let e = sim.energy;
+    assert!(
+        e.total_held() <= e.boundary.abs() * 1.05 + e.initial,
+        "{e:?}"
+    );
+}
+
+#[test]
+fn size_ratios_one_and_three() {
+    for (dmin, dmax) in [(0.3e-3, 0.3e-3), (0.2e-3, 0.6e-3)] {
+        let poly = polygon::rectangle(0.0, 0.0, 5e-3, 5e-3);
+        let walls = (0..4).map(|k| vec![poly[k], poly[(k + 1) % 4]]).collect();
+        let (sim, rep) = genesis::generate(&GenesisSpec::new(
+            walls,
+            dmin,
+            dmax,
+            RockMaterial::hawkesbury_table1(),
+            1,
+        ))
+        .unwrap();
+        assert!(finite(&sim));
+        assert_eq!(rep.floaters_left, 0, "Dmax/Dmin {}", dmax / dmin);
+    }
+}
+
+#[test]
+fn a_single_particle_an_empty_vessel_and_a_deep_overlap() {
+    let cfg = StepConfig {
+        energy: true,
+        ..StepConfig::default()
+    };
+    // One disk bouncing in a box.
+    let mut p = ParticleSet::default();
+    let m = p.add_material(BallMaterial::from_modulus(2.8e9, 1.45, 0.5, 2205.0));
+    let k = p.add([1e-3, 1e-3], 0.2e-3, m, 0);
+    p.vel[k] = [0.3, -0.2];
+    let mut one = Simulation::new(p, boxed(2e-3, 2e-3, 5.6e9), cfg.clone());
+    assert_bounded(&mut one, 5000, "single particle");
+    // Nothing at all inside the walls.
+    let mut empty = Simulation::new(
+        ParticleSet::default(),
+        boxed(2e-3, 2e-3, 5.6e9),
+        cfg.clone(),
+    );
+    empty.run(100).unwrap();
+    // Two disks overlapping by half a radius: they fly apart, energy conserved.
+    let mut p = ParticleSet::default();
+    let m = p.add_material(BallMaterial::from_modulus(2.8e9, 1.45, 0.0, 2205.0));
+    p.add([1.0e-3, 1.0e-3], 0.2e-3, m, 0);
+    p.add([1.3e-3, 1.0e-3], 0.2e-3, m, 0);
+    let mut deep = Simulation::new(p, boxed(3e-3, 2e-3, 5.6e9), cfg);
+    // They leave at about 220 m/s, a fifth of a radius per step, so each release and wall
+    // bounce ends part-way through a step and the leapfrog's energy error is tens of per
+    // cent per impact, either sign (measured: +16% then −50% over 5000 steps). Bounded —
+    // never above 1.5 times the start, never NaN — is what such a start can promise.
+    deep.step().unwrap();
+    let e0 = deep.energy.total_held();
+    for _ in 0..50 {
+        deep.run(100).unwrap();
+        assert!(finite(&deep));
+        let e = deep.energy.total_held();
+        assert!(
+            e > 0.0 && e < 1.5 * e0,
+            "overlap by half a radius: {e0} → {e}"
+        );
+    }
+}
+
+fn shear(normal_stress: f64, velocity: f64, max_shear: f64) -> ShearSummary {
+    let mut s: Scene = presets::preset("sawtooth15-genesis").unwrap();
+    s.quality = Quality::Draft;
+    s.specimen.length_mm = 40.0;
+    s.specimen.height_mm = 16.0;
+    s.test.normal_stress_mpa = normal_stress;
+    s.test.shear_velocity_m_s = Some(velocity);
+    s.test.max_shear_mm = max_shear;
+    s.test.record_every_mm = Some(max_shear / 10.0);
+    let mut t = DirectShear::prepare(s.resolve("stability").unwrap()).unwrap();
+    while t.advance(1_000_000).unwrap() != Phase::Finished {}
+    let summary = t.summary();
+    assert!(finite(&t.sim));
+    for r in &t.history {
+        assert!(
+            r.shear_stress_mpa.is_finite()
+                && r.normal_stress_mpa.is_finite()
+                && r.normal_disp_mm.is_finite()
+        );
+    }
+    summary
+}
+
+#[test]
+fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
+    for sn in [0.01, 0.9 * 27.4] {
+        let s = shear(sn, 0.5, 0.3);
+        assert!(
+            s.peak_shear_stress_mpa.is_finite() && s.peak_shear_stress_mpa > 0.0,
+            "σn {sn}: {s:?}"
+        );
+    }
+}
+
+#[test]
+fn shear_velocity_from_a_tenth_of_a_millimetre_per_second_to_ten_metres_per_second() {
+    // 10⁻⁴ m/s for 2 µm (tens of thousands of steps): quasi-static, no warning.
+    let slow = shear(1.0, 1e-4, 0.002);
+    assert!(slow.quasi_static && slow.warnings.is_empty(), "{slow:?}");
+    // 10 m/s is not a quasi-static test: it runs, stays finite, and says so.
+    let fast = shear(1.0, 10.0, 1.0);
+    assert!(!fast.quasi_static);
+    assert!(
+        fast.warnings.iter().any(|w| w.contains("not quasi-static")),
+        "{:?}",
+        fast.warnings
+    );
+}
