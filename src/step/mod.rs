@@ -239,6 +239,11 @@ impl Simulation {
             &self.bonds,
             &self.wall_contacts,
             &self.walls,
+            if self.config.joint_rules.is_empty() {
+                &[]
+            } else {
+                &self.config.joints
+            },
         );
         let safety = match self.config.timestep {
             TimeStep::Auto { safety } => safety,

@@ -9,12 +9,15 @@ pub struct Stiffness {
     pub rotational: Vec<f64>,
 }
 
+/// `joints`: smooth-joint properties any contact may take (a joint rule can turn any
+/// new contact into one), counted where stiffer than the pair's own springs.
 pub fn stiffness_sums(
     p: &ParticleSet,
     cs: &ContactSet,
     bs: &BondSet,
     wcs: &[WallContact],
     walls: &WallSet,
+    joints: &[crate::laws::SmoothJointProps],
 ) -> Stiffness {
     let n = p.len();
     let mut kt = vec![0.0; n];
@@ -22,7 +25,11 @@ pub fn stiffness_sums(
     for c in &cs.contacts {
         let (i, j) = (c.i as usize, c.j as usize);
         let pp = cs.props(c);
-        let k = pp.kn.max(pp.ks);
+        let mut k = pp.kn.max(pp.ks);
+        for sj in joints {
+            let a = sj.area(p.radius[i], p.radius[j]);
+            k = k.max(sj.kn_per_area.max(sj.ks_per_area) * a);
+        }
         kt[i] += k;
         kt[j] += k;
         kr[i] += pp.ks * p.radius[i] * p.radius[i];
