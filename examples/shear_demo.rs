@@ -38,7 +38,7 @@ fn main() {
         record_every_mm: 0.02,
         damping: 0.7,
         energy: false,
-        consolidation_max_steps: 30000,
+        consolidation_max_steps: 30000, timestep: shearbox::TimeStep::Auto { safety: 0.8 },
     };
     let t = std::time::Instant::now();
     let mut ds = DirectShear::prepare(spec).unwrap();

@@ -243,3 +243,28 @@ fn shear_velocity_from_a_tenth_of_a_millimetre_per_second_to_ten_metres_per_seco
         fast.warnings
     );
 }
+
+#[test]
+fn a_scene_asking_for_a_step_above_critical_is_refused_or_reduced() {
+    let mut s: Scene = presets::preset("planar-genesis").unwrap();
+    s.quality = Quality::Draft;
+    s.specimen.length_mm = 30.0;
+    s.specimen.height_mm = 12.0;
+    s.test.max_shear_mm = 0.05;
+    s.test.timestep_s = Some(1e-5);
+    let err = match DirectShear::prepare(s.resolve("t").unwrap()) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("a 10 µs step must be refused"),
+    };
+    assert!(
+        err.contains("critical") && err.contains("1.0000e-5"),
+        "{err}"
+    );
+    s.test.reduce_timestep = true;
+    let t = DirectShear::prepare(s.resolve("t").unwrap()).unwrap();
+    assert!(
+        t.sim.dt < 1e-6 && t.sim.dt <= 0.8 * t.sim.dt_critical * 1.000001,
+        "reduced to {}",
+        t.sim.dt
+    );
+}

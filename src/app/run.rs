@@ -156,7 +156,19 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) ->
     let p0 = test.progress();
     let mut last_phase = test.phase;
     loop {
-        let phase = test.advance(200)?;
+        let phase = match test.advance(200) {
+            Ok(p) => p,
+            Err(e) => {
+                // A NaN or a refused step: keep what was measured before it.
+                write_results(&test, &mut outputs, dir)?;
+                return Err(anyhow::Error::new(e).context(format!(
+                    "the run stopped at {:.3} mm of shear (step {}); results so far are in {}",
+                    test.shear_disp_mm().max(0.0),
+                    test.sim.steps,
+                    dir.display()
+                )));
+            }
+        };
         let phase_changed = phase != last_phase;
         last_phase = phase;
         outputs.observe(&test)?;

@@ -37,6 +37,13 @@ pub struct ShearSpec {
     pub energy: bool,
     /// Steps allowed to bring the sample to the normal stress before shearing.
     pub consolidation_max_steps: u64,
+    /// The time step of the test (genesis always uses the automatic one).
+    #[serde(default = "auto_timestep")]
+    pub timestep: crate::TimeStep,
+}
+
+fn auto_timestep() -> crate::TimeStep {
+    crate::TimeStep::Auto { safety: 0.8 }
 }
 
 impl ShearSpec {
@@ -222,6 +229,7 @@ impl DirectShear {
         sim.wall_contacts.clear();
         sim.config.damping = spec.damping;
         sim.config.energy = spec.energy;
+        sim.config.timestep = spec.timestep;
         sim.config.rotation = true;
         sim.invalidate();
         let servo = Servo {

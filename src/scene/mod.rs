@@ -172,6 +172,12 @@ pub struct TestSection {
     pub box_gap_mm: f64,
     pub damping: f64,
     pub consolidation_max_steps: u64,
+    /// Time step (s); by default `timestep_safety` × the critical step, re-estimated as the
+    /// contacts change. A fixed step above the critical one is refused, with the critical
+    /// value named, unless `reduce_timestep` lets it be reduced.
+    pub timestep_s: Option<f64>,
+    pub timestep_safety: f64,
+    pub reduce_timestep: bool,
 }
 
 impl Default for TestSection {
@@ -186,6 +192,9 @@ impl Default for TestSection {
             box_gap_mm: 1.2,
             damping: 0.7,
             consolidation_max_steps: 200_000,
+            timestep_s: None,
+            timestep_safety: 0.8,
+            reduce_timestep: false,
         }
     }
 }
@@ -471,6 +480,25 @@ impl Scene {
         if !(t.damping.is_finite() && t.damping >= 0.0 && t.damping < 1.0) {
             return Err(field("test.damping", &t.damping, "must lie in [0, 1)"));
         }
+        let timestep = match t.timestep_s {
+            None => {
+                let sf = t.timestep_safety;
+                if !(sf.is_finite() && sf > 0.0 && sf < 1.0) {
+                    return Err(field("test.timestep_safety", &sf, "must lie in (0, 1)"));
+                }
+                crate::TimeStep::Auto { safety: sf }
+            }
+            Some(dt) => {
+                if !(dt.is_finite() && dt > 0.0 && dt < 1e-3) {
+                    return Err(field("test.timestep_s", &dt, "must lie in (0, 1e-3) s"));
+                }
+                if t.reduce_timestep {
+                    crate::TimeStep::AtMost(dt)
+                } else {
+                    crate::TimeStep::Fixed(dt)
+                }
+            }
+        };
         if t.consolidation_max_steps == 0 {
             return Err(field(
                 "test.consolidation_max_steps",
@@ -532,6 +560,7 @@ impl Scene {
             damping: t.damping,
             energy: o.energy,
             consolidation_max_steps: t.consolidation_max_steps,
+            timestep,
         })
     }
 }

@@ -11,6 +11,8 @@ pub enum TimeStep {
     Fixed(f64),
     /// `safety` × the critical step, re-estimated at every neighbour rebuild.
     Auto { safety: f64 },
+    /// This step (s), reduced to 0.8 × the critical step whenever that is smaller.
+    AtMost(f64),
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

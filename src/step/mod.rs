@@ -247,7 +247,7 @@ impl Simulation {
         );
         let safety = match self.config.timestep {
             TimeStep::Auto { safety } => safety,
-            TimeStep::Fixed(_) => 1.0,
+            TimeStep::Fixed(_) | TimeStep::AtMost(_) => 1.0,
         };
         if let Some(target) = self.config.density_scaling {
             timestep::scale_densities(
@@ -288,6 +288,14 @@ impl Simulation {
                     });
                 }
                 self.dt = dt;
+            }
+            TimeStep::AtMost(dt) => {
+                if !(dt > 0.0 && dt.is_finite()) {
+                    return Err(StepError::Config(format!(
+                        "timestep {dt} s must be positive"
+                    )));
+                }
+                self.dt = dt.min(0.8 * self.dt_critical);
             }
         }
         Ok(())
