@@ -14,15 +14,17 @@ pub struct Cli {
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long, global = true)]
     pub threads: Option<usize>,
+    /// Without a command, the terminal workbench opens on its home screen.
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// List the embedded scenes, one per line, the name first.
     Presets,
-    /// Run a direct shear test: an embedded preset by name or a TOML scene file.
+    /// Run a direct shear test: an embedded preset by name or a TOML scene file, live in
+    /// the terminal workbench (or headless with --batch).
     Run(RunArgs),
     /// Continue an interrupted batch run from its checkpoint.
     Resume(ResumeArgs),

@@ -21,6 +21,7 @@ mod presets;
 mod profiles;
 mod run;
 mod run_outputs;
+mod tui;
 
 use anyhow::Result;
 use clap::Parser;
@@ -41,14 +42,17 @@ pub fn main() -> Result<()> {
     pool.install(|| dispatch(cli.command))
 }
 
-fn dispatch(command: Command) -> Result<()> {
+fn dispatch(command: Option<Command>) -> Result<()> {
+    let Some(command) = command else {
+        return tui::home();
+    };
     match command {
         Command::Presets => presets::run(),
         Command::Run(args) => {
             if args.batch {
                 run::batch(args)
             } else {
-                anyhow::bail!("the terminal interface is not wired up yet: add --batch")
+                tui::run(args)
             }
         }
         Command::Resume(args) => run::resume(args),
