@@ -131,7 +131,12 @@ impl Pane {
 
 impl Drop for Pane {
     fn drop(&mut self) {
+        // tmux leaves its socket file behind when the server is killed.
+        let socket = self.format("#{socket_path}");
         let _ = self.tmux(&["kill-server"]);
+        if !socket.is_empty() {
+            let _ = std::fs::remove_file(socket);
+        }
     }
 }
 
