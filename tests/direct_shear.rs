@@ -7,7 +7,12 @@
 use shearbox::labs::direct_shear::{DirectShear, NormalLoading, Phase, ShearRecord, ShearSummary};
 use shearbox::scene::{Quality, presets};
 
-fn run(preset: &str, normal_stress: f64, max_shear: f64, tweak: impl FnOnce(&mut shearbox::scene::Scene)) -> (Vec<ShearRecord>, ShearSummary) {
+fn run(
+    preset: &str,
+    normal_stress: f64,
+    max_shear: f64,
+    tweak: impl FnOnce(&mut shearbox::scene::Scene),
+) -> (Vec<ShearRecord>, ShearSummary) {
     let mut s = presets::preset(preset).unwrap();
     s.quality = Quality::Draft;
     s.specimen.length_mm = 60.0;
@@ -23,7 +28,11 @@ fn run(preset: &str, normal_stress: f64, max_shear: f64, tweak: impl FnOnce(&mut
 }
 
 fn mean(rs: &[ShearRecord], from: f64, to: f64, f: fn(&ShearRecord) -> f64) -> f64 {
-    let v: Vec<f64> = rs.iter().filter(|r| r.shear_disp_mm >= from && r.shear_disp_mm <= to).map(f).collect();
+    let v: Vec<f64> = rs
+        .iter()
+        .filter(|r| r.shear_disp_mm >= from && r.shear_disp_mm <= to)
+        .map(f)
+        .collect();
     v.iter().sum::<f64>() / v.len() as f64
 }
 
@@ -31,17 +40,31 @@ fn mean(rs: &[ShearRecord], from: f64, to: f64, f: fn(&ShearRecord) -> f64) -> f
 fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     let (h, s) = run("planar-genesis", 1.0, 1.5, |_| {});
     let plateau = mean(&h, 0.5, 1.5, |r| r.shear_stress_mpa);
-    eprintln!("planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm", s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm);
+    eprintln!(
+        "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
+        s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
+    );
     // μ_j = 0.78. With 1 mm disks only ~20 pairs cross a 60 mm joint at a time and each new
     // pair's shear spring starts unloaded, so the mean mobilised friction sits a few per
     // cent below μ_j and ripples by about ±10% (measured 0.69–0.78 on 100 mm specimens).
-    assert!((plateau / 0.78 - 0.93).abs() < 0.1, "plateau τ/σn = {plateau}");
+    assert!(
+        (plateau / 0.78 - 0.93).abs() < 0.1,
+        "plateau τ/σn = {plateau}"
+    );
     // A flat plateau: the peak stays within 20% of the mean of the plateau (the ripple).
-    assert!(s.peak_shear_stress_mpa < 1.2 * plateau, "peak {} vs plateau {plateau}", s.peak_shear_stress_mpa);
+    assert!(
+        s.peak_shear_stress_mpa < 1.2 * plateau,
+        "peak {} vs plateau {plateau}",
+        s.peak_shear_stress_mpa
+    );
     assert!((s.residual_shear_stress_mpa / plateau - 1.0).abs() < 0.15);
     // Negligible dilation: a smooth joint between flat faces does not ride up. 0.05 mm is
     // one twentieth of a disk diameter.
-    assert!(s.max_normal_disp_mm < 0.05, "dilation {} mm", s.max_normal_disp_mm);
+    assert!(
+        s.max_normal_disp_mm < 0.05,
+        "dilation {} mm",
+        s.max_normal_disp_mm
+    );
 }
 
 #[test]
@@ -58,13 +81,29 @@ fn smooth_joint_in_one_assembly_locks_up_past_dmin() {
     // with the other block and lock, as the study's Figs. 9–10: shear stress and dilation
     // rise.
     let before = mean(&h, 0.15, 0.6, |r| r.shear_stress_mpa);
-    let dn_before = h.iter().filter(|r| r.shear_disp_mm <= 0.6).map(|r| r.normal_disp_mm).fold(f64::MIN, f64::max);
-    let after_peak = h.iter().filter(|r| r.shear_disp_mm > 0.8).map(|r| r.shear_stress_mpa).fold(f64::MIN, f64::max);
+    let dn_before = h
+        .iter()
+        .filter(|r| r.shear_disp_mm <= 0.6)
+        .map(|r| r.normal_disp_mm)
+        .fold(f64::MIN, f64::max);
+    let after_peak = h
+        .iter()
+        .filter(|r| r.shear_disp_mm > 0.8)
+        .map(|r| r.shear_stress_mpa)
+        .fold(f64::MIN, f64::max);
     let dn_after = h.iter().map(|r| r.normal_disp_mm).fold(f64::MIN, f64::max);
-    eprintln!("smooth joint: τ before Dmin {before:.3}, max after {after_peak:.3}; dn before {dn_before:.4}, max {dn_after:.4}; {s:?}");
+    eprintln!(
+        "smooth joint: τ before Dmin {before:.3}, max after {after_peak:.3}; dn before {dn_before:.4}, max {dn_after:.4}; {s:?}"
+    );
     assert!(dn_before < 0.03, "dilation before Dmin: {dn_before}");
-    assert!(dn_after > dn_before + 0.1, "no dilation from interlocking: {dn_before} then {dn_after}");
-    assert!(after_peak > 1.1 * before, "no lock-up: {before} then {after_peak}");
+    assert!(
+        dn_after > dn_before + 0.1,
+        "no dilation from interlocking: {dn_before} then {dn_after}"
+    );
+    assert!(
+        after_peak > 1.1 * before,
+        "no lock-up: {before} then {after_peak}"
+    );
 }
 
 #[test]
@@ -74,8 +113,16 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
     // τ = 0.82 σn + 0.28 MPa, i.e. 0.69 MPa at 0.5 MPa) and dilates.
     let (_, s) = run("planar-bond-removal", 0.5, 1.0, |_| {});
     eprintln!("bond removal: {s:?}");
-    assert!(s.peak_shear_stress_mpa > 0.5 * 0.78, "peak {}", s.peak_shear_stress_mpa);
-    assert!(s.max_normal_disp_mm > 0.05, "dilation {}", s.max_normal_disp_mm);
+    assert!(
+        s.peak_shear_stress_mpa > 0.5 * 0.78,
+        "peak {}",
+        s.peak_shear_stress_mpa
+    );
+    assert!(
+        s.max_normal_disp_mm > 0.05,
+        "dilation {}",
+        s.max_normal_disp_mm
+    );
 }
 
 #[test]
@@ -89,11 +136,20 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     let patton = patton.to_radians().tan();
     let plateau = mean(&h, 0.5, 1.5, |r| r.shear_stress_mpa);
     // Sliding up the teeth: dilation at the asperity angle, within 4° (disk-scale bumps).
-    let dil = ((h.last().unwrap().normal_disp_mm - mean(&h, 0.45, 0.55, |r| r.normal_disp_mm)) / (h.last().unwrap().shear_disp_mm - 0.5)).atan().to_degrees();
-    eprintln!("saw-tooth 15° at 1 MPa: plateau {plateau:.3} vs Patton {patton:.3}, dilation angle {dil:.1}°, cracks {}/{}", s.cracks_tensile, s.cracks_shear);
+    let dil = ((h.last().unwrap().normal_disp_mm - mean(&h, 0.45, 0.55, |r| r.normal_disp_mm))
+        / (h.last().unwrap().shear_disp_mm - 0.5))
+        .atan()
+        .to_degrees();
+    eprintln!(
+        "saw-tooth 15° at 1 MPa: plateau {plateau:.3} vs Patton {patton:.3}, dilation angle {dil:.1}°, cracks {}/{}",
+        s.cracks_tensile, s.cracks_shear
+    );
     assert!((plateau / patton - 1.0).abs() < 0.15);
     assert!((dil - 15.0).abs() < 4.0);
-    assert!(s.cracks_tensile + s.cracks_shear < 20, "sliding should break few bonds");
+    assert!(
+        s.cracks_tensile + s.cracks_shear < 20,
+        "sliding should break few bonds"
+    );
 }
 
 #[test]
@@ -104,7 +160,11 @@ fn sawtooth15_shears_asperities_off_at_high_normal_stress() {
     // tension, §9), and the dilation angle at the peak falls well below i = 15°.
     assert!(s.cracks_tensile + s.cracks_shear > 30);
     assert!(s.cracks_tensile > s.cracks_shear);
-    assert!(s.peak_dilation_deg < 12.0, "peak dilation {}", s.peak_dilation_deg);
+    assert!(
+        s.peak_dilation_deg < 12.0,
+        "peak dilation {}",
+        s.peak_dilation_deg
+    );
 }
 
 #[test]
@@ -116,7 +176,10 @@ fn constant_normal_stiffness_raises_the_normal_stress_with_dilation() {
     });
     let last = h.last().unwrap();
     let expected = 1.0 + k * last.normal_disp_mm;
-    eprintln!("CNS: dn {:.4} mm, σn {:.4} vs {expected:.4} MPa", last.normal_disp_mm, last.normal_stress_mpa);
+    eprintln!(
+        "CNS: dn {:.4} mm, σn {:.4} vs {expected:.4} MPa",
+        last.normal_disp_mm, last.normal_stress_mpa
+    );
     assert!(last.normal_disp_mm > 0.1, "the saw-tooth must dilate");
     // The servo tracks its moving target to within 5% (it lags by a few steps).
     assert!((last.normal_stress_mpa / expected - 1.0).abs() < 0.05);

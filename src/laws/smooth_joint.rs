@@ -4,12 +4,16 @@
 //! The contact lives while the two circles overlap, so disks slide through each other
 //! along the joint instead of riding over one another.
 //!
-//! U_n is the interpenetration of the two joint surfaces along the joint normal,
-//! R_i + R_j − (x_j − x_i)·n̂_j: the normal displacement accumulated from the moment both
-//! disks touched the joint plane (PFC's surface gap), measured from the centres. Starting
-//! a new contact at U_n = 0 instead would drop the load of every pair that slides apart
-//! and make a block under constant normal load sink without end as it slides; and disk
-//! spin, which moves no surface towards the joint, does not change it.
+//! U_n is accumulated from the translations of the two disks along n̂_j (disk spin moves
+//! no surface towards the joint). Where it starts depends on how the joint was made:
+//! - a joint cut through one assembly (bond removal's cousin, the study's method 2) has
+//!   no surfaces, only the packing at the moment the joint was installed or the contact
+//!   formed: U_n starts at zero then, as in PFC;
+//! - the two blocks of shear box genesis each had their joint face shaped flat on the
+//!   profile by a vessel wall, so U_n is the interpenetration of those faces,
+//!   R_i + R_j − (x_j − x_i)·n̂_j (zero for two disks that both touch the profile). Starting
+//!   such contacts at zero would drop the load of every pair that slides apart and make a
+//!   block under constant normal load sink without end as it slides.
 
 use serde::{Deserialize, Serialize};
 
@@ -66,7 +70,11 @@ pub fn force(
     let area = props.area(ri, rj);
     let m = s.normal;
     let tm = [-m[1], m[0]];
-    s.un = surface_overlap(ri, rj, k, m);
+    if s.geometric {
+        s.un = surface_overlap(ri, rj, k, m);
+    } else {
+        s.un -= k.du[0] * m[0] + k.du[1] * m[1];
+    }
     let du_s = k.du[0] * tm[0] + k.du[1] * tm[1];
     if s.un <= 0.0 {
         s.fs = 0.0;
@@ -197,6 +205,7 @@ impl JointRule {
             normal,
             un: 0.0,
             fs: 0.0,
+            geometric: matches!(self, JointRule::BlockInterface { .. }),
         })
     }
 }
@@ -294,6 +303,7 @@ mod tests {
             normal: [0.0, 1.0],
             un: 0.0,
             fs: 0.0,
+            geometric: true,
         };
         // j above i, sheared sideways by 0.1 mm in one step.
         let k = PairKinematics::new(

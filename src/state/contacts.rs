@@ -14,6 +14,11 @@ pub struct SmoothJointState {
     pub normal: [f64; 2],
     pub un: f64,
     pub fs: f64,
+    /// U_n read from the surfaces' geometry (blocks whose joint faces were shaped on the
+    /// profile) rather than accumulated from zero when the contact formed (a joint cut
+    /// through one assembly). See `laws::smooth_joint`.
+    #[serde(default)]
+    pub geometric: bool,
 }
 
 /// Contact bond state: a bond at the contact point that carries tension and forbids
