@@ -147,6 +147,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     );
     let t0 = Instant::now();
     let mut log = String::new();
+    let out_path = args.out.clone();
     let mut on_iteration = |it: &calibrate::Iteration| {
         let m = &it.measured;
         let mat = it.material.as_ref().expect("iteration material");
@@ -167,6 +168,19 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         eprintln!("{line}  [{:.0} s]", t0.elapsed().as_secs_f64());
         log.push_str(&line);
         log.push('\n');
+        // A calibration takes hours: every iteration's material is saved as it finishes,
+        // marked unverified, so an interrupted calibration leaves its best guess.
+        if let Ok(text) = toml::to_string(mat) {
+            let note = format!(
+                "# Unverified: iteration {} of a calibration in progress.\n{log_so_far}{text}",
+                it.number,
+                log_so_far = log.lines().map(|l| format!("# {l}\n")).collect::<String>()
+            );
+            let _ = output::atomic_write(
+                &out_path.with_extension("in-progress.toml"),
+                note.as_bytes(),
+            );
+        }
     };
     let result = calibrate::calibrate(
         &base,

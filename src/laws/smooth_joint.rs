@@ -107,16 +107,22 @@ pub fn surface_overlap(ri: f64, rj: f64, k: &PairKinematics, m: [f64; 2]) -> f64
     ri + rj - k.dist * (k.n[0] * m[0] + k.n[1] * m[1])
 }
 
-pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJointState) -> f64 {
+/// Elastic energy of the joint springs, with the normal stiffness as the onset ramp has
+/// it now, so a new contact's energy starts at zero as its force does.
+pub fn strain_energy(
+    props: &SmoothJointProps,
+    ri: f64,
+    rj: f64,
+    circle_overlap: f64,
+    s: &SmoothJointState,
+) -> f64 {
     if s.un <= 0.0 {
         return 0.0;
     }
     let area = props.area(ri, rj);
-    let kn = props.kn_per_area * area;
+    let kn = props.kn_per_area * area * onset(ri, rj, circle_overlap);
     let ks = props.ks_per_area * area;
-    let fn_ = kn * s.un;
-    // (Strain energy of the full spring: the onset ramp acts over a sliver of overlap.)
-    0.5 * fn_ * fn_ / kn + 0.5 * s.fs * s.fs / ks
+    0.5 * kn * s.un * s.un + 0.5 * s.fs * s.fs / ks
 }
 
 /// Which new contacts become smooth joints. Evaluated once, when a pair starts to touch

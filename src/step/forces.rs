@@ -205,7 +205,7 @@ pub fn side_laws(
             r.mj = 0.0;
         }
         if inp.energy {
-            sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, &e.state);
+            sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, kin.overlap, &e.state);
         }
         sums.touching += 1;
         sums.dissipated += r.dissipated;
