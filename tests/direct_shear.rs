@@ -185,3 +185,31 @@ fn constant_normal_stiffness_raises_the_normal_stress_with_dilation() {
     assert!((last.normal_stress_mpa / expected - 1.0).abs() < 0.05);
     let _ = NormalLoading::Cnl;
 }
+
+#[test]
+fn the_energy_ledger_balances_through_a_shear_test() {
+    let mut s = presets::preset("sawtooth25-genesis").unwrap();
+    s.quality = Quality::Draft;
+    s.specimen.length_mm = 60.0;
+    s.specimen.height_mm = 24.0;
+    s.test.normal_stress_mpa = 2.0;
+    s.test.max_shear_mm = 1.0;
+    s.output.energy = true;
+    let mut t = DirectShear::prepare(s.resolve("energy").unwrap()).unwrap();
+    while t.advance(1_000_000).unwrap() != Phase::Finished {}
+    let e = t.sim.energy;
+    eprintln!("ledger {e:?}, relative error {:.4}", e.relative_error());
+    assert!(
+        e.damping >= 0.0 && e.friction >= 0.0,
+        "losses are losses: {e:?}"
+    );
+    assert!(e.boundary > 0.0, "the box does work on the specimen");
+    // Central differences with contacts that form and break, bonds that snap and a servo
+    // close the ledger to a few per cent of the energy that flowed (the gas and the damped
+    // compression in engine_core close to 0.3%); 5% catches a missing term.
+    assert!(
+        e.relative_error() < 0.05,
+        "balance error {}",
+        e.relative_error()
+    );
+}

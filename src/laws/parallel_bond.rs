@@ -44,9 +44,12 @@ pub fn force(b: &mut ParallelBond, k: &PairKinematics) -> PairForce {
         Breakage::None
     };
     if event != Breakage::None {
+        // The bond's elastic energy leaves the system as the crack opens.
+        let released = strain_energy(b);
         b.broken = true;
         return PairForce {
             event,
+            dissipated: released,
             ..PairForce::default()
         };
     }

@@ -11,6 +11,9 @@ pub struct EnergyLedger {
     pub friction: f64,
     /// Cumulative energy removed by local damping (positive).
     pub damping: f64,
+    /// Cumulative elastic energy released by broken bonds.
+    #[serde(default)]
+    pub fracture: f64,
     /// Cumulative work done on the particles by the walls.
     pub boundary: f64,
     /// Cumulative work done by gravity.
@@ -23,7 +26,7 @@ pub struct EnergyLedger {
 impl EnergyLedger {
     /// Held + dissipated − (initial + supplied): zero for an exact scheme.
     pub fn balance_error(&self) -> f64 {
-        (self.kinetic + self.strain + self.friction + self.damping)
+        (self.kinetic + self.strain + self.friction + self.damping + self.fracture)
             - (self.initial + self.boundary + self.gravity)
     }
 

@@ -276,6 +276,7 @@ pub fn bonds(
                 let kin = kinematics(p, b.i as usize, b.j as usize, dt);
                 let r = laws::parallel_bond::force(b, &kin);
                 if r.event != Breakage::None {
+                    sums.dissipated += r.dissipated;
                     sums.events.push(((c * chunk + k) as u32, r.event));
                 } else if energy {
                     sums.strain += laws::parallel_bond::strain_energy(b);

@@ -32,6 +32,8 @@ pub struct IntegrateSums {
     /// exact for linear springs.
     pub kinetic: f64,
     pub damping_work: f64,
+    /// Work of the damping forces on the motion of their frames (see `StepConfig`).
+    pub frame_work: f64,
     pub gravity_work: f64,
     /// First particle whose new state is not finite, if any.
     pub non_finite: Option<usize>,
@@ -42,6 +44,7 @@ impl IntegrateSums {
         self.max_disp2 = self.max_disp2.max(o.max_disp2);
         self.kinetic += o.kinetic;
         self.damping_work += o.damping_work;
+        self.frame_work += o.frame_work;
         self.gravity_work += o.gravity_work;
         self.non_finite = self.non_finite.or(o.non_finite);
         self
@@ -126,12 +129,15 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
                 ms[k] = m;
                 let im = inv_mass[q];
                 let v_old = vs[k];
-                let fd = if inp.damping > 0.0 {
-                    let frame = inp
-                        .damping_frames
+                let frame = if inp.damping > 0.0 {
+                    inp.damping_frames
                         .get(group[q] as usize)
                         .copied()
-                        .unwrap_or([0.0; 2]);
+                        .unwrap_or([0.0; 2])
+                } else {
+                    [0.0; 2]
+                };
+                let fd = if inp.damping > 0.0 {
                     [
                         damped(f[0], v_old[0] - frame[0], inp.damping),
                         damped(f[1], v_old[1] - frame[1], inp.damping),
@@ -175,7 +181,13 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
                 if inp.energy && im > 0.0 {
                     let vm = [0.5 * (v_old[0] + v_new[0]), 0.5 * (v_old[1] + v_new[1])];
                     s.kinetic += 0.5 / im * (v_old[0] * v_new[0] + v_old[1] * v_new[1]);
-                    s.damping_work += ((fd[0] - f[0]) * vm[0] + (fd[1] - f[1]) * vm[1]) * inp.dt;
+                    // The damping force dissipates on the velocity relative to its frame;
+                    // on the frame's own motion it exchanges work with whatever drives
+                    // the frame (the shear box), which the ledger books as boundary work.
+                    let d = [fd[0] - f[0], fd[1] - f[1]];
+                    s.damping_work +=
+                        (d[0] * (vm[0] - frame[0]) + d[1] * (vm[1] - frame[1])) * inp.dt;
+                    s.frame_work += (d[0] * frame[0] + d[1] * frame[1]) * inp.dt;
                     if let Some(g) = inp.gravity {
                         s.gravity_work += mass[q] * (g[0] * vm[0] + g[1] * vm[1]) * inp.dt;
                     }

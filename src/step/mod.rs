@@ -472,6 +472,8 @@ impl Simulation {
             } else {
                 e.friction += csum.dissipated + wsum.dissipated;
                 e.damping -= isum.damping_work;
+                e.fracture += bsum.dissipated;
+                e.boundary += isum.frame_work;
                 e.boundary += boundary_work;
                 e.gravity += isum.gravity_work;
             }
