@@ -22,5 +22,6 @@ pub mod scene;
 pub mod snapshot;
 pub mod state;
 pub mod step;
+pub mod study;
 
 pub use step::{Simulation, StepConfig, StepError, TimeStep};

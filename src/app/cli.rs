@@ -36,6 +36,9 @@ pub enum Command {
     Profiles(ProfilesArgs),
     /// Measure speed and scaling (engine, figures).
     Bench(BenchArgs),
+    /// Run a validation study (profiles × methods × normal stresses × seeds) over the
+    /// cores, resumably, and write its tables, figures and REPORT.md.
+    Study(super::study::StudyArgs),
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]

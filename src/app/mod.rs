@@ -21,6 +21,7 @@ mod presets;
 mod profiles;
 mod run;
 mod run_outputs;
+mod study;
 mod tui;
 
 use anyhow::Result;
@@ -60,5 +61,6 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Command::Calibrate(args) => lab::calibrate(args),
         Command::Profiles(args) => profiles::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Study(args) => study::run(args),
     }
 }

@@ -1,0 +1,121 @@
+//! The study's published findings (paper.md §1, §6, §9) beside what this study measured,
+//! each with a verdict. A finding is only listed for a group the study reported on (by
+//! profile and method) and judged with the tolerance written in its text; where the
+//! paper's words are qualitative ("slight", "very small") the tolerance is ours and says so.
+
+mod contrasts;
+mod jrc;
+mod sawtooth;
+
+use serde::Serialize;
+
+use super::analysis::{ProfileKind, RunRow, profile_kind};
+use super::envelopes::EnvelopeRow;
+use super::results::RunResult;
+use crate::criteria::fit_line;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Verdict {
+    Agrees,
+    Differs,
+    /// The sweep cannot tell (a stress not run, too few points).
+    NotJudged,
+}
+
+impl Verdict {
+    pub fn mark(self) -> &'static str {
+        match self {
+            Verdict::Agrees => "agrees",
+            Verdict::Differs => "differs",
+            Verdict::NotJudged => "not judged",
+        }
+    }
+
+    fn of(ok: bool) -> Verdict {
+        if ok {
+            Verdict::Agrees
+        } else {
+            Verdict::Differs
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Finding {
+    /// A group (`sawtooth15-genesis`) or a set of them (`saw-tooth joints, genesis`).
+    pub scope: String,
+    pub published: String,
+    pub measured: String,
+    pub verdict: Verdict,
+}
+
+/// One group's rows and results, in plan order.
+struct Group<'a> {
+    name: &'a str,
+    profile: &'a str,
+    method: &'a str,
+    rows: Vec<&'a RunRow>,
+    results: Vec<&'a RunResult>,
+    envelope: &'a EnvelopeRow,
+}
+
+fn pct(x: f64) -> String {
+    format!("{:+.1}%", 100.0 * x)
+}
+
+fn num(x: f64) -> String {
+    let s = format!("{x:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
+}
+
+/// Slope of y against σn over the group's runs, if there are two distinct σn.
+fn trend(rows: &[&RunRow], y: impl Fn(&RunRow) -> f64) -> Option<f64> {
+    let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.normal_stress_mpa, y(r))).collect();
+    fit_line(&pts).ok().map(|l| l.slope)
+}
+
+fn finding(scope: &str, published: &str, measured: String, verdict: Verdict) -> Finding {
+    Finding {
+        scope: scope.to_string(),
+        published: published.to_string(),
+        measured,
+        verdict,
+    }
+}
+
+/// Every finding the study published that this study's groups can be held against.
+pub fn findings(rows: &[RunRow], results: &[RunResult], envelopes: &[EnvelopeRow]) -> Vec<Finding> {
+    let groups: Vec<Group> = envelopes
+        .iter()
+        .map(|e| {
+            let idx: Vec<usize> = (0..rows.len())
+                .filter(|&k| rows[k].profile == e.profile && rows[k].method == e.method)
+                .collect();
+            Group {
+                name: &e.group,
+                profile: &e.profile,
+                method: &e.method,
+                rows: idx.iter().map(|&k| &rows[k]).collect(),
+                results: idx.iter().map(|&k| &results[k]).collect(),
+                envelope: e,
+            }
+        })
+        .collect();
+    let mut out = Vec::new();
+    for g in &groups {
+        match (profile_kind(g.profile), g.method) {
+            (Some(ProfileKind::SawTooth { base_angle_deg }), "genesis") => {
+                sawtooth::findings(g, base_angle_deg, &mut out)
+            }
+            (Some(ProfileKind::Jrc { .. }), "genesis") => jrc::findings(g, &mut out),
+            (Some(ProfileKind::Planar), "genesis") => contrasts::planar_genesis(g, &mut out),
+            (Some(ProfileKind::Planar), "smooth-joint") => contrasts::smooth_joint(g, &mut out),
+            (_, "bond-removal") => contrasts::bond_removal(g, &mut out),
+            _ => {}
+        }
+    }
+    sawtooth::across(&groups, &mut out);
+    jrc::across(&groups, &mut out);
+    out
+}

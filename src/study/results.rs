@@ -1,0 +1,46 @@
+//! The finished runs of a plan, read back from their folders: the report is made from
+//! what is on disk, so it is the same whether the runs finished now or in an earlier,
+//! interrupted session.
+
+use std::path::Path;
+
+use super::StudyError;
+use super::plan::{Plan, PlannedRun};
+use super::run_files;
+use crate::labs::direct_shear::{ShearRecord, ShearSummary};
+
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    pub run: PlannedRun,
+    pub summary: ShearSummary,
+    pub history: Vec<ShearRecord>,
+}
+
+impl RunResult {
+    pub fn joint_length_mm(&self) -> f64 {
+        self.run.spec.specimen.length_mm
+    }
+
+    pub fn mean_diameter_mm(&self) -> f64 {
+        let s = &self.run.spec.specimen;
+        0.5 * (s.dmin_mm + s.dmax_mm)
+    }
+}
+
+/// The finished runs in plan order, and the names of the planned runs not finished.
+pub fn collect(plan: &Plan, out: &Path) -> Result<(Vec<RunResult>, Vec<String>), StudyError> {
+    let mut done = Vec::new();
+    let mut missing = Vec::new();
+    for run in &plan.runs {
+        let dir = plan.run_dir(out, run);
+        match run_files::read_summary(&dir) {
+            Some(summary) => done.push(RunResult {
+                run: run.clone(),
+                summary,
+                history: run_files::read_history(&dir)?,
+            }),
+            None => missing.push(run.name.clone()),
+        }
+    }
+    Ok((done, missing))
+}

@@ -1,0 +1,315 @@
+//! Runs a plan: the runs not yet finished are spread over worker threads (one per core by
+//! default), each run on its own rayon pool of `threads / workers` threads (one thread
+//! when there are at least as many runs as cores). The engine's results do not depend on
+//! the thread count, so neither does a study's.
+//!
+//! Resuming: a run whose folder holds a finished `summary.json` of the same scene is not
+//! run again. An unfinished run continues from its `checkpoint.json` when it has one of
+//! the same lab spec (written every `checkpoint_every_mm` and when the stop flag is set),
+//! and otherwise starts from scratch.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::Path;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Instant;
+
+use super::plan::{Plan, PlannedRun};
+use super::run_files::{self, RunStatus};
+use super::run_one::{Outcome, Progress, execute};
+use super::{StudyError, io_error};
+use crate::labs::direct_shear::ShearSummary;
+
+/// Seconds between two heartbeat events while runs are in flight.
+const HEARTBEAT_S: f64 = 60.0;
+
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RunnerOptions {
+    /// Threads in all (0: every core).
+    pub threads: usize,
+}
+
+/// What the runner tells its caller as it goes (from the worker threads).
+#[derive(Debug)]
+pub enum StudyEvent<'a> {
+    /// The plan is known: how many runs are finished already and how many are to run.
+    Planned {
+        total: usize,
+        finished: usize,
+        workers: usize,
+        threads_per_run: usize,
+    },
+    /// A run starts, from scratch or from its checkpoint at `resumed_at_mm`.
+    Started {
+        run: &'a PlannedRun,
+        resumed_at_mm: Option<f64>,
+    },
+    Finished {
+        run: &'a PlannedRun,
+        summary: &'a ShearSummary,
+        seconds: f64,
+        /// Finished runs of the study so far (including earlier sessions), and all runs.
+        done: usize,
+        total: usize,
+        eta_s: Option<f64>,
+    },
+    Failed {
+        run: &'a PlannedRun,
+        error: String,
+    },
+    /// The stop flag was seen: a checkpoint was written at `at_mm`.
+    Stopped {
+        run: &'a PlannedRun,
+        at_mm: f64,
+    },
+    /// Every minute while runs are in flight.
+    Heartbeat {
+        done: usize,
+        total: usize,
+        running: Vec<(String, f64)>,
+        eta_s: Option<f64>,
+    },
+}
+
+/// What one call of [`run_plan`] did.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RunReport {
+    pub total: usize,
+    /// Finished before this call: not run again.
+    pub already_finished: usize,
+    /// Run to the end in this call (from scratch or from a checkpoint).
+    pub ran: usize,
+    /// Of `ran` and `stopped`, those that continued from a checkpoint.
+    pub resumed: usize,
+    /// Interrupted by the stop flag (each left a checkpoint).
+    pub stopped: usize,
+    /// (run, error) of runs that failed; the others still ran.
+    pub failed: Vec<(String, String)>,
+    pub seconds: f64,
+}
+
+/// Progress shared by the workers, for the ETA.
+struct Shared {
+    started: Instant,
+    workers: usize,
+    total: usize,
+    done: usize,
+    not_started: usize,
+    /// Fraction done of each worker's current run, with the fraction it started from.
+    slots: Vec<Option<(String, f64, f64)>>,
+    /// Wall seconds of the runs finished in this call, and how much of each they did.
+    finished_s: f64,
+    finished_work: f64,
+    last_beat: Instant,
+}
+
+impl Shared {
+    /// Seconds left: the time per unit of work so far (finished runs first, in-flight
+    /// fractions before any has finished) times the work left, over the workers.
+    fn eta_s(&self) -> Option<f64> {
+        let in_flight = self.slots.iter().flatten();
+        let left: f64 = self.not_started as f64 + in_flight.clone().map(|s| 1.0 - s.1).sum::<f64>();
+        if self.finished_work > 0.0 {
+            let per_run = self.finished_s / self.finished_work;
+            return Some(per_run * left / self.workers as f64);
+        }
+        let done: f64 = in_flight.map(|s| s.1 - s.2).sum();
+        (done > 1e-3).then(|| self.started.elapsed().as_secs_f64() * left / done)
+    }
+}
+
+/// Runs every unfinished run of the plan into `out/runs/<name>/`. Returns when all have
+/// finished, failed or stopped (the stop flag makes each worker checkpoint and return).
+pub fn run_plan(
+    plan: &Plan,
+    out: &Path,
+    opts: &RunnerOptions,
+    stop: &AtomicBool,
+    on_event: &(dyn Fn(&StudyEvent) + Sync),
+) -> Result<RunReport, StudyError> {
+    let t0 = Instant::now();
+    let runs_dir = out.join("runs");
+    std::fs::create_dir_all(&runs_dir).map_err(|e| io_error(&runs_dir, e))?;
+    let mut pending: Vec<&PlannedRun> = Vec::new();
+    for run in &plan.runs {
+        match run_files::status(&plan.run_dir(out, run), &run.scene)? {
+            RunStatus::Finished(_) => {}
+            RunStatus::Pending => pending.push(run),
+        }
+    }
+    let total = plan.runs.len();
+    let already = total - pending.len();
+    let cores = if opts.threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        opts.threads
+    };
+    let workers = cores.min(pending.len()).max(1);
+    let threads_per_run = (cores / workers).max(1);
+    on_event(&StudyEvent::Planned {
+        total,
+        finished: already,
+        workers,
+        threads_per_run,
+    });
+    let shared = Mutex::new(Shared {
+        started: Instant::now(),
+        workers,
+        total,
+        done: already,
+        not_started: pending.len(),
+        slots: vec![None; workers],
+        finished_s: 0.0,
+        finished_work: 0.0,
+        last_beat: Instant::now(),
+    });
+    let report = Mutex::new(RunReport {
+        total,
+        already_finished: already,
+        ..RunReport::default()
+    });
+    let next = AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        for slot in 0..workers {
+            let (shared, report, next, pending) = (&shared, &report, &next, &pending);
+            scope.spawn(move || {
+                let pool = match rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads_per_run)
+                    .build()
+                {
+                    Ok(p) => p,
+                    Err(e) => {
+                        let mut r = report.lock().unwrap();
+                        r.failed.push(("worker".into(), e.to_string()));
+                        return;
+                    }
+                };
+                loop {
+                    if stop.load(Ordering::SeqCst) {
+                        break;
+                    }
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(run) = pending.get(k).copied() else {
+                        break;
+                    };
+                    shared.lock().unwrap().not_started -= 1;
+                    let dir = plan.run_dir(out, run);
+                    let started = Instant::now();
+                    let mut resumed = false;
+                    let result = pool.install(|| {
+                        catch_unwind(AssertUnwindSafe(|| {
+                            execute(run, &dir, plan.spec.checkpoint_every_mm, stop, &mut |ev| {
+                                if let Progress::Resumed(_) = ev {
+                                    resumed = true;
+                                }
+                                progress(shared, slot, run, ev, on_event)
+                            })
+                        }))
+                    });
+                    let seconds = started.elapsed().as_secs_f64();
+                    let result = match result {
+                        Ok(r) => r.map_err(|e| e.to_string()),
+                        Err(p) => Err(panic_message(p)),
+                    };
+                    let mut sh = shared.lock().unwrap();
+                    let from = sh.slots[slot].as_ref().map_or(0.0, |s| s.2);
+                    sh.slots[slot] = None;
+                    let mut rep = report.lock().unwrap();
+                    if resumed {
+                        rep.resumed += 1;
+                    }
+                    match result {
+                        Ok(Outcome::Finished(summary)) => {
+                            sh.done += 1;
+                            sh.finished_s += seconds;
+                            sh.finished_work += (1.0 - from).max(1e-3);
+                            rep.ran += 1;
+                            let (done, eta) = (sh.done, sh.eta_s());
+                            drop((sh, rep));
+                            on_event(&StudyEvent::Finished {
+                                run,
+                                summary: &summary,
+                                seconds,
+                                done,
+                                total,
+                                eta_s: eta,
+                            });
+                        }
+                        Ok(Outcome::Stopped(at_mm)) => {
+                            rep.stopped += 1;
+                            drop((sh, rep));
+                            on_event(&StudyEvent::Stopped { run, at_mm });
+                        }
+                        Err(error) => {
+                            rep.failed.push((run.name.clone(), error.clone()));
+                            drop((sh, rep));
+                            on_event(&StudyEvent::Failed { run, error });
+                        }
+                    }
+                }
+            });
+        }
+    });
+    let mut report = report.into_inner().unwrap();
+    report.seconds = t0.elapsed().as_secs_f64();
+    Ok(report)
+}
+
+fn progress(
+    shared: &Mutex<Shared>,
+    slot: usize,
+    run: &PlannedRun,
+    ev: Progress,
+    on_event: &(dyn Fn(&StudyEvent) + Sync),
+) {
+    let mut sh = shared.lock().unwrap();
+    match ev {
+        Progress::Resumed(at_mm) => {
+            drop(sh);
+            on_event(&StudyEvent::Started {
+                run,
+                resumed_at_mm: Some(at_mm),
+            });
+        }
+        Progress::Fresh => {
+            sh.slots[slot] = Some((run.name.clone(), 0.0, 0.0));
+            drop(sh);
+            on_event(&StudyEvent::Started {
+                run,
+                resumed_at_mm: None,
+            });
+        }
+        Progress::Fraction(f) => {
+            match &mut sh.slots[slot] {
+                Some(s) => s.1 = f,
+                None => sh.slots[slot] = Some((run.name.clone(), f, f)),
+            }
+            if sh.last_beat.elapsed().as_secs_f64() >= HEARTBEAT_S {
+                sh.last_beat = Instant::now();
+                let running = sh
+                    .slots
+                    .iter()
+                    .flatten()
+                    .map(|s| (s.0.clone(), s.1))
+                    .collect();
+                let (done, total, eta_s) = (sh.done, sh.total, sh.eta_s());
+                drop(sh);
+                on_event(&StudyEvent::Heartbeat {
+                    done,
+                    total,
+                    running,
+                    eta_s,
+                });
+            }
+        }
+    }
+}
+
+fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
+    let what = p
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into());
+    format!("the run panicked: {what}")
+}
