@@ -66,7 +66,7 @@ pub fn run(spec: &BiaxialSpec, obs: &mut dyn Observer) -> Result<BiaxialResult, 
     super::uniaxial::widen_platens(&mut sim, w0);
     sim.config.damping = 0.7;
     sim.invalidate();
-    let servos: Vec<Servo> = [("left", [1.0, 0.0]), ("right", [-1.0, 0.0])]
+    let mut servos: Vec<Servo> = [("left", [1.0, 0.0]), ("right", [-1.0, 0.0])]
         .iter()
         .map(|(name, n)| Servo {
             wall: sim.walls.by_name(name).unwrap(),
@@ -76,11 +76,13 @@ pub fn run(spec: &BiaxialSpec, obs: &mut dyn Observer) -> Result<BiaxialResult, 
             alpha: 0.5,
             max_speed: 0.5,
             carry: [0.0, 0.0],
+            integral_steps: 2000.0,
+            integral_pa_s: 0.0,
         })
         .collect();
     // Confine before loading.
     for _ in 0..4000 {
-        for s in &servos {
+        for s in servos.iter_mut() {
             s.update(&mut sim);
         }
         sim.step()?;
@@ -100,7 +102,7 @@ pub fn run(spec: &BiaxialSpec, obs: &mut dyn Observer) -> Result<BiaxialResult, 
     let mut peak = 0.0f64;
     loop {
         for _ in 0..every {
-            for s in &servos {
+            for s in servos.iter_mut() {
                 s.update(&mut sim);
             }
             sim.step()?;

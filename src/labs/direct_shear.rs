@@ -240,6 +240,8 @@ impl DirectShear {
             alpha: 0.5,
             max_speed: (10.0 * spec.shear_velocity_m_s).max(0.05),
             carry: [0.0, 0.0],
+            integral_steps: 2000.0,
+            integral_pa_s: 0.0,
         };
         let mut ds = DirectShear {
             phase: Phase::Consolidating,

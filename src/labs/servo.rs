@@ -1,6 +1,11 @@
 //! PFC's wall servo (paper.md §2): the wall velocity is u = G(σ_measured − σ_target),
 //! G = α A / (k_n N_c Δt), α ≈ 0.5, so that one step's correction would remove about half
 //! of the stress error through the N_c contacts of stiffness k_n the wall is pushing.
+//!
+//! A purely proportional servo lags a wall that must keep moving: following a joint that
+//! dilates at v needs a standing error v/G, 5% of 1 MPa for a draft saw-tooth test. An
+//! integral term with a time constant of a few thousand steps removes that offset without
+//! disturbing the fast proportional response.
 
 use serde::{Deserialize, Serialize};
 
@@ -19,6 +24,12 @@ pub struct Servo {
     pub max_speed: f64,
     /// Velocity added along the wall (e.g. the shear box's motion), m/s.
     pub carry: [f64; 2],
+    /// Integral time constant in steps (0: proportional only).
+    #[serde(default)]
+    pub integral_steps: f64,
+    /// ∫ error dt (Pa·s), the integral term's memory.
+    #[serde(default)]
+    pub integral_pa_s: f64,
 }
 
 impl Servo {
@@ -29,7 +40,7 @@ impl Servo {
     }
 
     /// Sets the wall's velocity for the next step.
-    pub fn update(&self, sim: &mut Simulation) {
+    pub fn update(&mut self, sim: &mut Simulation) {
         let w = &sim.walls.walls[self.wall];
         let ball_kn = sim
             .particles
@@ -41,8 +52,17 @@ impl Servo {
         let nc = w.active_contacts.max(1) as f64;
         let gain = self.alpha * self.area_m2 / (kn * nc * sim.dt.max(1e-300));
         let error = self.measured_pa(sim) - self.target_pa;
+        let dt = sim.dt.max(1e-300);
+        let mut drive = error;
+        if self.integral_steps > 0.0 {
+            let ti = self.integral_steps * dt;
+            // Anti-windup: the integral never asks for more than the speed limit.
+            let limit = self.max_speed / gain.max(1e-300) * ti;
+            self.integral_pa_s = (self.integral_pa_s + error * dt).clamp(-limit, limit);
+            drive += self.integral_pa_s / ti;
+        }
         // Too much stress: retreat against the normal; too little: advance.
-        let speed = (-gain * error).clamp(-self.max_speed, self.max_speed);
+        let speed = (-gain * drive).clamp(-self.max_speed, self.max_speed);
         let w = &mut sim.walls.walls[self.wall];
         w.velocity = [
             self.carry[0] + speed * self.into_material[0],
