@@ -66,11 +66,19 @@ pub fn shear_stiffness(h: &[ShearRecord]) -> f64 {
 pub fn friction_angle_deg(peaks: &[(f64, f64)]) -> f64 {
     let sxx: f64 = peaks.iter().map(|p| p.0 * p.0).sum();
     let sxy: f64 = peaks.iter().map(|p| p.0 * p.1).sum();
-    if sxx > 0.0 { (sxy / sxx).atan().to_degrees() } else { 0.0 }
+    if sxx > 0.0 {
+        (sxy / sxx).atan().to_degrees()
+    } else {
+        0.0
+    }
 }
 
 /// Runs a planar test to its end; returns the history.
-pub fn shear_test(base: &ShearSpec, props: SmoothJointProps, normal_stress_mpa: f64) -> Result<Vec<ShearRecord>, LabError> {
+pub fn shear_test(
+    base: &ShearSpec,
+    props: SmoothJointProps,
+    normal_stress_mpa: f64,
+) -> Result<Vec<ShearRecord>, LabError> {
     let mut spec = base.clone();
     spec.specimen.smooth_joint = props;
     spec.normal_stress_mpa = normal_stress_mpa;
@@ -92,7 +100,10 @@ pub fn measure(
     let mut ks_sys = 0.0;
     for &sn in normal_stresses {
         let h = shear_test(base, props, sn)?;
-        let peak = h.iter().map(|r| r.shear_stress_mpa).fold(f64::NEG_INFINITY, f64::max);
+        let peak = h
+            .iter()
+            .map(|r| r.shear_stress_mpa)
+            .fold(f64::NEG_INFINITY, f64::max);
         if (sn - 1.0).abs() < 1e-9 || ks_sys == 0.0 {
             // The study reads the shear stiffness at 1 MPa (or the first stress given).
             ks_sys = shear_stiffness(&h);
@@ -108,8 +119,10 @@ pub fn measure(
 }
 
 fn converged(m: &JointMeasurement, t: &JointTargets) -> bool {
-    (m.normal_stiffness_mpa_per_mm / t.normal_stiffness_mpa_per_mm - 1.0).abs() <= t.stiffness_tolerance
-        && (m.shear_stiffness_mpa_per_mm / t.shear_stiffness_mpa_per_mm - 1.0).abs() <= t.stiffness_tolerance
+    (m.normal_stiffness_mpa_per_mm / t.normal_stiffness_mpa_per_mm - 1.0).abs()
+        <= t.stiffness_tolerance
+        && (m.shear_stiffness_mpa_per_mm / t.shear_stiffness_mpa_per_mm - 1.0).abs()
+            <= t.stiffness_tolerance
         && (m.friction_angle_deg - t.friction_angle_deg).abs() <= t.angle_tolerance_deg
 }
 
@@ -118,14 +131,21 @@ fn converged(m: &JointMeasurement, t: &JointTargets) -> bool {
 /// part is found by removing the rock's compliance, then scaled to its target. Shear
 /// stiffness scales likewise (the rock is far stiffer in shear than the joint), friction
 /// through tan φ.
-pub fn update(p: SmoothJointProps, m: &JointMeasurement, t: &JointTargets, rock_mpa_per_mm: f64) -> SmoothJointProps {
+pub fn update(
+    p: SmoothJointProps,
+    m: &JointMeasurement,
+    t: &JointTargets,
+    rock_mpa_per_mm: f64,
+) -> SmoothJointProps {
     let joint = |sys: f64| {
         let c = 1.0 / sys - 1.0 / rock_mpa_per_mm;
         if c > 0.0 { 1.0 / c } else { sys }
     };
-    let kn_scale = joint(t.normal_stiffness_mpa_per_mm) / joint(m.normal_stiffness_mpa_per_mm.max(1e-6));
+    let kn_scale =
+        joint(t.normal_stiffness_mpa_per_mm) / joint(m.normal_stiffness_mpa_per_mm.max(1e-6));
     let ks_scale = t.shear_stiffness_mpa_per_mm / m.shear_stiffness_mpa_per_mm.max(1e-6);
-    let mu_scale = t.friction_angle_deg.to_radians().tan() / m.friction_angle_deg.max(1e-3).to_radians().tan();
+    let mu_scale =
+        t.friction_angle_deg.to_radians().tan() / m.friction_angle_deg.max(1e-3).to_radians().tan();
     SmoothJointProps {
         kn_per_area: p.kn_per_area * kn_scale.clamp(0.1, 10.0),
         ks_per_area: p.ks_per_area * ks_scale.clamp(0.1, 10.0),

@@ -59,23 +59,45 @@ pub fn run(spec: &NormalDeformabilitySpec) -> Result<NormalDeformabilityResult, 
     if !(v.is_finite() && v > 0.0 && v <= 10.0) {
         return Err(invalid("velocity_m_s", v, "must lie in (0, 10] m/s"));
     }
-    if !(spec.secant_from_mpa > 0.0 && spec.secant_to_mpa > spec.secant_from_mpa && spec.max_stress_mpa > spec.secant_to_mpa) {
+    if !(spec.secant_from_mpa > 0.0
+        && spec.secant_to_mpa > spec.secant_from_mpa
+        && spec.max_stress_mpa > spec.secant_to_mpa)
+    {
         return Err(invalid(
             "secant range",
-            format!("{}–{} MPa, stop at {} MPa", spec.secant_from_mpa, spec.secant_to_mpa, spec.max_stress_mpa),
+            format!(
+                "{}–{} MPa, stop at {} MPa",
+                spec.secant_from_mpa, spec.secant_to_mpa, spec.max_stress_mpa
+            ),
             "need 0 < from < to < max stress",
         ));
     }
     let t0 = Instant::now();
-    let specimen = assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
+    let specimen =
+        assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
     let mut sim = specimen.sim;
-    let (l, h) = (spec.specimen.length_mm * 1e-3, spec.specimen.height_mm * 1e-3);
-    let kn = 1.1 * sim.particles.materials.iter().map(|m| m.kn).fold(0.0, f64::max);
+    let (l, h) = (
+        spec.specimen.length_mm * 1e-3,
+        spec.specimen.height_mm * 1e-3,
+    );
+    let kn = 1.1
+        * sim
+            .particles
+            .materials
+            .iter()
+            .map(|m| m.kn)
+            .fold(0.0, f64::max);
     let ks = kn / spec.specimen.material.ball_kn_over_ks;
     let margin = 0.5 * l;
     sim.walls = crate::state::WallSet::default();
     sim.wall_contacts.clear();
-    let bottom = sim.walls.add(Wall::new("bottom", vec![[-margin, 0.0], [l + margin, 0.0]], kn, ks, 0.0));
+    let bottom = sim.walls.add(Wall::new(
+        "bottom",
+        vec![[-margin, 0.0], [l + margin, 0.0]],
+        kn,
+        ks,
+        0.0,
+    ));
     let mut top_wall = Wall::new("top", vec![[l + margin, h], [-margin, h]], kn, ks, 0.0);
     top_wall.velocity = [0.0, -v];
     let top = sim.walls.add(top_wall);
@@ -89,7 +111,8 @@ pub fn run(spec: &NormalDeformabilitySpec) -> Result<NormalDeformabilityResult, 
     let mut peak = 0.0f64;
     loop {
         sim.run(every)?;
-        let stress = 0.5 * (sim.walls.walls[top].force[1] - sim.walls.walls[bottom].force[1]) / l / 1e6;
+        let stress =
+            0.5 * (sim.walls.walls[top].force[1] - sim.walls.walls[bottom].force[1]) / l / 1e6;
         let disp = -sim.walls.walls[top].displacement[1] * 1e3;
         peak = peak.max(stress);
         records.push(NormalRecord {
