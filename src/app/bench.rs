@@ -13,6 +13,47 @@ pub fn run(args: BenchArgs) -> Result<()> {
     if args.what.iter().any(|w| w == "render") {
         render()?;
     }
+    if args.what.iter().any(|w| w == "labs") {
+        labs()?;
+    }
+    Ok(())
+}
+
+/// One uniaxial test per sample size (the study's particles, 0.28–0.42 mm): wall time, how
+/// it splits between genesis and loading, and how it grows with the particle count. A
+/// calibration is a few such tests per iteration.
+fn labs() -> Result<()> {
+    use shearbox::labs::uniaxial::{self, UniaxialSpec};
+    println!("labs: uniaxial compression, Table 1 material, 0.28–0.42 mm disks");
+    println!(
+        "{:>11} {:>9} {:>9} {:>10} {:>10} {:>9}",
+        "sample mm", "particles", "steps", "genesis", "seconds", "UCS MPa"
+    );
+    let mut rows: Vec<(usize, f64)> = Vec::new();
+    for (w, h) in [(10.0, 20.0), (14.0, 28.0), (20.0, 40.0)] {
+        let mut spec =
+            UniaxialSpec::study(shearbox::material::RockMaterial::hawkesbury_table1(), 1);
+        spec.sample.width_mm = w;
+        spec.sample.height_mm = h;
+        let r = uniaxial::run(&spec, &mut shearbox::labs::common::Silent)?;
+        println!(
+            "{:>11} {:>9} {:>9} {:>9.0}% {:>10.1} {:>9.2}",
+            format!("{w}×{h}"),
+            r.particles,
+            r.steps,
+            100.0 * r.genesis.steps as f64 / r.steps as f64,
+            r.wall_seconds,
+            r.ucs_mpa
+        );
+        rows.push((r.particles, r.wall_seconds));
+    }
+    if let (Some(a), Some(b)) = (rows.first(), rows.last()) {
+        let k = (b.1 / a.1).ln() / (b.0 as f64 / a.0 as f64).ln();
+        println!(
+            "time grows as particles^{k:.2} (steps grow with the sample's height, work per step with the count); a 42×84 mm test has ≈30 400 particles: ≈{:.0} s by that law",
+            b.1 * (30_400.0 / b.0 as f64).powf(k)
+        );
+    }
     Ok(())
 }
 
