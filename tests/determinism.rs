@@ -90,3 +90,23 @@ fn a_shear_test_is_identical_on_one_and_two_threads() {
     assert_eq!(h1, h2);
     assert_eq!(c1, c2);
 }
+
+#[test]
+fn one_genesis_serves_several_tests_exactly_as_fresh_ones() {
+    let mut s = presets::preset("planar-genesis").unwrap();
+    s.quality = Quality::Draft;
+    s.specimen.length_mm = 30.0;
+    s.specimen.height_mm = 12.0;
+    s.test.max_shear_mm = 0.2;
+    let spec = s.resolve("reuse").unwrap();
+    let specimen = shearbox::joints::assembly::build(&spec.specimen).unwrap();
+    let finish = |mut t: DirectShear| {
+        while t.advance(100_000).unwrap() != Phase::Finished {}
+        t.history
+    };
+    let fresh = finish(DirectShear::prepare(spec.clone()).unwrap());
+    let a = finish(DirectShear::mount(spec.clone(), specimen.clone()).unwrap());
+    let b = finish(DirectShear::mount(spec, specimen).unwrap());
+    assert_eq!(fresh, a);
+    assert_eq!(a, b);
+}

@@ -62,6 +62,7 @@ pub struct SpecimenSpec {
 }
 
 /// A jointed specimen, still in its genesis vessel(s).
+#[derive(Clone)]
 pub struct Specimen {
     pub sim: Simulation,
     /// The joint trace in metres, x from 0 to the length, mean height at mid-height.

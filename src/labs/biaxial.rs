@@ -130,6 +130,7 @@ pub fn run(spec: &BiaxialSpec, obs: &mut dyn Observer) -> Result<BiaxialResult, 
             time_s: sim.time,
             cracks_tensile: rec.cracks_tensile,
             cracks_shear: rec.cracks_shear,
+            curve: [rec.axial_strain, rec.axial_stress_mpa],
         };
         if !obs.progress(&sim, &p) {
             return Err(LabError::Stopped { at: p.phase });

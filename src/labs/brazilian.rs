@@ -131,6 +131,7 @@ pub fn run(spec: &BrazilianSpec, obs: &mut dyn Observer) -> Result<BrazilianResu
             time_s: sim.time,
             cracks_tensile: rec.cracks_tensile,
             cracks_shear: rec.cracks_shear,
+            curve: [rec.platen_displacement_mm, rec.load_kn_per_m],
         };
         if !obs.progress(&sim, &pr) {
             return Err(LabError::Stopped { at: pr.phase });

@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::common::{LabError, Observer, Silent};
+use super::common::{LabError, Silent};
 use super::uniaxial::{self, UniaxialResult, UniaxialSpec};
 use crate::material::{BondModel, RockMaterial};
 
@@ -130,18 +130,22 @@ pub struct CalibrationResult {
     pub converged: bool,
 }
 
-/// Runs the uniaxial test of `base` (its material replaced) once per seed.
+/// Runs the uniaxial test of `base` (its material replaced) once per seed; `on_test`
+/// sees each result as it comes (a full-size test takes minutes).
 pub fn measure(
     base: &UniaxialSpec,
     material: &RockMaterial,
     seeds: &[u64],
+    on_test: &mut dyn FnMut(u64, &UniaxialResult),
 ) -> Result<(MacroProperties, Vec<UniaxialResult>), LabError> {
     let mut results = Vec::new();
     for &seed in seeds {
         let mut spec = base.clone();
         spec.material = material.clone();
         spec.sample.seed = seed;
-        results.push(uniaxial::run(&spec, &mut Silent)?);
+        let r = uniaxial::run(&spec, &mut Silent)?;
+        on_test(seed, &r);
+        results.push(r);
     }
     Ok((
         MacroProperties::from_results(&results, seeds.to_vec()),
@@ -221,13 +225,13 @@ pub fn calibrate(
     seeds: &[u64],
     max_iterations: usize,
     report: &mut dyn FnMut(&Iteration),
-    _obs: &mut dyn Observer,
+    on_test: &mut dyn FnMut(u64, &UniaxialResult),
 ) -> Result<CalibrationResult, LabError> {
     let mut m = start.clone();
     let mut out = CalibrationResult::default();
     let mut nu_history: Vec<(f64, f64)> = Vec::new();
     for number in 1..=max_iterations {
-        let (got, _) = measure(base, &m, seeds)?;
+        let (got, _) = measure(base, &m, seeds, on_test)?;
         nu_history.push((stiffness_ratio(&m).ln(), got.poisson_ratio.mean));
         let ok = converged(&got, targets);
         let it = Iteration {

@@ -41,6 +41,11 @@ pub struct Progress {
     pub time_s: f64,
     pub cracks_tensile: u64,
     pub cracks_shear: u64,
+    /// The record just taken, as a point of the lab's curve in its record's units: (axial
+    /// strain, axial stress MPa) in uniaxial and biaxial compression, (platen displacement
+    /// mm, load kN/m) in the Brazilian test; (0, 0) where a lab does not say.
+    #[serde(default)]
+    pub curve: [f64; 2],
 }
 
 /// Receives progress and the model; returning false stops the run.

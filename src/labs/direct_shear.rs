@@ -196,7 +196,21 @@ impl DirectShear {
         let t0 = Instant::now();
         let specimen =
             assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
+        let mut test = Self::mount(spec, specimen)?;
+        test.wall_seconds = t0.elapsed().as_secs_f64();
+        Ok(test)
+    }
+
+    /// Mounts an already built specimen in the rig: one genesis can serve tests at several
+    /// normal stresses or with other smooth-joint properties (the spec's win over the
+    /// specimen's own).
+    pub fn mount(spec: ShearSpec, specimen: assembly::Specimen) -> Result<Self, LabError> {
+        spec.validate()?;
+        let t0 = Instant::now();
         let mut sim = specimen.sim;
+        if !sim.config.joints.is_empty() {
+            sim.config.joints = vec![spec.specimen.smooth_joint];
+        }
         let (l, h) = (
             spec.specimen.length_mm * 1e-3,
             spec.specimen.height_mm * 1e-3,

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::common::LabError;
 use super::direct_shear::{DirectShear, Phase, ShearRecord, ShearSpec};
 use super::normal_deformability::{self, NormalDeformabilitySpec};
+use crate::joints::assembly::{self, Specimen};
 use crate::laws::SmoothJointProps;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -73,33 +74,38 @@ pub fn friction_angle_deg(peaks: &[(f64, f64)]) -> f64 {
     }
 }
 
-/// Runs a planar test to its end; returns the history.
+/// Runs a planar test to its end on a copy of `specimen`; returns the history.
 pub fn shear_test(
     base: &ShearSpec,
+    specimen: &Specimen,
     props: SmoothJointProps,
     normal_stress_mpa: f64,
 ) -> Result<Vec<ShearRecord>, LabError> {
     let mut spec = base.clone();
     spec.specimen.smooth_joint = props;
     spec.normal_stress_mpa = normal_stress_mpa;
-    let mut t = DirectShear::prepare(spec)?;
+    let mut t = DirectShear::mount(spec, specimen.clone())?;
     while t.advance(100_000)? != Phase::Finished {}
     Ok(t.history)
 }
 
+/// Every test of one iteration on copies of one specimen: the smooth-joint properties do
+/// not enter the genesis, so one genesis serves the whole calibration.
 pub fn measure(
     base: &ShearSpec,
     normal: &NormalDeformabilitySpec,
+    specimen: &Specimen,
     props: SmoothJointProps,
     normal_stresses: &[f64],
 ) -> Result<JointMeasurement, LabError> {
     let mut nd = normal.clone();
     nd.specimen.smooth_joint = props;
-    let k_sys = normal_deformability::run(&nd)?.system_normal_stiffness_mpa_per_mm;
+    let k_sys =
+        normal_deformability::run_on(&nd, specimen.clone())?.system_normal_stiffness_mpa_per_mm;
     let mut peaks = Vec::new();
     let mut ks_sys = 0.0;
     for &sn in normal_stresses {
-        let h = shear_test(base, props, sn)?;
+        let h = shear_test(base, specimen, props, sn)?;
         let peak = h
             .iter()
             .map(|r| r.shear_stress_mpa)
@@ -164,10 +170,12 @@ pub fn calibrate(
     max_iterations: usize,
     report: &mut dyn FnMut(&JointIteration),
 ) -> Result<(SmoothJointProps, Vec<JointIteration>), LabError> {
+    let specimen = assembly::build(&base.specimen)
+        .map_err(|e| super::common::invalid("specimen", "", &e.to_string()))?;
     let mut p = start;
     let mut its = Vec::new();
     for number in 1..=max_iterations {
-        let m = measure(base, normal, p, normal_stresses)?;
+        let m = measure(base, normal, &specimen, p, normal_stresses)?;
         let ok = converged(&m, targets);
         let it = JointIteration {
             number,

@@ -72,10 +72,22 @@ pub fn run(spec: &NormalDeformabilitySpec) -> Result<NormalDeformabilityResult, 
             "need 0 < from < to < max stress",
         ));
     }
-    let t0 = Instant::now();
     let specimen =
         assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
+    run_on(spec, specimen)
+}
+
+/// The test on an already built specimen (its smooth joints get the spec's properties).
+pub fn run_on(
+    spec: &NormalDeformabilitySpec,
+    specimen: assembly::Specimen,
+) -> Result<NormalDeformabilityResult, LabError> {
+    let v = spec.velocity_m_s;
+    let t0 = Instant::now();
     let mut sim = specimen.sim;
+    if !sim.config.joints.is_empty() {
+        sim.config.joints = vec![spec.specimen.smooth_joint];
+    }
     let (l, h) = (
         spec.specimen.length_mm * 1e-3,
         spec.specimen.height_mm * 1e-3,

@@ -136,6 +136,33 @@ pub struct Simulation {
     pipe: Pipeline,
 }
 
+/// A copy of the state; the copy rebuilds its scratch indices at its first step (which
+/// changes none of its numbers: they derive from the copied lists).
+impl Clone for Simulation {
+    fn clone(&self) -> Self {
+        Simulation {
+            particles: self.particles.clone(),
+            walls: self.walls.clone(),
+            contacts: self.contacts.clone(),
+            wall_contacts: self.wall_contacts.clone(),
+            bonds: self.bonds.clone(),
+            config: self.config.clone(),
+            cracks: self.cracks.clone(),
+            energy: self.energy,
+            time: self.time,
+            steps: self.steps,
+            dt: self.dt,
+            dt_critical: self.dt_critical,
+            load_state: self.load_state,
+            pos_ref: self.pos_ref.clone(),
+            wall_ref: self.wall_ref.clone(),
+            needs_rebuild: self.needs_rebuild,
+            rebuilds_since_resort: self.rebuilds_since_resort,
+            pipe: Pipeline::default(),
+        }
+    }
+}
+
 impl Simulation {
     pub fn new(particles: ParticleSet, walls: WallSet, config: StepConfig) -> Self {
         Simulation {
