@@ -32,6 +32,9 @@ pub enum Command {
     Lab(LabArgs),
     /// Calibrate the micro-properties against UCS, E and ν by repeated uniaxial tests.
     Calibrate(CalibrateArgs),
+    /// Calibrate the smooth joint against a sawn planar joint's normal and shear
+    /// stiffness and friction angle (Table 3 of the study).
+    CalibrateJoint(CalibrateJointArgs),
     /// Report the roughness (Z2, JRC) of the embedded profiles or of profile files.
     Profiles(ProfilesArgs),
     /// Measure speed and scaling (engine, figures).
@@ -98,6 +101,14 @@ pub struct CalibrateArgs {
     pub width_mm: f64,
     #[arg(long, default_value_t = 84.0)]
     pub height_mm: f64,
+    /// Sample of the final check (the study's 42 × 84 mm by default).
+    #[arg(long, default_value_t = 42.0)]
+    pub check_width_mm: f64,
+    #[arg(long, default_value_t = 84.0)]
+    pub check_height_mm: f64,
+    /// Only run the check on `--material` (no calibration).
+    #[arg(long)]
+    pub check_only: bool,
     /// Name of the calibrated material.
     #[arg(long, default_value = "hawkesbury")]
     pub name: String,
@@ -158,4 +169,41 @@ pub struct RunArgs {
 pub struct ResumeArgs {
     /// Output folder of the interrupted run (it holds checkpoint.json).
     pub dir: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct CalibrateJointArgs {
+    /// Particle size and rate of the planar specimens: draft, standard or paper.
+    #[arg(long, default_value = "standard")]
+    pub quality: String,
+    /// Target system normal stiffness (MPa/mm), Table 3.
+    #[arg(long, default_value_t = 28.77)]
+    pub normal_stiffness: f64,
+    /// Target system shear stiffness (MPa/mm), Table 3.
+    #[arg(long, default_value_t = 6.42)]
+    pub shear_stiffness: f64,
+    /// Target friction angle of the planar joint (°), Table 3.
+    #[arg(long, default_value_t = 37.62)]
+    pub friction_angle: f64,
+    /// Normal stresses of the planar direct shear tests (MPa).
+    #[arg(long, value_delimiter = ',', default_value = "1,2,3,5")]
+    pub normal_stresses: Vec<f64>,
+    /// Platen speed of the normal deformability test (the study: 0.01 m/s).
+    #[arg(long, default_value_t = 0.01)]
+    pub normal_velocity: f64,
+    /// Shear displacement of each planar test (mm).
+    #[arg(long, default_value_t = 2.0)]
+    pub max_shear_mm: f64,
+    /// The rock's UCS (MPa): the normal deformability test loads to half of it.
+    #[arg(long, default_value_t = 27.4)]
+    pub ucs_mpa: f64,
+    /// The rock's Young's modulus (GPa): the blocks' share of the system compliance.
+    #[arg(long, default_value_t = 4.2)]
+    pub e_gpa: f64,
+    #[arg(long, default_value_t = 6)]
+    pub max_iterations: usize,
+    /// Where to write the calibrated smooth-joint parameters (TOML lines for a scene's
+    /// [joint] section).
+    #[arg(long)]
+    pub out: PathBuf,
 }

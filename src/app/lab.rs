@@ -122,95 +122,125 @@ pub fn run(args: LabArgs) -> Result<()> {
     Ok(())
 }
 
+fn test_line(seed: u64, r: &uniaxial::UniaxialResult) -> String {
+    format!(
+        "    seed {seed}: UCS {:.2} MPa, E {:.3} GPa, ν {:.3}, {} particles, {:.0} s",
+        r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio, r.particles, r.wall_seconds
+    )
+}
+
 pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     let start = shearbox::assets::material(&args.material)?;
     let mut base = uniaxial::UniaxialSpec::study(start.clone(), 1);
     base.sample.width_mm = args.width_mm;
     base.sample.height_mm = args.height_mm;
     base.validate()?;
+    let mut check_base = base.clone();
+    check_base.sample.width_mm = args.check_width_mm;
+    check_base.sample.height_mm = args.check_height_mm;
+    check_base.validate()?;
     let targets = CalibrationTargets {
         ucs_mpa: args.ucs_mpa,
         youngs_modulus_gpa: args.e_gpa,
         poisson_ratio: args.poisson,
         ..CalibrationTargets::hawkesbury()
     };
-    let seeds: Vec<u64> = (1..=args.seeds).collect();
-    eprintln!(
-        "calibrating {} against UCS {} MPa, E {} GPa, ν {} on {} × {} mm samples, {} seeds per iteration",
-        start.name,
-        args.ucs_mpa,
-        args.e_gpa,
-        args.poisson,
-        args.width_mm,
-        args.height_mm,
-        args.seeds
-    );
     let t0 = Instant::now();
-    let mut log = String::new();
-    let out_path = args.out.clone();
-    let mut on_iteration = |it: &calibrate::Iteration| {
-        let m = &it.measured;
-        let mat = it.material.as_ref().expect("iteration material");
-        let line = format!(
-            "iteration {}: UCS {:.2} ± {:.2} MPa, E {:.3} ± {:.3} GPa, ν {:.3} ± {:.3} | E_c {:.3} GPa, kn/ks {:.3}, bond {} {}",
-            it.number,
-            m.ucs_mpa.mean,
-            m.ucs_mpa.sd,
-            m.youngs_modulus_gpa.mean,
-            m.youngs_modulus_gpa.sd,
-            m.poisson_ratio.mean,
-            m.poisson_ratio.sd,
-            mat.ball_modulus_gpa,
-            mat.ball_kn_over_ks,
-            bond_summary(mat),
-            if it.converged { "(converged)" } else { "" }
+    let mut on_test = |seed: u64, r: &uniaxial::UniaxialResult| {
+        eprintln!(
+            "{}  [{:.0} s]",
+            test_line(seed, r),
+            t0.elapsed().as_secs_f64()
         );
-        eprintln!("{line}  [{:.0} s]", t0.elapsed().as_secs_f64());
-        log.push_str(&line);
-        log.push('\n');
-        // A calibration takes hours: every iteration's material is saved as it finishes,
-        // marked unverified, so an interrupted calibration leaves its best guess.
-        if let Ok(text) = toml::to_string(mat) {
-            let note = format!(
-                "# Unverified: iteration {} of a calibration in progress.\n{log_so_far}{text}",
-                it.number,
-                log_so_far = log.lines().map(|l| format!("# {l}\n")).collect::<String>()
-            );
-            let _ = output::atomic_write(
-                &out_path.with_extension("in-progress.toml"),
-                note.as_bytes(),
-            );
-        }
     };
-    let result = calibrate::calibrate(
-        &base,
-        &start,
-        &targets,
-        &seeds,
-        args.max_iterations,
-        &mut on_iteration,
-        &mut shearbox::labs::common::Silent,
-    )?;
-    let mut material = result
-        .material
-        .clone()
-        .context("calibration produced no material")?;
+    let mut log = String::new();
+    let (mut material, converged, iterations) = if args.check_only {
+        eprintln!("checking {} as it is (no calibration)", start.name);
+        (start.clone(), true, 0)
+    } else {
+        let seeds: Vec<u64> = (1..=args.seeds).collect();
+        eprintln!(
+            "calibrating {} against UCS {} MPa, E {} GPa, ν {} on {} × {} mm samples, {} seeds per iteration",
+            start.name,
+            args.ucs_mpa,
+            args.e_gpa,
+            args.poisson,
+            args.width_mm,
+            args.height_mm,
+            args.seeds
+        );
+        let out_path = args.out.clone();
+        let mut on_iteration = |it: &calibrate::Iteration| {
+            let m = &it.measured;
+            let mat = it.material.as_ref().expect("iteration material");
+            let line = format!(
+                "iteration {}: UCS {:.2} ± {:.2} MPa, E {:.3} ± {:.3} GPa, ν {:.3} ± {:.3} | E_c {:.3} GPa, kn/ks {:.3}, bond {} {}",
+                it.number,
+                m.ucs_mpa.mean,
+                m.ucs_mpa.sd,
+                m.youngs_modulus_gpa.mean,
+                m.youngs_modulus_gpa.sd,
+                m.poisson_ratio.mean,
+                m.poisson_ratio.sd,
+                mat.ball_modulus_gpa,
+                mat.ball_kn_over_ks,
+                bond_summary(mat),
+                if it.converged { "(converged)" } else { "" }
+            );
+            eprintln!("{line}  [{:.0} s]", t0.elapsed().as_secs_f64());
+            log.push_str(&line);
+            log.push('\n');
+            // A calibration takes hours: every iteration's material is saved as it
+            // finishes, marked unverified, so an interrupted calibration leaves its guess.
+            if let Ok(text) = toml::to_string(mat) {
+                let note = format!(
+                    "# Unverified: iteration {} of a calibration in progress.\n{}{text}",
+                    it.number,
+                    log.lines().map(|l| format!("# {l}\n")).collect::<String>()
+                );
+                let _ = output::atomic_write(
+                    &out_path.with_extension("in-progress.toml"),
+                    note.as_bytes(),
+                );
+            }
+        };
+        let result = calibrate::calibrate(
+            &base,
+            &start,
+            &targets,
+            &seeds,
+            args.max_iterations,
+            &mut on_iteration,
+            &mut on_test,
+        )?;
+        let m = result
+            .material
+            .clone()
+            .context("calibration produced no material")?;
+        (m, result.converged, result.iterations.len())
+    };
     material.name = args.name.clone();
-    eprintln!("checking with {} seeds …", args.check_seeds);
+    eprintln!(
+        "checking with {} seeds on {} × {} mm samples …",
+        args.check_seeds, args.check_width_mm, args.check_height_mm
+    );
     let check_seeds: Vec<u64> = (101..101 + args.check_seeds).collect();
-    let (check, results) = calibrate::measure(&base, &material, &check_seeds)?;
+    let (check, results) = calibrate::measure(&check_base, &material, &check_seeds, &mut on_test)?;
     let table = check.table(Some(&targets));
     outln!("{table}");
     let toml_text = format!(
-        "# Calibrated by `shearbox calibrate` against UCS {} MPa, E {} GPa, ν {} on {} × {} mm\n# samples ({} seeds per iteration, {} iterations, converged: {}).\n# Check on seeds {:?}:\n{}\n{}",
+        "# Calibrated by `shearbox calibrate` against UCS {} MPa, E {} GPa, ν {} on {} × {} mm\n# samples ({} seeds per iteration, {} iterations, converged: {}).\n{}# Check on {} × {} mm samples, seeds {:?}:\n{}\n{}",
         args.ucs_mpa,
         args.e_gpa,
         args.poisson,
         args.width_mm,
         args.height_mm,
         args.seeds,
-        result.iterations.len(),
-        result.converged,
+        iterations,
+        converged,
+        log.lines().map(|l| format!("# {l}\n")).collect::<String>(),
+        args.check_width_mm,
+        args.check_height_mm,
         check_seeds,
         table
             .lines()
@@ -221,7 +251,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     output::atomic_write(&args.out, toml_text.as_bytes())?;
     let report = CalibrationReport {
         iterations: log,
-        converged: result.converged,
+        converged,
         check,
         check_results: results
             .iter()
@@ -229,6 +259,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
             .collect(),
     };
     output::write_json(&args.out.with_extension("report.json"), &report)?;
+    let _ = std::fs::remove_file(args.out.with_extension("in-progress.toml"));
     outln!("wrote {}", args.out.display());
     Ok(())
 }

@@ -16,6 +16,7 @@ macro_rules! outln {
 
 mod bench;
 mod cli;
+mod joint_cal;
 mod lab;
 mod presets;
 mod profiles;
@@ -59,6 +60,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Command::Resume(args) => run::resume(args),
         Command::Lab(args) => lab::run(args),
         Command::Calibrate(args) => lab::calibrate(args),
+        Command::CalibrateJoint(args) => joint_cal::run(args),
         Command::Profiles(args) => profiles::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Study(args) => study::run(args),

@@ -1,0 +1,122 @@
+//! `shearbox calibrate-joint`: the smooth-joint parameters against Table 3 of the study
+//! (system normal stiffness 28.77 MPa/mm, system shear stiffness 6.42 MPa/mm, friction
+//! angle 37.62° of a sawn planar joint), by normal deformability and planar direct shear
+//! tests on shear box genesis specimens.
+
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use shearbox::labs::joint_calibration::{self, JointIteration, JointTargets};
+use shearbox::labs::normal_deformability::NormalDeformabilitySpec;
+use shearbox::laws::SmoothJointProps;
+use shearbox::output;
+use shearbox::scene::{Quality, presets};
+
+use super::cli::CalibrateJointArgs;
+
+fn line(it: &JointIteration) -> String {
+    let p = &it.props;
+    let m = &it.measured;
+    format!(
+        "iteration {}: k̄n {:.1} MPa/mm, k̄s {:.2} MPa/mm, μj {:.4} → Kn {:.2} MPa/mm, Ks {:.3} MPa/mm, φ {:.2}° (peaks {}){}",
+        it.number,
+        p.kn_per_area / 1e9,
+        p.ks_per_area / 1e9,
+        p.friction,
+        m.normal_stiffness_mpa_per_mm,
+        m.shear_stiffness_mpa_per_mm,
+        m.friction_angle_deg,
+        m.peaks
+            .iter()
+            .map(|(s, t)| format!("{s}: {t:.3}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        if it.converged { " (converged)" } else { "" }
+    )
+}
+
+fn toml_for(p: &SmoothJointProps, header: &str) -> String {
+    format!(
+        "{header}sj_normal_stiffness_mpa_per_mm = {:.3}\nsj_shear_stiffness_mpa_per_mm = {:.4}\nsj_friction = {:.4}\n",
+        p.kn_per_area / 1e9,
+        p.ks_per_area / 1e9,
+        p.friction
+    )
+}
+
+pub fn run(args: CalibrateJointArgs) -> Result<()> {
+    let quality = Quality::parse(&args.quality).with_context(|| {
+        format!(
+            "--quality {}: must be draft, standard or paper",
+            args.quality
+        )
+    })?;
+    let mut scene = presets::preset("planar-genesis").expect("planar-genesis preset");
+    scene.quality = quality;
+    scene.test.max_shear_mm = args.max_shear_mm;
+    let base = scene.resolve("planar-genesis")?;
+    let normal = NormalDeformabilitySpec {
+        specimen: base.specimen.clone(),
+        velocity_m_s: args.normal_velocity,
+        max_stress_mpa: 0.5 * args.ucs_mpa,
+        secant_from_mpa: 0.5,
+        secant_to_mpa: 5.0,
+    };
+    let targets = JointTargets {
+        normal_stiffness_mpa_per_mm: args.normal_stiffness,
+        shear_stiffness_mpa_per_mm: args.shear_stiffness,
+        friction_angle_deg: args.friction_angle,
+        ..JointTargets::hawkesbury()
+    };
+    let rock = args.e_gpa * 1e3 / base.specimen.height_mm;
+    eprintln!(
+        "calibrating the smooth joint ({} quality) against Kn {} MPa/mm, Ks {} MPa/mm, φ {}°; rock E/H = {rock:.1} MPa/mm; planar tests at {:?} MPa",
+        quality.name(),
+        targets.normal_stiffness_mpa_per_mm,
+        targets.shear_stiffness_mpa_per_mm,
+        targets.friction_angle_deg,
+        args.normal_stresses
+    );
+    let t0 = Instant::now();
+    let mut log = String::new();
+    let progress = args.out.with_extension("in-progress.toml");
+    let mut report = |it: &JointIteration| {
+        let l = line(it);
+        eprintln!("{l}  [{:.0} s]", t0.elapsed().as_secs_f64());
+        log.push_str(&format!("# {l}\n"));
+        let _ = output::atomic_write(
+            &progress,
+            toml_for(
+                &it.props,
+                &format!("# Unverified: a smooth-joint calibration in progress.\n{log}"),
+            )
+            .as_bytes(),
+        );
+    };
+    let (props, its) = joint_calibration::calibrate(
+        &base,
+        &normal,
+        base.specimen.smooth_joint,
+        &targets,
+        &args.normal_stresses,
+        rock,
+        args.max_iterations,
+        &mut report,
+    )?;
+    let converged = its.last().is_some_and(|i| i.converged);
+    let header = format!(
+        "# Smooth-joint parameters calibrated by `shearbox calibrate-joint --quality {}` against\n# Kn {} MPa/mm, Ks {} MPa/mm, φ {}° (Table 3 of the study); converged: {converged}.\n{}",
+        quality.name(),
+        targets.normal_stiffness_mpa_per_mm,
+        targets.shear_stiffness_mpa_per_mm,
+        targets.friction_angle_deg,
+        its.iter()
+            .map(|i| format!("# {}\n", line(i)))
+            .collect::<String>()
+    );
+    output::atomic_write(&args.out, toml_for(&props, &header).as_bytes())?;
+    let _ = std::fs::remove_file(&progress);
+    outln!("{}", toml_for(&props, ""));
+    outln!("wrote {}", args.out.display());
+    Ok(())
+}
