@@ -172,7 +172,8 @@ pub fn write_study_figures(
     if env_panels.len() > 1 {
         let fig_dir = dir.join(FOLDER);
         let columns = env_panels.len().min(3);
-        let grid = |panels| Figure::grid(600 * columns as u32, columns, 480, panels);
+        // Cells of 800 × 640 px leave each plot its legend below and readable ticks.
+        let grid = |panels| Figure::grid(800 * columns as u32, columns, 640, panels);
         write_figure(&fig_dir, "envelopes.png", &grid(env_panels))?;
         write_figure(&fig_dir, "dilations.png", &grid(dil_panels))?;
         out.envelope_grid = Some(rel("envelopes.png"));

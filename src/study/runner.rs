@@ -114,7 +114,8 @@ impl Shared {
             return Some(per_run * left / self.workers as f64);
         }
         let done: f64 = in_flight.map(|s| s.1 - s.2).sum();
-        (done > 1e-3).then(|| self.started.elapsed().as_secs_f64() * left / done)
+        // Before a run is a few per cent in (genesis, consolidation) the rate means nothing.
+        (done > 0.03).then(|| self.started.elapsed().as_secs_f64() * left / done)
     }
 }
 

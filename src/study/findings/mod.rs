@@ -104,6 +104,7 @@ pub fn findings(rows: &[RunRow], results: &[RunResult], envelopes: &[EnvelopeRow
         .collect();
     let mut out = Vec::new();
     for g in &groups {
+        let from = out.len();
         match (profile_kind(g.profile), g.method) {
             (Some(ProfileKind::SawTooth { base_angle_deg }), "genesis") => {
                 sawtooth::findings(g, base_angle_deg, &mut out)
@@ -114,8 +115,49 @@ pub fn findings(rows: &[RunRow], results: &[RunResult], envelopes: &[EnvelopeRow
             (_, "bond-removal") => contrasts::bond_removal(g, &mut out),
             _ => {}
         }
+        if g.envelope.peaks_past_clash > 0 {
+            rig_clash(g.envelope, &mut out[from..]);
+        }
     }
+    let clashed = |saw: bool| {
+        envelopes.iter().find(|e| {
+            let kind = profile_kind(&e.profile);
+            let of_kind = if saw {
+                matches!(kind, Some(ProfileKind::SawTooth { .. }))
+            } else {
+                matches!(kind, Some(ProfileKind::Jrc { .. }))
+            };
+            of_kind && e.method == "genesis" && e.peaks_past_clash > 0
+        })
+    };
+    let from = out.len();
     sawtooth::across(&groups, &mut out);
+    if let Some(e) = clashed(true) {
+        rig_clash(e, &mut out[from..]);
+    }
+    let from = out.len();
     jrc::across(&groups, &mut out);
+    if let Some(e) = clashed(false) {
+        rig_clash(e, &mut out[from..]);
+    }
     out
+}
+
+/// A finding drawn from peaks the rig made (see `clash`) says nothing of the joint: it is
+/// kept, with the reason, but not judged.
+fn rig_clash(e: &EnvelopeRow, findings: &mut [Finding]) {
+    for f in findings
+        .iter_mut()
+        .filter(|f| f.verdict != Verdict::NotJudged)
+    {
+        f.measured = format!(
+            "{} — not judged: {} of {} peaks of {} lie past the box clash at {} mm",
+            f.measured,
+            e.peaks_past_clash,
+            e.runs,
+            e.group,
+            e.box_clash_mm.map_or("—".into(), |u| format!("{u:.2}"))
+        );
+        f.verdict = Verdict::NotJudged;
+    }
 }
