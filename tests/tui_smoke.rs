@@ -192,10 +192,12 @@ fn run_screen_pauses_shows_help_and_quits_after_asking() {
     let s = pane.wait_for("planar-genesis · draft · CNL 1 MPa");
     assert!(s.contains("shear stress (MPa)"), "{s}");
     assert!(s.contains("normal displacement (mm)"), "{s}");
-    pane.wait_for("preparing the specimen");
+    let s = pane.wait_for("preparing the specimen");
+    assert!(s.lines().next().unwrap().ends_with("· preparing"), "{s}");
 
+    // A pause while the specimen is made waits for it; the header says both.
     pane.keys(&["Space"]);
-    pane.wait_for("· paused");
+    pane.wait_for("· preparing, paused");
     pane.keys(&["?"]);
     let help = pane.wait_for(" Keys ");
     assert!(help.contains("pause / resume"), "{help}");
@@ -243,8 +245,16 @@ fn home_lists_presets_and_recent_runs() {
     )
     .unwrap();
     let pane = Pane::start("home", 160, 48, &dir, &shell_line(""));
-    let s = pane.wait_for("Presets");
+    let s = pane.wait_for("Direct shear presets");
     assert!(s.contains("sawtooth25-genesis"), "{s}");
+    assert!(s.contains("Laboratory tests"), "{s}");
+    for lab in [
+        "uniaxial-compression",
+        "brazilian-disc",
+        "biaxial-compression",
+    ] {
+        assert!(s.contains(lab), "{lab}:\n{s}");
+    }
     assert!(s.contains("out/earlier"), "{s}");
     assert!(s.contains("peak τ 2.75 MPa"), "{s}");
     pane.keys(&["q"]);
@@ -284,4 +294,52 @@ fn an_interrupt_from_outside_restores_the_terminal() {
     let killed = Command::new("kill").args(["-INT", &pid]).status().unwrap();
     assert!(killed.success());
     pane.assert_exited_with(130);
+}
+
+/// Types into the focused form field after clearing it (tmux sends the text literally).
+fn retype(pane: &Pane, text: &str) {
+    pane.keys(&["DC"]);
+    pane.keys(&["-l", text]);
+}
+
+#[test]
+fn a_lab_test_from_home_runs_shows_its_result_and_joins_the_recent_runs() {
+    if tmux_missing() {
+        return;
+    }
+    let dir = temp_dir("lab");
+    let pane = Pane::start("lab", 80, 24, &dir, &shell_line(""));
+    pane.wait_for("Laboratory tests");
+    // The lab group, its first test: uniaxial compression, on a tiny 6 × 12 mm sample.
+    pane.keys(&["Tab"]);
+    pane.keys(&["Enter"]);
+    pane.wait_for("preset uniaxial-compression");
+    retype(&pane, "6");
+    pane.keys(&["Down"]);
+    retype(&pane, "12");
+    pane.keys(&["Down"]);
+    retype(&pane, "0.4");
+    pane.keys(&["Down"]);
+    retype(&pane, "0.6");
+    // Platen velocity, material, seed, then the start button.
+    for _ in 0..4 {
+        pane.keys(&["Down"]);
+    }
+    pane.keys(&["Enter"]);
+    let s = pane.wait_for("axial stress (MPa)");
+    assert!(s.contains("axial strain (%)"), "{s}");
+    let s = pane.wait_for("· finished");
+    assert!(s.contains("UCS"), "{s}");
+    assert!(s.contains("peak σ"), "{s}");
+    assert!(!s.contains("shear stress"), "{s}");
+    let out = dir.join("out/uniaxial-6x12mm-d0.4-seed1");
+    for f in ["curve.csv", "summary.json", "spec.json"] {
+        assert!(out.join(f).exists(), "{f} not written");
+    }
+    // Home again: the list was read anew and holds the test with its UCS.
+    pane.keys(&["Escape"]);
+    let s = pane.wait_for("out/uniaxial-6x12mm-d0.4-seed1");
+    assert!(s.contains("UCS "), "{s}");
+    pane.keys(&["q"]);
+    pane.assert_exited_cleanly();
 }

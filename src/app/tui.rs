@@ -4,9 +4,14 @@
 //! The ui crate draws and handles keys; this module only sets it up, runs it and restores
 //! the terminal. The engine runs in its own thread (`engine`), talking to the interface
 //! through two channels: telemetry at a fixed tick one way (`telemetry`), commands the
-//! other. Past runs come from `out/` (`past`); the form maps onto a scene in `scene_form`.
+//! other. Past runs come from `out/` (`past`); the form maps onto a scene in `scene_form`,
+//! and the laboratory tests' forms onto their specs in `lab_form` (run by `lab`).
 
 mod engine;
+#[cfg(test)]
+mod harness;
+mod lab;
+mod lab_form;
 mod past;
 mod scene_form;
 mod telemetry;
@@ -18,7 +23,10 @@ use std::thread;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
-use shearbox_ui::{App, AppConfig, DEFAULT_TICK, TerminalGuard, restore_terminal, run_app};
+use shearbox_ui::{
+    App, AppConfig, DEFAULT_TICK, PresetGroup, RunLayout, RunStatus, TerminalGuard,
+    restore_terminal, run_app,
+};
 
 use self::engine::{ENGINE_TICK, Launch, THREAD_PREFIX, panic_message};
 use super::cli::RunArgs;
@@ -47,13 +55,26 @@ pub fn run(args: RunArgs) -> Result<()> {
 
 fn open(launch: Option<Launch>) -> Result<()> {
     let config = AppConfig {
-        presets: scene_form::ui_presets(),
+        presets: vec![
+            PresetGroup::new(
+                "Direct shear presets: enter edits the parameters",
+                scene_form::ui_presets(),
+            ),
+            PresetGroup::new(
+                "Laboratory tests on intact rock: enter sets up the sample",
+                lab_form::ui_presets(),
+            ),
+        ],
         recent_runs: past::recent_runs(Path::new(OUT_ROOT)),
         form: scene_form::form_spec(),
     };
     let mut app = App::new(config);
     if let Some(l) = &launch {
-        app.show_run(l.title(), l.scene.test.max_shear_mm);
+        app.show_run(
+            l.title(),
+            RunLayout::direct_shear(l.scene.test.max_shear_mm),
+        );
+        app.run.status = RunStatus::Preparing { paused: false };
     }
     // `app::main` runs us inside its pool; the engine gets a pool of the same size.
     let threads = rayon::current_num_threads();
@@ -67,8 +88,15 @@ fn open(launch: Option<Launch>) -> Result<()> {
         )?;
         filter_engine_panics();
         restore_on_interrupt();
-        let engine = engine::spawn(threads, launch, telemetry_tx, command_rx, ENGINE_TICK)
-            .context("cannot start the engine thread")?;
+        let engine = engine::spawn(
+            threads,
+            launch,
+            OUT_ROOT.into(),
+            telemetry_tx,
+            command_rx,
+            ENGINE_TICK,
+        )
+        .context("cannot start the engine thread")?;
         let ui = run_app(
             guard.terminal(),
             &mut app,

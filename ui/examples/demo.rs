@@ -4,6 +4,7 @@
 //! `cargo run -p shearbox-ui --example demo`
 
 #[path = "../tests/common/synthetic.rs"]
+#[allow(dead_code)]
 mod synthetic;
 
 use std::error::Error;
@@ -12,8 +13,8 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
 use std::thread;
 
 use shearbox_ui::{
-    App, AppConfig, Command, DEFAULT_TICK, ParamValue, ParamValues, Preset, RecentRun, RunStatus,
-    Telemetry, TerminalGuard, run_app,
+    App, AppConfig, Command, DEFAULT_TICK, ParamValue, ParamValues, Preset, PresetGroup, RecentRun,
+    RunStatus, Telemetry, TerminalGuard, run_app,
 };
 
 /// 2 000 points, 5 per message at 30 Hz: a run takes about 13 s.
@@ -22,27 +23,33 @@ const POINTS_PER_MESSAGE: usize = 5;
 
 fn config() -> AppConfig {
     AppConfig {
-        presets: vec![
-            Preset {
-                name: "planar-genesis".into(),
-                description: "Planar joint, shear box genesis, CNL 1 MPa".into(),
-                values: ParamValues::new()
-                    .with("profile", ParamValue::Choice("planar".into()))
-                    .with("joint_method", ParamValue::Choice("genesis".into())),
-            },
-            Preset {
-                name: "sawtooth-25-sj".into(),
-                description: "Saw-tooth 25°, smooth joint on a plane: shows interlocking".into(),
-                values: ParamValues::new()
-                    .with("profile", ParamValue::Choice("sawtooth-25".into()))
-                    .with("joint_method", ParamValue::Choice("smooth-joint".into()))
-                    .with("normal_stress_mpa", ParamValue::Float(2.0)),
-            },
-        ],
+        presets: vec![PresetGroup::new(
+            "Direct shear presets: enter edits the parameters",
+            vec![
+                Preset {
+                    name: "planar-genesis".into(),
+                    description: "Planar joint, shear box genesis, CNL 1 MPa".into(),
+                    values: ParamValues::new()
+                        .with("profile", ParamValue::Choice("planar".into()))
+                        .with("joint_method", ParamValue::Choice("genesis".into())),
+                    ..Default::default()
+                },
+                Preset {
+                    name: "sawtooth-25-sj".into(),
+                    description: "Saw-tooth 25°, smooth joint on a plane: shows interlocking"
+                        .into(),
+                    values: ParamValues::new()
+                        .with("profile", ParamValue::Choice("sawtooth-25".into()))
+                        .with("joint_method", ParamValue::Choice("smooth-joint".into()))
+                        .with("normal_stress_mpa", ParamValue::Float(2.0)),
+                    ..Default::default()
+                },
+            ],
+        )],
         recent_runs: vec![RecentRun {
             out_dir: PathBuf::from("out/demo-previous"),
             date: "synthetic".into(),
-            peak_shear_stress_mpa: Some(synthetic::PEAK_MPA),
+            result: Some(format!("peak τ {:.2} MPa", synthetic::PEAK_MPA)),
         }],
         ..AppConfig::default()
     }
@@ -52,7 +59,7 @@ fn config() -> AppConfig {
 /// picture stays as drawn: it is only a picture).
 fn scaled(mut t: Telemetry, scale: f64) -> Telemetry {
     for p in &mut t.history {
-        p.shear_disp_mm *= scale;
+        p.x *= scale;
     }
     t
 }
@@ -158,6 +165,8 @@ fn fake_engine(commands: Receiver<Command>, telemetry: Sender<Telemetry>) {
             Ok(Command::SaveCheckpoint) => {
                 notice = Some("demo: a synthetic run has no checkpoint to save".to_string())
             }
+            // The demo's list of recent runs never changes.
+            Ok(Command::RefreshRecentRuns) => {}
             Err(RecvTimeoutError::Timeout) => {}
         }
         let Some(r) = run.as_mut() else {

@@ -5,37 +5,64 @@
 
 use std::path::PathBuf;
 
+use serde::{Deserialize, Serialize};
+
 use crate::defaults::default_form_spec;
 use crate::field::FormSpec;
 use crate::form::Form;
+use crate::layout::RunLayout;
 use crate::params::ParamValues;
 use crate::run_view::RunView;
 use crate::telemetry::{RunStatus, Telemetry};
 
 /// A named starting point for the form, supplied by the binary.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Preset {
     pub name: String,
     /// One line, shown next to the name.
     pub description: String,
     /// Overrides of the form defaults; missing keys keep the default.
     pub values: ParamValues,
+    /// A form of its own (a different kind of test); `None` edits the config's form.
+    pub form: Option<FormSpec>,
+    /// The run screen of its runs; `None` is the direct shear layout.
+    pub layout: Option<RunLayout>,
+}
+
+/// A titled list of presets on the home screen, each drawn in its own box.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PresetGroup {
+    /// `Direct shear presets: enter edits the parameters`.
+    pub title: String,
+    pub presets: Vec<Preset>,
+}
+
+impl PresetGroup {
+    pub fn new(title: impl Into<String>, presets: Vec<Preset>) -> Self {
+        PresetGroup {
+            title: title.into(),
+            presets,
+        }
+    }
 }
 
 /// A finished or interrupted run found on disk by the binary.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RecentRun {
     pub out_dir: PathBuf,
     /// Already formatted by the binary (this crate has no clock or calendar).
     pub date: String,
-    pub peak_shear_stress_mpa: Option<f64>,
+    /// The run's headline result, formatted by the binary: `peak τ 2.31 MPa`.
+    pub result: Option<String>,
 }
 
 /// What the binary hands the interface at start-up.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AppConfig {
-    pub presets: Vec<Preset>,
+    /// The home screen's lists of presets, in order; the first is the largest.
+    pub presets: Vec<PresetGroup>,
     pub recent_runs: Vec<RecentRun>,
+    /// The form of presets without one of their own.
     pub form: FormSpec,
 }
 
@@ -67,17 +94,62 @@ pub enum Overlay {
 /// Which list of the home screen has the cursor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HomeFocus {
-    Presets,
+    /// A preset group, by index.
+    Presets(usize),
     Recent,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct HomeState {
-    pub presets: Vec<Preset>,
+    pub groups: Vec<PresetGroup>,
     pub recent_runs: Vec<RecentRun>,
     pub focus: HomeFocus,
-    pub preset_index: usize,
+    /// The selected preset of each group.
+    pub preset_index: Vec<usize>,
     pub recent_index: usize,
+}
+
+impl HomeState {
+    /// The lists that can take the cursor, in tab order: non-empty groups, then the
+    /// recent runs if there are any.
+    pub fn focus_order(&self) -> Vec<HomeFocus> {
+        let mut order: Vec<HomeFocus> = (0..self.groups.len())
+            .filter(|&g| !self.groups[g].presets.is_empty())
+            .map(HomeFocus::Presets)
+            .collect();
+        if !self.recent_runs.is_empty() {
+            order.push(HomeFocus::Recent);
+        }
+        order
+    }
+
+    /// The preset under the cursor, if a preset list has it.
+    pub fn selected_preset(&self) -> Option<&Preset> {
+        match self.focus {
+            HomeFocus::Presets(g) => self.groups.get(g)?.presets.get(self.preset_index[g]),
+            HomeFocus::Recent => None,
+        }
+    }
+
+    /// Replaces the recent runs, keeping the selection on the same folder when it is
+    /// still listed.
+    pub fn set_recent_runs(&mut self, runs: Vec<RecentRun>) {
+        let selected = self
+            .recent_runs
+            .get(self.recent_index)
+            .map(|r| r.out_dir.clone());
+        self.recent_runs = runs;
+        self.recent_index = selected
+            .and_then(|d| self.recent_runs.iter().position(|r| r.out_dir == d))
+            .unwrap_or(0);
+        if self.focus == HomeFocus::Recent && self.recent_runs.is_empty() {
+            self.focus = self
+                .focus_order()
+                .first()
+                .copied()
+                .unwrap_or(HomeFocus::Recent);
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -85,6 +157,8 @@ pub struct ParamsState {
     pub form: Form,
     /// The preset the form was loaded from.
     pub preset: Option<String>,
+    /// The run screen of what this form starts (`None`: direct shear).
+    pub layout: Option<RunLayout>,
     /// Why the last start was refused, cleared by the next edit.
     pub notice: Option<String>,
 }
@@ -102,47 +176,61 @@ pub struct App {
     pub should_quit: bool,
     /// The telemetry channel closed: the engine thread is gone.
     pub engine_gone: bool,
+    /// The config's form, for presets without one of their own.
+    main_form: FormSpec,
 }
 
 impl App {
     pub fn new(config: AppConfig) -> Self {
-        let focus = if config.presets.is_empty() && !config.recent_runs.is_empty() {
-            HomeFocus::Recent
-        } else {
-            HomeFocus::Presets
+        let mut home = HomeState {
+            preset_index: vec![0; config.presets.len()],
+            groups: config.presets,
+            recent_runs: config.recent_runs,
+            focus: HomeFocus::Recent,
+            recent_index: 0,
         };
+        home.focus = home
+            .focus_order()
+            .first()
+            .copied()
+            .unwrap_or(HomeFocus::Presets(0));
         App {
             mode: Mode::Home,
             overlay: None,
-            home: HomeState {
-                presets: config.presets,
-                recent_runs: config.recent_runs,
-                focus,
-                preset_index: 0,
-                recent_index: 0,
-            },
+            home,
             params: ParamsState {
-                form: Form::new(config.form),
+                form: Form::new(config.form.clone()),
                 preset: None,
+                layout: None,
                 notice: None,
             },
-            run: RunView::new("", 0.0),
+            run: RunView::new("", RunLayout::default()),
             notice: None,
             should_quit: false,
             engine_gone: false,
+            main_form: config.form,
         }
     }
 
-    /// Opens the form loaded with a preset's values.
+    /// Opens the form loaded with a preset's values (in the preset's own form if it has
+    /// one).
     pub fn open_params(&mut self, preset: Option<&Preset>) {
+        let spec = preset
+            .and_then(|p| p.form.clone())
+            .unwrap_or_else(|| self.main_form.clone());
+        if self.params.form.spec != spec {
+            self.params.form = Form::new(spec);
+        }
         match preset {
             Some(p) => {
                 self.params.form.load(&p.values);
                 self.params.preset = Some(p.name.clone());
+                self.params.layout = p.layout.clone();
             }
             None => {
                 self.params.form.load(&ParamValues::new());
                 self.params.preset = None;
+                self.params.layout = None;
             }
         }
         self.params.notice = None;
@@ -151,17 +239,29 @@ impl App {
 
     /// Switches to a fresh run screen. The binary calls this itself when it starts a run
     /// without the form (a scene given on the command line).
-    pub fn show_run(&mut self, title: impl Into<String>, max_shear_disp_mm: f64) {
-        self.run = RunView::new(title, max_shear_disp_mm);
+    pub fn show_run(&mut self, title: impl Into<String>, layout: RunLayout) {
+        self.run = RunView::new(title, layout);
         self.mode = Mode::Run;
         self.overlay = None;
         self.notice = None;
     }
 
-    /// Feeds one telemetry message to the run view.
+    /// Back to the home screen. Returns the command that asks the binary for a fresh list
+    /// of recent runs, so a run finished meanwhile shows up.
+    pub fn go_home(&mut self) -> crate::command::Command {
+        self.mode = Mode::Home;
+        self.overlay = None;
+        self.notice = None;
+        crate::command::Command::RefreshRecentRuns
+    }
+
+    /// Feeds one telemetry message to the run view (and a recent-runs list to home).
     pub fn apply_telemetry(&mut self, mut telemetry: Telemetry) {
         if let Some(notice) = telemetry.notice.take() {
             self.notice = Some(notice);
+        }
+        if let Some(runs) = telemetry.recent_runs.take() {
+            self.home.set_recent_runs(runs);
         }
         self.run.apply(telemetry);
     }

@@ -29,6 +29,8 @@ pub enum Command {
     /// Show a past run from its output folder; the binary answers with telemetry holding the
     /// full history (`history_start = 0`) and status `Finished`.
     OpenRun(PathBuf),
+    /// The interface came back to home: answer with telemetry holding `recent_runs`.
+    RefreshRecentRuns,
     /// The interface is closing; stop the engine.
     Quit,
 }

@@ -7,6 +7,7 @@ use crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::app::{App, HomeFocus, Mode, Overlay};
 use crate::command::{Command, RunRequest};
+use crate::layout::RunLayout;
 use crate::telemetry::RunStatus;
 
 /// Handles any terminal event. Resizes need no state change (the next draw adapts); mouse
@@ -73,21 +74,22 @@ fn home_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     match key.code {
         KeyCode::Char('q') => return request_quit(app),
         KeyCode::Char('?') | KeyCode::F(1) => app.overlay = Some(Overlay::Help),
-        KeyCode::Tab | KeyCode::BackTab | KeyCode::Left | KeyCode::Right => {
-            home.focus = match home.focus {
-                HomeFocus::Presets if !home.recent_runs.is_empty() => HomeFocus::Recent,
-                HomeFocus::Recent if !home.presets.is_empty() => HomeFocus::Presets,
-                same => same,
-            };
-        }
+        KeyCode::Tab | KeyCode::Right => cycle_focus(app, 1),
+        KeyCode::BackTab | KeyCode::Left => cycle_focus(app, -1),
         KeyCode::Up | KeyCode::Char('k') => match home.focus {
-            HomeFocus::Presets => home.preset_index = home.preset_index.saturating_sub(1),
+            HomeFocus::Presets(g) => {
+                if let Some(i) = home.preset_index.get_mut(g) {
+                    *i = i.saturating_sub(1);
+                }
+            }
             HomeFocus::Recent => home.recent_index = home.recent_index.saturating_sub(1),
         },
         KeyCode::Down | KeyCode::Char('j') => match home.focus {
-            HomeFocus::Presets => {
-                home.preset_index =
-                    (home.preset_index + 1).min(home.presets.len().saturating_sub(1))
+            HomeFocus::Presets(g) => {
+                let len = home.groups.get(g).map_or(0, |group| group.presets.len());
+                if let Some(i) = home.preset_index.get_mut(g) {
+                    *i = (*i + 1).min(len.saturating_sub(1));
+                }
             }
             HomeFocus::Recent => {
                 home.recent_index =
@@ -95,14 +97,17 @@ fn home_key(app: &mut App, key: KeyEvent) -> Option<Command> {
             }
         },
         KeyCode::Enter => match home.focus {
-            HomeFocus::Presets => {
-                let preset = home.presets.get(home.preset_index).cloned();
-                app.open_params(preset.as_ref());
+            HomeFocus::Presets(_) => {
+                let preset = home.selected_preset().cloned();
+                if preset.is_some() {
+                    app.open_params(preset.as_ref());
+                }
             }
             HomeFocus::Recent => {
                 let run = home.recent_runs.get(home.recent_index)?;
                 let path = run.out_dir.clone();
-                app.show_run(path.display().to_string(), 0.0);
+                // The binary sends the layout with the run once it knows what kind it is.
+                app.show_run(path.display().to_string(), RunLayout::default());
                 app.run.status = RunStatus::Finished;
                 return Some(Command::OpenRun(path));
             }
@@ -112,16 +117,28 @@ fn home_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     None
 }
 
+/// Tab and ←/→ move between the home screen's lists (the preset groups, then the recent
+/// runs), skipping empty ones and wrapping around.
+fn cycle_focus(app: &mut App, step: isize) {
+    let order = app.home.focus_order();
+    if order.is_empty() {
+        return;
+    }
+    let n = order.len() as isize;
+    let next = match order.iter().position(|f| *f == app.home.focus) {
+        Some(i) => (i as isize + step).rem_euclid(n),
+        None => 0,
+    };
+    app.home.focus = order[next as usize];
+}
+
 /// In the form, printable keys type into the focused number field, so `q` and `?` act only
 /// on a choice field or the start button; F1 opens help everywhere.
 fn params_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     let form = &mut app.params.form;
     let text_focused = form.focused_is_text();
     match key.code {
-        KeyCode::Esc => {
-            app.mode = Mode::Home;
-            return None;
-        }
+        KeyCode::Esc => return Some(app.go_home()),
         KeyCode::F(1) => app.overlay = Some(Overlay::Help),
         KeyCode::Char(c) if text_focused => {
             form.type_char(c);
@@ -153,8 +170,12 @@ fn start_run(app: &mut App) -> Option<Command> {
     match app.params.form.values() {
         Ok(values) => {
             let title = run_title(app.params.preset.as_deref(), &values);
-            let max_disp = values.float("max_shear_disp_mm").unwrap_or(0.0);
-            app.show_run(title, max_disp);
+            let layout = app.params.layout.clone().unwrap_or_else(|| {
+                RunLayout::direct_shear(values.float("max_shear_disp_mm").unwrap_or(0.0))
+            });
+            app.show_run(title, layout);
+            // Until the engine says otherwise, a run just asked for is being prepared.
+            app.run.status = RunStatus::Preparing { paused: false };
             Some(Command::StartRun(RunRequest {
                 preset: app.params.preset.clone(),
                 values,
@@ -193,6 +214,10 @@ fn run_title(preset: Option<&str>, values: &crate::params::ParamValues) -> Strin
 fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     let status = app.run.status.clone();
     let live = status.in_progress() && !app.engine_gone;
+    let preparing = live && status.is_preparing();
+    let layout = &app.run.layout;
+    let (single_step, checkpoints, export) =
+        (layout.single_step, layout.checkpoints, layout.export);
     match key.code {
         KeyCode::Char('q') => return request_quit(app),
         KeyCode::Char('?') | KeyCode::F(1) => app.overlay = Some(Overlay::Help),
@@ -200,34 +225,58 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
             if live {
                 app.notice = Some("run in progress: space pauses, q quits".into());
             } else {
-                app.mode = Mode::Home;
+                return Some(app.go_home());
             }
         }
         // The status flips at once so a second space resumes even before the engine's
         // next message confirms the pause.
         KeyCode::Char(' ') if live => {
-            if status == RunStatus::Paused {
-                app.run.status = RunStatus::Running;
+            if status.is_paused() {
+                app.run.status = if preparing {
+                    RunStatus::Preparing { paused: false }
+                } else {
+                    RunStatus::Running
+                };
                 app.notice = None;
                 return Some(Command::Resume);
             }
-            app.run.status = RunStatus::Paused;
-            app.notice = Some("paused: s steps once, space resumes".into());
+            if preparing {
+                app.run.status = RunStatus::Preparing { paused: true };
+                app.notice = Some("paused: the run waits once the specimen is ready".into());
+            } else {
+                app.run.status = RunStatus::Paused;
+                app.notice = Some(if single_step {
+                    "paused: s steps once, space resumes".into()
+                } else {
+                    "paused: space resumes".into()
+                });
+            }
             return Some(Command::Pause);
         }
-        KeyCode::Char('s') | KeyCode::Char('n') if live => {
-            if status == RunStatus::Paused {
+        KeyCode::Char('s') | KeyCode::Char('n') if live && single_step => {
+            if preparing {
+                app.notice = Some("the specimen is being prepared: nothing to step yet".into());
+            } else if status == RunStatus::Paused {
                 return Some(Command::Step);
+            } else {
+                app.notice = Some("single step works when paused (space)".into());
             }
-            app.notice = Some("single step works when paused (space)".into());
         }
-        KeyCode::Char('e') => {
-            app.notice = Some("exporting frame and plots".into());
-            return Some(Command::ExportFrame);
+        KeyCode::Char('e') if export => {
+            if preparing {
+                app.notice = Some("the specimen is being prepared: nothing to export yet".into());
+            } else {
+                app.notice = Some("exporting frame and plots".into());
+                return Some(Command::ExportFrame);
+            }
         }
-        KeyCode::Char('c') if live => {
-            app.notice = Some("saving checkpoint".into());
-            return Some(Command::SaveCheckpoint);
+        KeyCode::Char('c') if live && checkpoints => {
+            if preparing {
+                app.notice = Some("the specimen is being prepared: no state to save yet".into());
+            } else {
+                app.notice = Some("saving checkpoint".into());
+                return Some(Command::SaveCheckpoint);
+            }
         }
         _ => {}
     }

@@ -24,6 +24,7 @@ pub mod event_loop;
 pub mod field;
 pub mod form;
 pub mod keys;
+pub mod layout;
 pub mod params;
 pub mod run_view;
 pub mod screens;
@@ -31,7 +32,7 @@ pub mod telemetry;
 pub mod terminal;
 pub mod widgets;
 
-pub use app::{App, AppConfig, HomeFocus, Mode, Overlay, Preset, RecentRun};
+pub use app::{App, AppConfig, HomeFocus, Mode, Overlay, Preset, PresetGroup, RecentRun};
 pub use command::{Command, RunRequest};
 pub use defaults::default_form_spec;
 pub use error::UiError;
@@ -41,11 +42,12 @@ pub use event_loop::{
 pub use field::{EnabledWhen, FieldError, FieldKind, FieldSpec, FormSpec, OrderRule};
 pub use form::Form;
 pub use keys::{handle_event, handle_key};
+pub use layout::{ChartLabels, RunLayout};
 pub use params::{ParamValue, ParamValues};
 pub use run_view::RunView;
 pub use screens::{MIN_HEIGHT, MIN_WIDTH, draw};
 pub use telemetry::{
-    EnergyBalance, HistoryPoint, ParticleClass, ParticlePicture, ParticlePoint, RunStatus,
+    EnergyBalance, HistoryPoint, ParticleClass, ParticlePicture, ParticlePoint, Readout, RunStatus,
     Telemetry,
 };
 pub use terminal::{TerminalGuard, install_panic_hook, restore_terminal};

@@ -3,8 +3,9 @@
 //! Applying a message does the per-point work once (series for the charts, extrema for the
 //! axes, particles sorted by colour) so that drawing a frame only borrows slices.
 
+use crate::layout::RunLayout;
 use crate::telemetry::{
-    EnergyBalance, HistoryPoint, ParticleClass, ParticlePicture, RunStatus, Telemetry,
+    EnergyBalance, HistoryPoint, ParticleClass, ParticlePicture, Readout, RunStatus, Telemetry,
 };
 
 /// Running minimum and maximum of one axis.
@@ -70,18 +71,18 @@ impl ParticleLayers {
 pub struct RunView {
     /// What is being run: preset name and normal stress, or the output folder of a past run.
     pub title: String,
+    /// Chart titles, readout names, panels and keys of this kind of run.
+    pub layout: RunLayout,
     pub history: Vec<HistoryPoint>,
-    /// (shear displacement mm, shear stress MPa), for the first chart.
-    pub stress_series: Vec<(f64, f64)>,
-    /// (shear displacement mm, normal displacement mm), for the second chart.
-    pub dilation_series: Vec<(f64, f64)>,
-    pub shear_disp: Extent,
-    pub shear_stress: Extent,
-    pub normal_disp: Extent,
-    /// Peak shear stress so far and the shear displacement where it occurred.
+    /// (x, y1), for the first chart.
+    pub first_series: Vec<(f64, f64)>,
+    /// (x, y2), for the second chart.
+    pub second_series: Vec<(f64, f64)>,
+    pub x: Extent,
+    pub y1: Extent,
+    pub y2: Extent,
+    /// Peak of `y1` so far and the `x` where it occurred.
     pub peak: Option<(f64, f64)>,
-    /// The x axis of both charts reaches at least this far (the run's target).
-    pub max_shear_disp_mm: f64,
     pub tensile_cracks: u64,
     pub shear_cracks: u64,
     pub steps_per_second: f64,
@@ -91,23 +92,24 @@ pub struct RunView {
     pub eta_s: Option<f64>,
     pub energy: Option<EnergyBalance>,
     pub particles: Option<ParticleLayers>,
+    pub result: Option<Vec<Readout>>,
     pub status: RunStatus,
     /// Messages that did not fit the history (a gap), kept for the status line.
     pub dropped_messages: u64,
 }
 
 impl RunView {
-    pub fn new(title: impl Into<String>, max_shear_disp_mm: f64) -> Self {
+    pub fn new(title: impl Into<String>, layout: RunLayout) -> Self {
         RunView {
             title: title.into(),
+            layout,
             history: Vec::new(),
-            stress_series: Vec::new(),
-            dilation_series: Vec::new(),
-            shear_disp: Extent::EMPTY,
-            shear_stress: Extent::EMPTY,
-            normal_disp: Extent::EMPTY,
+            first_series: Vec::new(),
+            second_series: Vec::new(),
+            x: Extent::EMPTY,
+            y1: Extent::EMPTY,
+            y2: Extent::EMPTY,
             peak: None,
-            max_shear_disp_mm,
             tensile_cracks: 0,
             shear_cracks: 0,
             steps_per_second: 0.0,
@@ -117,6 +119,7 @@ impl RunView {
             eta_s: None,
             energy: None,
             particles: None,
+            result: None,
             status: RunStatus::Running,
             dropped_messages: 0,
         }
@@ -124,6 +127,12 @@ impl RunView {
 
     /// Folds one telemetry message in (see [`Telemetry`] for the history rule).
     pub fn apply(&mut self, t: Telemetry) {
+        if let Some(title) = t.title {
+            self.title = title;
+        }
+        if let Some(layout) = t.layout {
+            self.layout = layout;
+        }
         let len = self.history.len();
         if t.history_start > len {
             self.dropped_messages += 1;
@@ -148,22 +157,21 @@ impl RunView {
         if let Some(picture) = t.particles {
             self.particles = Some(ParticleLayers::from_picture(picture));
         }
+        if t.result.is_some() {
+            self.result = t.result;
+        }
         self.status = t.status;
     }
 
     fn push_point(&mut self, p: HistoryPoint) {
         self.history.push(p);
-        self.stress_series
-            .push((p.shear_disp_mm, p.shear_stress_mpa));
-        self.dilation_series
-            .push((p.shear_disp_mm, p.normal_disp_mm));
-        self.shear_disp.include(p.shear_disp_mm);
-        self.shear_stress.include(p.shear_stress_mpa);
-        self.normal_disp.include(p.normal_disp_mm);
-        if p.shear_stress_mpa.is_finite()
-            && self.peak.is_none_or(|(tau, _)| p.shear_stress_mpa > tau)
-        {
-            self.peak = Some((p.shear_stress_mpa, p.shear_disp_mm));
+        self.first_series.push((p.x, p.y1));
+        self.second_series.push((p.x, p.y2));
+        self.x.include(p.x);
+        self.y1.include(p.y1);
+        self.y2.include(p.y2);
+        if p.y1.is_finite() && self.peak.is_none_or(|(y, _)| p.y1 > y) {
+            self.peak = Some((p.y1, p.x));
         }
     }
 
@@ -171,20 +179,20 @@ impl RunView {
     fn truncate_history(&mut self, len: usize) {
         let kept: Vec<HistoryPoint> = self.history[..len].to_vec();
         self.history.clear();
-        self.stress_series.clear();
-        self.dilation_series.clear();
-        self.shear_disp = Extent::EMPTY;
-        self.shear_stress = Extent::EMPTY;
-        self.normal_disp = Extent::EMPTY;
+        self.first_series.clear();
+        self.second_series.clear();
+        self.x = Extent::EMPTY;
+        self.y1 = Extent::EMPTY;
+        self.y2 = Extent::EMPTY;
         self.peak = None;
         for p in kept {
             self.push_point(p);
         }
     }
 
-    /// The last recorded normal stress, which moves under CNS.
-    pub fn normal_stress_mpa(&self) -> Option<f64> {
-        self.history.last().map(|p| p.normal_stress_mpa)
+    /// The last recorded `level` (the normal stress of a shear test, which moves under CNS).
+    pub fn level(&self) -> Option<f64> {
+        self.history.last().map(|p| p.level)
     }
 }
 
@@ -194,10 +202,10 @@ mod tests {
 
     fn point(x: f64, tau: f64) -> HistoryPoint {
         HistoryPoint {
-            shear_disp_mm: x,
-            shear_stress_mpa: tau,
-            normal_disp_mm: x * 0.1,
-            normal_stress_mpa: 1.0,
+            x,
+            y1: tau,
+            y2: x * 0.1,
+            level: 1.0,
         }
     }
 
@@ -211,28 +219,28 @@ mod tests {
 
     #[test]
     fn increments_append_and_track_the_peak() {
-        let mut view = RunView::new("t", 5.0);
+        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
         view.apply(message(0, &[(0.0, 0.0), (0.5, 1.5)]));
         view.apply(message(2, &[(1.0, 2.5), (1.5, 2.0)]));
         assert_eq!(view.history.len(), 4);
         assert_eq!(view.peak, Some((2.5, 1.0)));
-        assert_eq!(view.shear_stress.max, 2.5);
-        assert_eq!(view.stress_series[3], (1.5, 2.0));
+        assert_eq!(view.y1.max, 2.5);
+        assert_eq!(view.first_series[3], (1.5, 2.0));
     }
 
     #[test]
     fn a_resent_history_replaces_the_old_one() {
-        let mut view = RunView::new("t", 5.0);
+        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
         view.apply(message(0, &[(0.0, 0.0), (0.5, 3.0), (1.0, 2.0)]));
         view.apply(message(1, &[(0.4, 1.0)]));
         assert_eq!(view.history.len(), 2);
         assert_eq!(view.peak, Some((1.0, 0.4)));
-        assert_eq!(view.shear_stress.max, 1.0);
+        assert_eq!(view.y1.max, 1.0);
     }
 
     #[test]
     fn a_gap_is_ignored_and_counted() {
-        let mut view = RunView::new("t", 5.0);
+        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
         view.apply(message(0, &[(0.0, 0.0)]));
         view.apply(message(5, &[(2.0, 9.0)]));
         assert_eq!(view.history.len(), 1);
@@ -240,8 +248,32 @@ mod tests {
     }
 
     #[test]
+    fn title_layout_and_result_replace_the_old_ones_and_persist() {
+        let mut view = RunView::new("out/x", RunLayout::default());
+        let lab = RunLayout {
+            second_chart: None,
+            energy: false,
+            ..RunLayout::direct_shear(0.0)
+        };
+        view.apply(Telemetry {
+            title: Some("uniaxial compression".into()),
+            layout: Some(lab.clone()),
+            result: Some(vec![Readout::new("UCS", "27.4 MPa")]),
+            ..message(0, &[(0.0, 0.0)])
+        });
+        view.apply(message(1, &[(0.1, 1.0)]));
+        assert_eq!(view.title, "uniaxial compression");
+        assert_eq!(view.layout, lab);
+        assert_eq!(
+            view.result.as_ref().map(|r| r[0].value.as_str()),
+            Some("27.4 MPa")
+        );
+        assert_eq!(view.history.len(), 2, "a layout does not reset the history");
+    }
+
+    #[test]
     fn pictures_and_energy_persist_when_a_message_omits_them() {
-        let mut view = RunView::new("t", 5.0);
+        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
         let mut first = message(0, &[]);
         first.energy = Some(EnergyBalance {
             kinetic_j: 1.0,

@@ -7,14 +7,36 @@
 
 use serde::{Deserialize, Serialize};
 
-/// One recorded state of the direct shear test (paper.md §5: shear stress is the reaction on
-/// wall 3 over the joint length, normal displacement that of the top platen).
+use crate::app::RecentRun;
+use crate::layout::RunLayout;
+
+/// One recorded state of a run, as the run screen plots it: `y1` (first chart) and `y2`
+/// (second chart) against `x`, and `level`, the boundary value of the panel. What each
+/// means, and its unit, is the [`RunLayout`]'s business; in a direct shear test (the
+/// default layout) they are shear displacement (mm), shear stress (MPa), normal
+/// displacement (mm) and normal stress (MPa).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct HistoryPoint {
-    pub shear_disp_mm: f64,
-    pub shear_stress_mpa: f64,
-    pub normal_disp_mm: f64,
-    pub normal_stress_mpa: f64,
+    pub x: f64,
+    pub y1: f64,
+    pub y2: f64,
+    pub level: f64,
+}
+
+/// One line of a run's result, already formatted by the binary: `UCS` / `27.4 MPa`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Readout {
+    pub label: String,
+    pub value: String,
+}
+
+impl Readout {
+    pub fn new(label: impl Into<String>, value: impl Into<String>) -> Self {
+        Readout {
+            label: label.into(),
+            value: value.into(),
+        }
+    }
 }
 
 /// Energy terms in J (per metre of out-of-plane thickness, the PFC2D convention).
@@ -59,6 +81,12 @@ pub struct ParticlePicture {
 /// Where the run stands.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub enum RunStatus {
+    /// The specimen is being built (a genesis takes seconds to minutes): nothing steps
+    /// yet, so there is nothing to step once, save or draw. A pause asked for now takes
+    /// effect once the run starts stepping.
+    Preparing {
+        paused: bool,
+    },
     #[default]
     Running,
     Paused,
@@ -67,14 +95,31 @@ pub enum RunStatus {
 }
 
 impl RunStatus {
-    /// A run that would be lost by quitting: still running, or paused mid-way.
+    /// A run that would be lost by quitting: being prepared, running, or paused mid-way.
     pub fn in_progress(&self) -> bool {
-        matches!(self, RunStatus::Running | RunStatus::Paused)
+        matches!(
+            self,
+            RunStatus::Preparing { .. } | RunStatus::Running | RunStatus::Paused
+        )
+    }
+
+    /// Paused, or preparing with a pause waiting.
+    pub fn is_paused(&self) -> bool {
+        matches!(
+            self,
+            RunStatus::Paused | RunStatus::Preparing { paused: true }
+        )
+    }
+
+    pub fn is_preparing(&self) -> bool {
+        matches!(self, RunStatus::Preparing { .. })
     }
 
     /// The word the header shows.
     pub fn label(&self) -> &str {
         match self {
+            RunStatus::Preparing { paused: false } => "preparing",
+            RunStatus::Preparing { paused: true } => "preparing, paused",
             RunStatus::Running => "running",
             RunStatus::Paused => "paused",
             RunStatus::Finished => "finished",
@@ -90,7 +135,8 @@ impl RunStatus {
 /// equals its length, truncates first when it is smaller (a checkpoint was reloaded, or the
 /// binary resends the full history with `history_start = 0`), and ignores a message whose
 /// points would leave a gap. All other fields replace the previous values, except
-/// `particles`, `energy` and `notice`, which keep the last value when `None`.
+/// `title`, `particles`, `energy`, `layout`, `result`, `recent_runs` and `notice`, which
+/// keep the last value when `None`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Telemetry {
     pub history_start: usize,
@@ -100,7 +146,7 @@ pub struct Telemetry {
     pub steps_per_second: f64,
     pub sim_time_s: f64,
     pub step: u64,
-    /// Fraction of the maximum shear displacement reached, 0–1.
+    /// Fraction of the run done, 0–1 (of the maximum shear displacement in a shear test).
     pub progress: f64,
     pub eta_s: Option<f64>,
     pub energy: Option<EnergyBalance>,
@@ -108,4 +154,18 @@ pub struct Telemetry {
     pub status: RunStatus,
     /// A one-off line for the status bar, e.g. where a frame or checkpoint was written.
     pub notice: Option<String>,
+    /// A better title for the run screen than the interface could make up.
+    #[serde(default)]
+    pub title: Option<String>,
+    /// What the run screen plots and offers, when the binary decides it only now (a past
+    /// run opened from home turns out to be a laboratory test).
+    #[serde(default)]
+    pub layout: Option<RunLayout>,
+    /// The run's result, shown in the panel (usually sent once, at the end).
+    #[serde(default)]
+    pub result: Option<Vec<Readout>>,
+    /// A fresh list for the home screen, sent when the interface asks for it
+    /// ([`Command::RefreshRecentRuns`](crate::Command::RefreshRecentRuns)).
+    #[serde(default)]
+    pub recent_runs: Option<Vec<RecentRun>>,
 }

@@ -64,7 +64,7 @@ fn telemetry_is_drained_and_keys_become_commands() {
         telemetry_tx.send(synthetic::message(m, 400, 20)).unwrap();
     }
     let mut app = sample_app();
-    app.show_run("scripted", synthetic::MAX_SHEAR_DISP_MM);
+    app.show_run("scripted", common::shear_layout());
     let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
     let mut script = Script::new(vec![
         Step::Idle,
@@ -141,7 +141,10 @@ fn resize_redraws_at_the_new_size() {
     let screen = text(buffer);
     assert!(screen.contains("Recent runs"));
     // Wide enough for the two lists side by side.
-    let row = screen.lines().find(|l| l.contains("Presets")).unwrap();
+    let row = screen
+        .lines()
+        .find(|l| l.contains("Direct shear presets"))
+        .unwrap();
     assert!(row.contains("Recent runs"));
 }
 
@@ -152,7 +155,7 @@ fn a_closed_telemetry_channel_marks_the_run_failed() {
     telemetry_tx.send(synthetic::message(0, 400, 20)).unwrap();
     drop(telemetry_tx);
     let mut app = sample_app();
-    app.show_run("crashing", synthetic::MAX_SHEAR_DISP_MM);
+    app.show_run("crashing", common::shear_layout());
     let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
     let mut script = Script::new(vec![Step::Idle, Step::Idle, press(KeyCode::Char('q'))]);
     run_app_with(

@@ -6,11 +6,13 @@ use std::path::PathBuf;
 
 use common::{ctrl_c, feed, key, press, sample_app, type_text};
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
-use shearbox_ui::{App, Command, Mode, Overlay, ParamValue, RunStatus, Telemetry, handle_key};
+use shearbox_ui::{
+    App, Command, HomeFocus, Mode, Overlay, ParamValue, RunLayout, RunStatus, Telemetry, handle_key,
+};
 
 fn running_app() -> App {
     let mut app = sample_app();
-    app.show_run("test", 4.0);
+    app.show_run("test", RunLayout::direct_shear(4.0));
     feed(&mut app, 3, 400);
     assert_eq!(app.run.status, RunStatus::Running);
     app
@@ -148,7 +150,10 @@ fn home_navigation_opens_a_preset_in_the_form() {
         &mut app,
         &[KeyCode::Down, KeyCode::Down, KeyCode::Down, KeyCode::Up],
     );
-    assert_eq!(app.home.preset_index, 1, "clamped at the end of the list");
+    assert_eq!(
+        app.home.preset_index[0], 1,
+        "clamped at the end of the list"
+    );
     press(&mut app, &[KeyCode::Enter]);
     assert_eq!(app.mode, Mode::Params);
     assert_eq!(app.params.preset.as_deref(), Some("sawtooth-15-removal"));
@@ -161,21 +166,31 @@ fn home_navigation_opens_a_preset_in_the_form() {
         Some("0.28"),
         "unset keys keep defaults"
     );
-    press(&mut app, &[KeyCode::Esc]);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Esc]),
+        vec![Command::RefreshRecentRuns]
+    );
     assert_eq!(app.mode, Mode::Home);
 }
 
 #[test]
 fn home_opens_a_recent_run() {
     let mut app = sample_app();
-    let commands = press(&mut app, &[KeyCode::Tab, KeyCode::Down, KeyCode::Enter]);
+    let commands = press(
+        &mut app,
+        &[KeyCode::Tab, KeyCode::Tab, KeyCode::Down, KeyCode::Enter],
+    );
     assert_eq!(
         commands,
         vec![Command::OpenRun(PathBuf::from("out/jrc-18-20-4mpa"))]
     );
     assert_eq!(app.mode, Mode::Run);
     assert!(!app.run_in_progress(), "a past run is not lost by quitting");
-    press(&mut app, &[KeyCode::Esc]);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Esc]),
+        vec![Command::RefreshRecentRuns],
+        "coming home asks for a fresh list"
+    );
     assert_eq!(app.mode, Mode::Home);
 }
 
@@ -208,7 +223,8 @@ fn a_valid_form_starts_a_run_with_its_values() {
         Some(&ParamValue::Choice("standard".into()))
     );
     assert_eq!(app.mode, Mode::Run);
-    assert_eq!(app.run.max_shear_disp_mm, 4.0);
+    assert_eq!(app.run.layout, RunLayout::direct_shear(4.0));
+    assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
     assert!(app.run.title.contains("CNS 1 MPa"), "{}", app.run.title);
 }
 
@@ -261,4 +277,158 @@ fn a_gone_engine_turns_a_live_run_into_a_failure_and_quits_freely() {
         ),
         Some(Command::Quit)
     );
+}
+
+fn preparing_app() -> App {
+    let mut app = sample_app();
+    // The first preset, straight to the start button (BackTab wraps to it), start.
+    let commands = press(
+        &mut app,
+        &[KeyCode::Enter, KeyCode::BackTab, KeyCode::Enter],
+    );
+    assert!(matches!(commands.as_slice(), [Command::StartRun(_)]));
+    assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
+    app
+}
+
+#[test]
+fn while_preparing_only_pause_and_quit_do_anything() {
+    let mut app = preparing_app();
+    for (k, why) in [
+        ('s', "nothing to step"),
+        ('e', "nothing to export"),
+        ('c', "no state to save"),
+    ] {
+        assert!(press(&mut app, &[KeyCode::Char(k)]).is_empty(), "{k}");
+        assert!(app.notice.as_deref().unwrap().contains(why), "{k}");
+    }
+    // A pause is remembered and shown; it takes effect once the run steps.
+    assert_eq!(press(&mut app, &[KeyCode::Char(' ')]), vec![Command::Pause]);
+    assert_eq!(app.run.status, RunStatus::Preparing { paused: true });
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char(' ')]),
+        vec![Command::Resume]
+    );
+    assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
+    // Quitting now loses the run: it asks.
+    assert!(press(&mut app, &[KeyCode::Char('q')]).is_empty());
+    assert_eq!(app.overlay, Some(Overlay::ConfirmQuit));
+    press(&mut app, &[KeyCode::Esc]);
+    // Esc does not leave a run being prepared.
+    press(&mut app, &[KeyCode::Esc]);
+    assert_eq!(app.mode, Mode::Run);
+}
+
+#[test]
+fn a_paused_preparation_becomes_a_paused_run() {
+    let mut app = preparing_app();
+    press(&mut app, &[KeyCode::Char(' ')]);
+    // The engine: the specimen is ready, the run waits paused; a step now works.
+    app.apply_telemetry(Telemetry {
+        status: RunStatus::Paused,
+        ..Default::default()
+    });
+    assert_eq!(press(&mut app, &[KeyCode::Char('s')]), vec![Command::Step]);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char(' ')]),
+        vec![Command::Resume]
+    );
+    assert_eq!(app.run.status, RunStatus::Running);
+}
+
+#[test]
+fn a_lab_preset_opens_its_own_form_and_run_screen() {
+    let mut app = sample_app();
+    press(&mut app, &[KeyCode::Tab]);
+    assert_eq!(app.home.focus, HomeFocus::Presets(1));
+    press(&mut app, &[KeyCode::Enter]);
+    assert_eq!(app.mode, Mode::Params);
+    assert_eq!(app.params.preset.as_deref(), Some("uniaxial compression"));
+    assert_eq!(app.params.form.spec, common::compression_form());
+    assert_eq!(app.params.form.text_of("width_mm"), Some("20"));
+    assert_eq!(app.params.form.text_of("profile"), None);
+    // width, height, then the start button.
+    let commands = press(&mut app, &[KeyCode::Down, KeyCode::Down, KeyCode::Enter]);
+    let [Command::StartRun(request)] = commands.as_slice() else {
+        panic!("expected one StartRun, got {commands:?}");
+    };
+    assert_eq!(request.preset.as_deref(), Some("uniaxial compression"));
+    assert_eq!(request.values.float("height_mm"), Some(40.0));
+    assert_eq!(app.run.layout, common::compression_layout());
+    assert_eq!(app.run.title, "uniaxial compression");
+
+    // Its layout offers neither single steps, checkpoints nor exports.
+    app.apply_telemetry(Telemetry::default());
+    assert_eq!(app.run.status, RunStatus::Running);
+    for k in ['s', 'n', 'c', 'e'] {
+        assert!(press(&mut app, &[KeyCode::Char(k)]).is_empty(), "{k}");
+    }
+    assert_eq!(press(&mut app, &[KeyCode::Char(' ')]), vec![Command::Pause]);
+    assert_eq!(app.notice.as_deref(), Some("paused: space resumes"));
+
+    // Back home after the run, the direct shear presets get their own form again.
+    app.apply_telemetry(Telemetry {
+        status: RunStatus::Finished,
+        ..Default::default()
+    });
+    assert_eq!(
+        press(&mut app, &[KeyCode::Esc]),
+        vec![Command::RefreshRecentRuns]
+    );
+    press(&mut app, &[KeyCode::BackTab, KeyCode::Enter]);
+    assert_eq!(app.params.preset.as_deref(), Some("planar-genesis"));
+    assert_eq!(app.params.form.text_of("profile"), Some("planar"));
+    assert_eq!(app.params.layout, None);
+}
+
+#[test]
+fn tab_cycles_the_home_lists_both_ways() {
+    let mut app = sample_app();
+    assert_eq!(app.home.focus, HomeFocus::Presets(0));
+    press(&mut app, &[KeyCode::Tab]);
+    assert_eq!(app.home.focus, HomeFocus::Presets(1));
+    press(&mut app, &[KeyCode::Tab]);
+    assert_eq!(app.home.focus, HomeFocus::Recent);
+    press(&mut app, &[KeyCode::Tab]);
+    assert_eq!(app.home.focus, HomeFocus::Presets(0));
+    press(&mut app, &[KeyCode::BackTab]);
+    assert_eq!(app.home.focus, HomeFocus::Recent);
+    // Each group keeps its own selection.
+    press(
+        &mut app,
+        &[KeyCode::Tab, KeyCode::Down, KeyCode::Tab, KeyCode::Down],
+    );
+    assert_eq!(app.home.preset_index, vec![1, 1]);
+}
+
+#[test]
+fn a_refreshed_list_of_recent_runs_replaces_the_old_one() {
+    let mut app = sample_app();
+    press(&mut app, &[KeyCode::BackTab, KeyCode::Down]);
+    assert_eq!(app.home.recent_index, 1);
+    let mut runs = common::recent_runs();
+    runs.insert(
+        0,
+        shearbox_ui::RecentRun {
+            out_dir: PathBuf::from("out/uniaxial-20x40mm-seed1"),
+            date: "2026-03-03 10:00".into(),
+            result: Some("UCS 27.4 MPa".into()),
+        },
+    );
+    app.apply_telemetry(Telemetry {
+        recent_runs: Some(runs.clone()),
+        ..Default::default()
+    });
+    assert_eq!(app.home.recent_runs, runs);
+    assert_eq!(
+        app.home.recent_index, 2,
+        "the selection stays on the same run"
+    );
+    // An empty list moves the cursor back to the presets.
+    app.apply_telemetry(Telemetry {
+        recent_runs: Some(Vec::new()),
+        ..Default::default()
+    });
+    assert_eq!(app.home.focus, HomeFocus::Presets(0));
+    assert_eq!(app.home.recent_index, 0);
 }

@@ -3,18 +3,21 @@
 
 mod common;
 
-use common::{assert_snapshot, feed, press, render, sample_app, synthetic, text, type_text};
+use common::{
+    assert_snapshot, compression_layout, feed, feed_compression, press, render, sample_app, text,
+    type_text,
+};
 use crossterm::event::KeyCode;
 use ratatui::buffer::Buffer;
 use ratatui::style::Color;
-use shearbox_ui::{App, Mode, Overlay};
+use shearbox_ui::{App, HistoryPoint, Mode, Overlay, RunStatus, Telemetry};
 
 const RUN_POINTS: usize = 400;
 
 /// A run 60% through the synthetic stream (12 of 20 messages).
 fn app_mid_run() -> App {
     let mut app = sample_app();
-    app.show_run("planar-genesis · CNL 1 MPa", synthetic::MAX_SHEAR_DISP_MM);
+    app.show_run("planar-genesis · CNL 1 MPa", common::shear_layout());
     feed(&mut app, 12, RUN_POINTS);
     app
 }
@@ -37,7 +40,9 @@ fn home_lists_presets_and_recent_runs() {
     assert!(screen.contains("▶ planar-genesis  Planar joint, shear box genesis"));
     assert!(screen.contains("sawtooth-15-removal"));
     assert!(screen.contains("out/planar-genesis-1mpa  2026-03-02 14:21  peak τ 2.31 MPa"));
-    assert!(screen.contains("out/jrc-18-20-4mpa  2026-03-01 09:05  peak τ unknown"));
+    assert!(screen.contains("out/jrc-18-20-4mpa  2026-03-01 09:05  no result"));
+    assert!(screen.contains("Laboratory tests"));
+    assert!(screen.contains("uniaxial compression  UCS, E and ν"));
     assert_snapshot("home_100x30", &screen);
 }
 
@@ -47,7 +52,7 @@ fn home_side_by_side_on_a_wide_terminal() {
     let screen = text(&render(&app, 160, 30));
     let line = screen
         .lines()
-        .find(|l| l.contains("Presets"))
+        .find(|l| l.contains("Direct shear presets"))
         .expect("presets title");
     assert!(
         line.contains("Recent runs"),
@@ -150,7 +155,7 @@ fn run_screen_compact_at_80x24() {
 #[test]
 fn finished_run_says_done() {
     let mut app = sample_app();
-    app.show_run("t", synthetic::MAX_SHEAR_DISP_MM);
+    app.show_run("t", common::shear_layout());
     feed(&mut app, 20, RUN_POINTS);
     assert_eq!(app.run.history.len(), RUN_POINTS);
     let screen = text(&render(&app, 80, 24));
@@ -203,4 +208,149 @@ fn a_terminal_smaller_than_80x24_says_so() {
     let screen = text(&render(&app, 60, 12));
     assert!(screen.contains("Terminal too small: 60×12."));
     assert!(screen.contains("at least 80×24"));
+}
+
+const COMPRESSION_POINTS: usize = 200;
+
+/// A compression test past half-way (6 of 10 messages, the sixth with a picture), on its
+/// own layout.
+fn app_mid_compression() -> App {
+    let mut app = sample_app();
+    app.show_run("uniaxial compression · 20 × 40 mm", compression_layout());
+    feed_compression(&mut app, 6, COMPRESSION_POINTS);
+    app
+}
+
+#[test]
+fn home_at_80x24_shows_both_preset_groups_and_the_runs() {
+    let app = sample_app();
+    let screen = text(&render(&app, 80, 24));
+    assert!(screen.contains("Direct shear presets"), "{screen}");
+    assert!(screen.contains("Laboratory tests"), "{screen}");
+    assert!(screen.contains("uniaxial compression"), "{screen}");
+    assert!(screen.contains("Brazilian disc"), "{screen}");
+    assert!(screen.contains("out/planar-genesis-1mpa"), "{screen}");
+    assert_snapshot("home_80x24", &screen);
+}
+
+#[test]
+fn a_compression_test_has_its_own_chart_and_no_shear_panels() {
+    let app = app_mid_compression();
+    let buffer = render(&app, 80, 24);
+    let screen = text(&buffer);
+    assert!(screen.contains("axial stress (MPa)"), "{screen}");
+    assert!(screen.contains("axial strain (%)"), "{screen}");
+    assert!(!screen.contains("shear stress"), "{screen}");
+    assert!(!screen.contains("normal displacement"), "{screen}");
+    assert!(!screen.contains("σn"), "no normal stress line: {screen}");
+    assert!(!screen.contains("Ek "), "no energy balance: {screen}");
+    assert!(screen.contains("peak σ"), "{screen}");
+    assert!(screen.contains(&format!("tensile {}", app.run.tensile_cracks)));
+    // The footer offers what a compression test has: no step, export or checkpoint.
+    assert!(
+        screen.contains("space pause/resume  ? help  q quit"),
+        "{screen}"
+    );
+    assert!(
+        count_fg(&buffer, Color::Red) > 0,
+        "cracks in the picture:\n{screen}"
+    );
+    assert_snapshot("compression_80x24", &screen);
+}
+
+#[test]
+fn a_finished_compression_test_shows_its_result() {
+    let mut app = sample_app();
+    app.show_run("uniaxial compression · 20 × 40 mm", compression_layout());
+    feed_compression(&mut app, 10, COMPRESSION_POINTS);
+    assert_eq!(app.run.status, RunStatus::Finished);
+    let screen = text(&render(&app, 120, 40));
+    assert!(screen.contains(" result "), "{screen}");
+    assert!(screen.contains("UCS      27.40 MPa"), "{screen}");
+    assert!(screen.contains("E        4.20 GPa"), "{screen}");
+    assert!(screen.contains("ν        0.200"), "{screen}");
+    assert!(screen.contains("100%  done"), "{screen}");
+    assert!(screen.contains("esc home  ? help  q quit"), "{screen}");
+    assert!(!screen.contains("e export"), "{screen}");
+    assert_snapshot("compression_finished_120x40", &screen);
+    let compact = text(&render(&app, 80, 24));
+    assert!(compact.contains("UCS      27.40 MPa"), "{compact}");
+}
+
+#[test]
+fn a_run_being_prepared_says_so_and_offers_no_step_or_checkpoint() {
+    let mut app = sample_app();
+    press(
+        &mut app,
+        &[KeyCode::Enter, KeyCode::BackTab, KeyCode::Enter],
+    );
+    assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
+    app.apply_telemetry(Telemetry {
+        status: RunStatus::Preparing { paused: false },
+        notice: Some("preparing the specimen: genesis of about 4000 particles, 3 s so far".into()),
+        ..Default::default()
+    });
+    let screen = text(&render(&app, 80, 24));
+    let header = screen.lines().next().unwrap();
+    assert!(header.ends_with("· preparing"), "{header}");
+    assert!(screen.contains("0%  preparing the specimen"), "{screen}");
+    assert!(
+        screen.contains("genesis of about 4000 particles"),
+        "{screen}"
+    );
+    assert_snapshot("preparing_80x24", &screen);
+    // The notice gone, the footer lists the keys: pause, but no step, export or checkpoint.
+    app.notice = None;
+    let screen = text(&render(&app, 80, 24));
+    let footer = screen.lines().last().unwrap();
+    assert_eq!(footer.trim(), "space pause/resume  ? help  q quit");
+    press(&mut app, &[KeyCode::Char(' ')]);
+    let header = text(&render(&app, 80, 24))
+        .lines()
+        .next()
+        .unwrap()
+        .to_string();
+    assert!(header.ends_with("· preparing, paused"), "{header}");
+}
+
+#[test]
+fn axis_labels_of_tiny_values_have_no_negative_zero() {
+    let mut app = sample_app();
+    app.show_run("tiny dilation", common::shear_layout());
+    // Normal displacement of a few µm (in mm) around zero, as a stiff joint gives.
+    let history: Vec<HistoryPoint> = (0..100)
+        .map(|i| {
+            let x = 0.04 * i as f64;
+            HistoryPoint {
+                x,
+                y1: 0.5 * x,
+                y2: -0.0003 + 0.0004 * x,
+                level: 1.0,
+            }
+        })
+        .collect();
+    app.apply_telemetry(Telemetry {
+        history,
+        ..Default::default()
+    });
+    for (w, h) in [(80, 24), (160, 48)] {
+        let screen = text(&render(&app, w, h));
+        assert!(!screen.contains("-0.000"), "{w}×{h}:\n{screen}");
+        assert!(!screen.contains("-0 "), "{w}×{h}:\n{screen}");
+        assert!(screen.contains("×10⁻³"), "{w}×{h}:\n{screen}");
+    }
+}
+
+#[test]
+fn a_long_title_gives_way_to_the_status() {
+    let mut app = sample_app();
+    app.show_run(
+        "uniaxial compression · 20 × 40 mm · Dmin 0.28 mm · seed 1 · material hawkesbury",
+        compression_layout(),
+    );
+    app.run.status = RunStatus::Preparing { paused: true };
+    let screen = text(&render(&app, 80, 24));
+    let header = screen.lines().next().unwrap();
+    assert!(header.ends_with("… · preparing, paused"), "{header}");
+    assert!(header.chars().count() <= 80, "{header}");
 }

@@ -1,6 +1,7 @@
-//! The engine thread: runs one direct shear test at a time for the interface, never
-//! waiting for the screen. It steps the test in chunks of about `CHUNK_TARGET` of work,
-//! reads the interface's commands between chunks, and sends telemetry at a fixed tick.
+//! The engine thread: runs one test at a time for the interface, never waiting for the
+//! screen. A direct shear test it steps itself, in chunks of about `CHUNK_TARGET` of work,
+//! reading the interface's commands between chunks; a laboratory test runs on a thread of
+//! its own (`lab`) that reports every record. Telemetry goes out at a fixed tick.
 //!
 //! The slow parts run beside it so it keeps answering: the specimen's genesis on a
 //! preparation thread, PNG exports on an export thread (the frame is taken at once, the
@@ -25,7 +26,9 @@ use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
 use shearbox_render::ModelFrame;
 use shearbox_ui::{Command, RunStatus, Telemetry};
 
-use super::past::PastRun;
+use super::lab::{self, LabNews, LabRun};
+use super::lab_form::{LabKind, LabLaunch, lab_request};
+use super::past::{self, PastRun};
 use super::scene_form::scene_from_request;
 use super::telemetry::Reporter;
 use crate::app::run::write_checkpoint;
@@ -106,12 +109,14 @@ pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// Starts the engine thread, optionally straight into a run. It returns when the
+/// Starts the engine thread, optionally straight into a run; runs started from the form
+/// go to `out_root/<name>`, where the recent runs are looked for too. It returns when the
 /// interface sends `Quit` or drops its sender; its result is the panic message if it
 /// panicked (the interface has then been told with a Failed status).
 pub fn spawn(
     threads: usize,
     first: Option<Launch>,
+    out_root: PathBuf,
     telemetry: Sender<Telemetry>,
     commands: Receiver<Command>,
     tick: Duration,
@@ -120,7 +125,7 @@ pub fn spawn(
         .name(format!("{THREAD_PREFIX}engine"))
         .spawn(move || {
             let tx = telemetry.clone();
-            let mut engine = match Engine::new(threads, telemetry, commands, tick) {
+            let mut engine = match Engine::new(threads, out_root, telemetry, commands, tick) {
                 Ok(e) => e,
                 Err(why) => {
                     let _ = tx.send(failed(why));
@@ -181,11 +186,16 @@ enum State {
     Preparing(Box<Preparing>),
     Live(Box<Live>),
     Past(Box<PastRun>),
+    /// A laboratory test, preparing, loading or done.
+    Lab(Box<LabRun>),
+    /// A finished laboratory test read back from its folder.
+    PastLab,
     /// A run that could not start (bad scene, failed genesis).
     Failed(String),
 }
 
 struct Engine {
+    out_root: PathBuf,
     tx: Sender<Telemetry>,
     rx: Receiver<Command>,
     pool: Arc<ThreadPool>,
@@ -212,6 +222,7 @@ enum Flow {
 impl Engine {
     fn new(
         threads: usize,
+        out_root: PathBuf,
         tx: Sender<Telemetry>,
         rx: Receiver<Command>,
         tick: Duration,
@@ -225,6 +236,7 @@ impl Engine {
             .map_err(|e| format!("cannot start the engine's threads: {e}"))?;
         let (exports_tx, exports_rx) = mpsc::channel();
         Ok(Engine {
+            out_root,
             tx,
             rx,
             pool: Arc::new(pool),
@@ -273,6 +285,7 @@ impl Engine {
                 next = self.rx.try_recv().ok();
             }
             self.poll_preparation();
+            self.poll_lab();
             self.poll_exports();
             if self.stepping() {
                 self.advance_chunk();
@@ -280,6 +293,8 @@ impl Engine {
             let due = match &self.state {
                 State::Live(_) if self.stepping() => self.last_sent.elapsed() >= self.tick,
                 State::Preparing(_) => self.last_sent.elapsed() >= PREPARING_EVERY,
+                State::Lab(l) if l.preparing() => self.last_sent.elapsed() >= PREPARING_EVERY,
+                State::Lab(l) => l.has_news() && self.last_sent.elapsed() >= self.tick,
                 _ => false,
             };
             if (due || self.dirty || self.notice.is_some()) && self.send().is_err() {
@@ -299,21 +314,101 @@ impl Engine {
             Command::Pause => {
                 self.paused = true;
                 self.picture_now = true;
+                if let State::Lab(l) = &self.state {
+                    l.set_paused(true);
+                }
             }
-            Command::Resume => self.paused = false,
+            Command::Resume => {
+                self.paused = false;
+                if let State::Lab(l) = &self.state {
+                    l.set_paused(false);
+                }
+            }
             Command::Step => self.single_step(),
             Command::ExportFrame => self.export(),
             Command::SaveCheckpoint => self.checkpoint(),
-            Command::StartRun(request) => match scene_from_request(&request) {
-                Ok(scene) => {
-                    let dir = Path::new(super::OUT_ROOT).join(&scene.name);
-                    self.launch(Launch::new(scene, "the form", dir));
+            Command::StartRun(request) => {
+                let out_root = self.out_root.clone();
+                match lab_request(&request, &out_root) {
+                    Some(Ok(launch)) => self.launch_lab(launch),
+                    Some(Err(why)) => self.state = State::Failed(why),
+                    None => match scene_from_request(&request) {
+                        Ok(scene) => {
+                            let dir = out_root.join(&scene.name);
+                            self.launch(Launch::new(scene, "the form", dir));
+                        }
+                        Err(why) => self.state = State::Failed(why),
+                    },
                 }
-                Err(why) => self.state = State::Failed(why),
-            },
+            }
             Command::OpenRun(dir) => self.open(&dir),
+            Command::RefreshRecentRuns => {
+                self.dirty = false;
+                let t = Telemetry {
+                    recent_runs: Some(past::recent_runs(&self.out_root)),
+                    ..self.last.clone()
+                };
+                if self.transmit(t).is_err() {
+                    return Flow::Quit;
+                }
+            }
         }
         Flow::Continue
+    }
+
+    /// Starts a laboratory test on its own thread; the first record ends its preparation.
+    fn launch_lab(&mut self, launch: LabLaunch) {
+        self.paused = false;
+        self.dirty = true;
+        self.state = match LabRun::start(launch, self.pool.clone()) {
+            Ok(run) => State::Lab(Box::new(run)),
+            Err(why) => State::Failed(why),
+        };
+    }
+
+    /// Takes in the lab thread's reports: the start of loading, frames to export, the end.
+    fn poll_lab(&mut self) {
+        let news = match &mut self.state {
+            State::Lab(l) => l.poll(),
+            _ => return,
+        };
+        for item in news {
+            self.dirty = true;
+            let State::Lab(l) = &self.state else {
+                return;
+            };
+            match item {
+                LabNews::Loading { particles, after_s } => {
+                    self.notice = Some(format!(
+                        "specimen ready in {after_s:.0} s: {particles} particles; loading at {} m/s",
+                        l.launch.spec.platen_velocity_m_s()
+                    ));
+                }
+                LabNews::Frame(frame, label) => {
+                    let kind = l.launch.spec.kind();
+                    let dir = l.launch.dir.clone();
+                    let points = l.history().to_vec();
+                    let title = l.launch.title.clone();
+                    self.spawn_export(move || {
+                        write_lab_exports(&dir, kind, &points, &frame, &label, title)
+                    });
+                }
+                LabNews::Finished(Ok(outcome)) => {
+                    let dir = &l.launch.dir;
+                    let (t, s) = outcome.cracks();
+                    self.notice = Some(match lab::write_outputs(dir, &l.launch.spec, &outcome) {
+                        Ok(()) => format!(
+                            "finished: {}; {t} T / {s} S cracks; results in {}",
+                            outcome.headline(),
+                            dir.display()
+                        ),
+                        Err(e) => format!("finished, but the results could not be written: {e}"),
+                    });
+                }
+                // The status carries why.
+                LabNews::Finished(Err(_)) => {}
+            }
+        }
     }
 
     /// Checks the scene, records it in its folder and starts the genesis beside us.
@@ -533,6 +628,10 @@ impl Engine {
             State::Preparing(_) => {
                 self.notice = Some("the specimen is still being prepared: nothing to step".into())
             }
+            State::Lab(_) => {
+                self.notice =
+                    Some("a laboratory test reports once per record: no single steps".into())
+            }
             _ => self.notice = Some("no run in progress to step".into()),
         }
     }
@@ -550,6 +649,7 @@ impl Engine {
             State::Preparing(_) => {
                 "the specimen is still being prepared: no state to save yet".into()
             }
+            State::Lab(_) => "a laboratory test has no checkpoints: it runs in one go".into(),
             _ => "no run in progress to save".into(),
         });
     }
@@ -576,19 +676,38 @@ impl Engine {
                 self.notice = Some("the specimen is still being prepared: nothing to draw".into());
                 return;
             }
-            State::Idle | State::Failed(_) => {
+            State::Lab(l) if l.preparing() => {
+                self.notice = Some("the specimen is still being prepared: nothing to draw".into());
+                return;
+            }
+            State::Lab(l) if l.finished() => {
+                self.notice = Some(
+                    "the test is over and its model gone: export while it runs (or paused)".into(),
+                );
+                return;
+            }
+            State::Lab(l) => {
+                // The lab thread takes the frame at its next record (at once if paused);
+                // it comes back through `poll_lab`.
+                l.want_frame();
+                return;
+            }
+            State::Idle | State::Failed(_) | State::PastLab => {
                 self.notice = Some("no run to export".into());
                 return;
             }
         };
+        self.spawn_export(move || write_exports(&dir, &history, frame, title));
+    }
+
+    /// Draws PNGs on an export thread; the result comes back as a notice.
+    fn spawn_export(&mut self, job: impl FnOnce() -> Result<String, String> + Send + 'static) {
         let tx = self.exports_tx.clone();
         let started = thread::Builder::new()
             .name(format!("{THREAD_PREFIX}export"))
             .spawn(move || {
-                let result = catch_unwind(AssertUnwindSafe(|| {
-                    write_exports(&dir, &history, frame, title)
-                }))
-                .unwrap_or_else(|p| Err(format!("panicked: {}", panic_message(p.as_ref()))));
+                let result = catch_unwind(AssertUnwindSafe(job))
+                    .unwrap_or_else(|p| Err(format!("panicked: {}", panic_message(p.as_ref()))));
                 let _ = tx.send(result);
             });
         if let Err(e) = started {
@@ -598,6 +717,20 @@ impl Engine {
 
     fn open(&mut self, dir: &Path) {
         self.paused = false;
+        // A laboratory test's folder holds its curve, a shear test's its history.
+        if dir.join("curve.csv").exists() && !dir.join("history.csv").exists() {
+            match lab::read_past(dir) {
+                Ok(outcome) => {
+                    self.state = State::PastLab;
+                    if self.transmit(lab::past_telemetry(dir, &outcome)).is_err() {
+                        self.state = State::Idle;
+                    }
+                    self.dirty = false;
+                }
+                Err(why) => self.state = State::Failed(why),
+            }
+            return;
+        }
         match PastRun::read(dir) {
             Ok(past) => {
                 let t = past.telemetry();
@@ -620,7 +753,11 @@ impl Engine {
         };
         match &self.state {
             State::Idle => RunStatus::Running,
-            State::Preparing(_) => paused_or_running,
+            State::Preparing(_) => RunStatus::Preparing {
+                paused: self.paused,
+            },
+            State::Lab(l) => l.status(self.paused),
+            State::PastLab => RunStatus::Finished,
             State::Live(l) => match (&l.failed, l.test.phase) {
                 (Some(why), _) => RunStatus::Failed(why.clone()),
                 (None, Phase::Finished) => RunStatus::Finished,
@@ -655,7 +792,23 @@ impl Engine {
                 ..Default::default()
             },
             State::Live(l) => l.reporter.report(&l.test, status, picture_now),
-            State::Past(_) | State::Failed(_) => Telemetry {
+            State::Lab(l) => {
+                let mut t = l.report(status);
+                if l.preparing() {
+                    t.notice = Some(format!(
+                        "preparing the specimen: genesis of about {} particles, {:.0} s so far{}",
+                        l.launch.spec.particle_estimate(),
+                        l.since.elapsed().as_secs_f64(),
+                        if self.paused {
+                            " (paused: it waits once ready)"
+                        } else {
+                            ""
+                        }
+                    ));
+                }
+                t
+            }
+            State::Past(_) | State::PastLab | State::Failed(_) => Telemetry {
                 status,
                 history_start: self.last.history_start,
                 ..self.last.clone()
@@ -682,6 +835,7 @@ impl Engine {
             history: Vec::new(),
             particles: None,
             notice: None,
+            recent_runs: None,
             ..t.clone()
         };
         self.last_sent = Instant::now();
@@ -697,6 +851,36 @@ fn frame_of(test: &DirectShear) -> (f64, ModelFrame) {
         ..FrameOptions::default()
     };
     (test.shear_disp_mm().max(0.0), shear_frame(test, &opts))
+}
+
+/// The PNGs of a laboratory test's export: the model now and its curve so far.
+fn write_lab_exports(
+    dir: &Path,
+    kind: LabKind,
+    points: &[shearbox_ui::HistoryPoint],
+    frame: &ModelFrame,
+    label: &str,
+    title: String,
+) -> Result<String, String> {
+    let opts = FigureOptions {
+        title: Some(title.clone()),
+        ..FigureOptions::default()
+    };
+    let e = |e: shearbox::figures::FigureError| e.to_string();
+    let mut written = vec![write_frame(dir, label, frame, &opts).map_err(e)?];
+    if !points.is_empty() {
+        let plot = lab::curve_plot(kind, points, &title);
+        written.push(shearbox::figures::write_plot(dir, "curve.png", &plot, &opts).map_err(e)?);
+    }
+    let names: Vec<String> = written
+        .iter()
+        .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .collect();
+    Ok(format!(
+        "exported to {}: {}",
+        dir.display(),
+        names.join(" ")
+    ))
 }
 
 /// The PNGs of an export: the frame, the curves and Fig. 22 with the frame below it.
@@ -741,9 +925,10 @@ fn write_exports(
 
 #[cfg(test)]
 mod tests {
+    use super::super::harness::{Harness, noticed, temp_dir};
     use super::*;
     use shearbox::scene::{Quality, presets};
-    use shearbox_ui::{ParamValue, RunRequest, RunView};
+    use shearbox_ui::{ParamValue, RunRequest};
 
     /// A 20 × 8 mm smooth-joint specimen of about 430 particles: genesis and 0.2 mm of
     /// shear take about a second.
@@ -759,74 +944,6 @@ mod tests {
         s
     }
 
-    fn temp_dir(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("shearbox-engine-{name}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        d
-    }
-
-    struct Harness {
-        commands: Sender<Command>,
-        telemetry: Receiver<Telemetry>,
-        engine: JoinHandle<Option<String>>,
-        view: RunView,
-        notices: Vec<String>,
-    }
-
-    impl Harness {
-        fn start(first: Option<Launch>) -> Self {
-            let (ttx, trx) = mpsc::channel();
-            let (ctx, crx) = mpsc::channel();
-            let engine = spawn(1, first, ttx, crx, Duration::from_millis(20)).unwrap();
-            Harness {
-                commands: ctx,
-                telemetry: trx,
-                engine,
-                view: RunView::new("test", 0.0),
-                notices: Vec::new(),
-            }
-        }
-
-        fn send(&self, c: Command) {
-            self.commands.send(c).unwrap();
-        }
-
-        /// Applies messages until one satisfies `done`; returns that one.
-        fn until(&mut self, what: &str, done: impl Fn(&Telemetry) -> bool) -> Telemetry {
-            let deadline = Instant::now() + Duration::from_secs(120);
-            loop {
-                let left = deadline.saturating_duration_since(Instant::now());
-                let t = self.telemetry.recv_timeout(left).unwrap_or_else(|e| {
-                    panic!("no message for {what}: {e}; notices {:?}", self.notices)
-                });
-                if let Some(n) = &t.notice {
-                    self.notices.push(n.clone());
-                }
-                self.view.apply(t.clone());
-                if done(&t) {
-                    return t;
-                }
-            }
-        }
-
-        fn quit(self) {
-            self.send(Command::Quit);
-            let t0 = Instant::now();
-            while !self.engine.is_finished() {
-                assert!(
-                    t0.elapsed() < Duration::from_secs(2),
-                    "the engine ignored Quit"
-                );
-                thread::sleep(Duration::from_millis(5));
-            }
-            assert_eq!(self.engine.join().unwrap(), None);
-        }
-    }
-
-    fn noticed(h: &Harness, part: &str) -> bool {
-        h.notices.iter().any(|n| n.contains(part))
-    }
-
     #[test]
     fn a_run_streams_its_whole_history_to_the_end_and_writes_results_and_exports() {
         let dir = temp_dir("full");
@@ -834,7 +951,7 @@ mod tests {
         scene.output.checkpoint_every_mm = 0.15;
         let mut h = Harness::start(Some(Launch::new(scene, "tiny", dir.clone())));
         let first = h.until("the first message", |_| true);
-        assert_eq!(first.status, RunStatus::Running);
+        assert_eq!(first.status, RunStatus::Preparing { paused: false });
         assert!(first.notice.unwrap().contains("preparing the specimen"));
         let last = h.until("the end", |t| t.status == RunStatus::Finished);
         assert!(noticed(&h, "specimen ready"), "{:?}", h.notices);
@@ -851,7 +968,7 @@ mod tests {
         assert_eq!(h.view.dropped_messages, 0);
         assert_eq!(h.view.history.len(), rows.len());
         assert_eq!(
-            h.view.history.last().unwrap().shear_disp_mm,
+            h.view.history.last().unwrap().x,
             rows.last().unwrap().shear_disp_mm
         );
         assert_eq!(h.view.tensile_cracks, rows.last().unwrap().cracks_tensile);

@@ -1,6 +1,7 @@
-//! Runs on disk: the recent-runs list of the home screen (`out/*/summary.json`) and a past
-//! run read back from its folder (history.csv, summary.json, cracks.csv, and the state in
-//! checkpoint.json when there is one) for the run screen.
+//! Runs on disk: the recent-runs list of the home screen (`out/*/summary.json`, direct
+//! shear and laboratory tests alike) and a past direct shear run read back from its
+//! folder (history.csv, summary.json, cracks.csv, and the state in checkpoint.json when
+//! there is one) for the run screen. Laboratory tests are read back in `lab`.
 
 use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
@@ -19,7 +20,6 @@ const MAX_CHECKPOINT_BYTES: u64 = 512 << 20;
 /// The fields of summary.json the interface shows.
 #[derive(Debug, Clone, Deserialize)]
 struct SummaryFields {
-    peak_shear_stress_mpa: Option<f64>,
     #[serde(default)]
     cracks_tensile: u64,
     #[serde(default)]
@@ -65,6 +65,25 @@ pub fn utc_label(t: SystemTime) -> String {
     )
 }
 
+/// The line the recent-runs list shows for a summary: the peak of a shear test, the
+/// strength a laboratory test measured.
+fn headline(summary: &serde_json::Value) -> Option<String> {
+    let number = |k: &str| summary.get(k).and_then(|v| v.as_f64());
+    if let Some(kind) = super::lab::kind_of_summary(summary) {
+        use super::lab_form::LabKind;
+        return Some(match kind {
+            LabKind::Uniaxial => format!("UCS {:.2} MPa", number("ucs_mpa")?),
+            LabKind::Brazilian => format!("σt {:.3} MPa", number("tensile_strength_mpa")?),
+            LabKind::Biaxial => format!(
+                "peak σ1 {:.2} MPa at σ3 {} MPa",
+                number("peak_axial_stress_mpa")?,
+                number("confining_stress_mpa")?
+            ),
+        });
+    }
+    number("peak_shear_stress_mpa").map(|tau| format!("peak τ {tau:.2} MPa"))
+}
+
 /// Every `root/*/summary.json`, newest first. Unreadable folders are skipped: the list is
 /// a convenience, not a report.
 pub fn recent_runs(root: &Path) -> Vec<RecentRun> {
@@ -76,9 +95,13 @@ pub fn recent_runs(root: &Path) -> Vec<RecentRun> {
             let dir = e.ok()?.path();
             let path = dir.join("summary.json");
             let modified = std::fs::metadata(&path).ok()?.modified().ok()?;
-            let summary = read_summary(&path).ok()?;
+            let text = std::fs::read_to_string(&path).ok()?;
+            let summary: serde_json::Value = serde_json::from_str(&text).ok()?;
             let mut date = utc_label(modified);
-            if !summary.finished {
+            // A laboratory test writes its summary once, at the end; a shear test says.
+            let lab = super::lab::kind_of_summary(&summary).is_some();
+            let finished = summary.get("finished").and_then(|f| f.as_bool());
+            if !lab && finished != Some(true) {
                 date.push_str(" (partial)");
             }
             Some((
@@ -86,7 +109,7 @@ pub fn recent_runs(root: &Path) -> Vec<RecentRun> {
                 RecentRun {
                     out_dir: dir,
                     date,
-                    peak_shear_stress_mpa: summary.peak_shear_stress_mpa,
+                    result: headline(&summary),
                 },
             ))
         })
@@ -216,6 +239,7 @@ impl PastRun {
             particles,
             status: RunStatus::Finished,
             notice: Some(notice),
+            ..Default::default()
         }
     }
 
@@ -312,7 +336,7 @@ mod tests {
             })
             .collect();
         assert_eq!(names, ["new", "old"]);
-        assert_eq!(runs[0].peak_shear_stress_mpa, Some(2.5));
+        assert_eq!(runs[0].result.as_deref(), Some("peak τ 2.50 MPa"));
         assert!(runs[0].date.ends_with("(partial)"), "{}", runs[0].date);
         assert_eq!(runs[1].date, "2023-11-14 22:13 UTC");
         assert!(recent_runs(&root.join("missing")).is_empty());

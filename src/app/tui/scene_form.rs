@@ -84,6 +84,7 @@ pub fn ui_presets() -> Vec<Preset> {
                 values: form_values(&scene),
                 description: scene.description.clone(),
                 name,
+                ..Default::default()
             })
         })
         .collect()

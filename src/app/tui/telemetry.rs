@@ -31,12 +31,14 @@ pub const BAND_FRACTION: f64 = 0.35;
 
 const MM_PER_M: f64 = 1e3;
 
+/// A shear record as the direct shear layout plots it: shear stress and normal
+/// displacement against shear displacement, the normal stress as the panel's level.
 pub fn history_point(r: &ShearRecord) -> HistoryPoint {
     HistoryPoint {
-        shear_disp_mm: r.shear_disp_mm,
-        shear_stress_mpa: r.shear_stress_mpa,
-        normal_disp_mm: r.normal_disp_mm,
-        normal_stress_mpa: r.normal_stress_mpa,
+        x: r.shear_disp_mm,
+        y1: r.shear_stress_mpa,
+        y2: r.normal_disp_mm,
+        level: r.normal_stress_mpa,
     }
 }
 
@@ -321,7 +323,7 @@ impl Reporter {
             energy: energy_balance(&test.sim.energy),
             particles,
             status,
-            notice: None,
+            ..Default::default()
         }
     }
 }
@@ -347,8 +349,8 @@ mod tests {
         let mut cursor = HistoryCursor::default();
         let (start, points) = cursor.take(&history);
         assert_eq!((start, points.len()), (0, 3));
-        assert_eq!(points[2].shear_stress_mpa, 4.0);
-        assert_eq!(points[2].normal_disp_mm, -0.2);
+        assert_eq!(points[2].y1, 4.0);
+        assert_eq!(points[2].y2, -0.2);
         assert_eq!(
             cursor.take(&history),
             (3, vec![]),
@@ -357,10 +359,7 @@ mod tests {
         history.extend((3..5).map(|i| record(i as f64)));
         let (start, points) = cursor.take(&history);
         assert_eq!(start, 3);
-        assert_eq!(
-            points.iter().map(|p| p.shear_disp_mm).collect::<Vec<_>>(),
-            [3.0, 4.0]
-        );
+        assert_eq!(points.iter().map(|p| p.x).collect::<Vec<_>>(), [3.0, 4.0]);
         // A reloaded checkpoint holds less than was sent: the whole history goes again.
         history.truncate(2);
         let (start, points) = cursor.take(&history);
@@ -370,7 +369,7 @@ mod tests {
 
     #[test]
     fn increments_rebuild_the_whole_history_in_the_ui() {
-        let mut view = shearbox_ui::RunView::new("t", 5.0);
+        let mut view = shearbox_ui::RunView::new("t", shearbox_ui::RunLayout::direct_shear(5.0));
         let mut history = Vec::new();
         let mut cursor = HistoryCursor::default();
         for i in 0..50 {

@@ -8,6 +8,7 @@ use ratatui::widgets::{Block, Clear, Paragraph, Widget};
 
 use super::centered;
 use crate::app::Mode;
+use crate::layout::RunLayout;
 
 const EVERYWHERE: &[(&str, &str)] = &[
     ("? / F1", "this help; esc closes it"),
@@ -33,6 +34,19 @@ const RUN: &[(&str, &str)] = &[
     ("esc", "back to home once the run is over"),
 ];
 
+/// The run keys this kind of run offers.
+fn run_keys(layout: &RunLayout) -> Vec<(&'static str, &'static str)> {
+    RUN.iter()
+        .copied()
+        .filter(|(k, _)| match *k {
+            "s / n" => layout.single_step,
+            "e" => layout.export,
+            "c" => layout.checkpoints,
+            _ => true,
+        })
+        .collect()
+}
+
 fn section(lines: &mut Vec<Line<'static>>, title: &str, keys: &[(&str, &str)]) {
     lines.push(Line::styled(
         title.to_string(),
@@ -46,8 +60,9 @@ fn section(lines: &mut Vec<Line<'static>>, title: &str, keys: &[(&str, &str)]) {
     }
 }
 
-pub(super) fn render(mode: Mode, area: Rect, buf: &mut Buffer) {
-    let mut sections = vec![("Home", HOME), ("Parameters", PARAMS), ("Run", RUN)];
+pub(super) fn render(mode: Mode, layout: &RunLayout, area: Rect, buf: &mut Buffer) {
+    let run = run_keys(layout);
+    let mut sections = vec![("Home", HOME), ("Parameters", PARAMS), ("Run", &run[..])];
     let current = match mode {
         Mode::Home => 0,
         Mode::Params => 1,

@@ -1,4 +1,4 @@
-//! Home: the presets supplied by the binary, and the runs found on disk.
+//! Home: the preset groups supplied by the binary, and the runs found on disk.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -16,30 +16,13 @@ impl Widget for &HomeState {
         let [presets_area, recent_area] = if area.width >= SIDE_BY_SIDE_WIDTH {
             Layout::horizontal([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(area)
         } else {
-            Layout::vertical([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(area)
+            Layout::vertical([Constraint::Percentage(60), Constraint::Percentage(40)]).areas(area)
         };
-        let presets: Vec<ListItem> = self
-            .presets
-            .iter()
-            .map(|p| {
-                ListItem::new(Line::from(vec![
-                    Span::styled(
-                        p.name.clone(),
-                        Style::default().add_modifier(Modifier::BOLD),
-                    ),
-                    Span::raw("  "),
-                    Span::raw(p.description.clone()),
-                ]))
-            })
-            .collect();
+        self.render_groups(presets_area, buf);
         let recent: Vec<ListItem> = self
             .recent_runs
             .iter()
             .map(|r| {
-                let peak = match r.peak_shear_stress_mpa {
-                    Some(tau) => format!("peak τ {tau:.2} MPa"),
-                    None => "peak τ unknown".to_string(),
-                };
                 ListItem::new(Line::from(vec![
                     Span::styled(
                         r.out_dir.display().to_string(),
@@ -48,19 +31,10 @@ impl Widget for &HomeState {
                     Span::raw("  "),
                     Span::raw(r.date.clone()),
                     Span::raw("  "),
-                    Span::raw(peak),
+                    Span::raw(r.result.clone().unwrap_or_else(|| "no result".into())),
                 ]))
             })
             .collect();
-        list(
-            " Presets: enter edits the parameters ",
-            presets,
-            "No presets were supplied.",
-            self.focus == HomeFocus::Presets,
-            self.preset_index,
-            presets_area,
-            buf,
-        );
         list(
             " Recent runs: enter opens ",
             recent,
@@ -70,6 +44,63 @@ impl Widget for &HomeState {
             recent_area,
             buf,
         );
+    }
+}
+
+impl HomeState {
+    /// The groups stacked: the first takes what the others leave, each other one is as
+    /// tall as its list (they are short: the laboratory tests).
+    fn render_groups(&self, area: Rect, buf: &mut Buffer) {
+        if self.groups.is_empty() {
+            list(
+                " Presets ",
+                Vec::new(),
+                "No presets were supplied.",
+                false,
+                0,
+                area,
+                buf,
+            );
+            return;
+        }
+        let rows: Vec<Constraint> = self
+            .groups
+            .iter()
+            .enumerate()
+            .map(|(g, group)| {
+                if g == 0 {
+                    Constraint::Min(3)
+                } else {
+                    Constraint::Length(group.presets.len().max(1) as u16 + 2)
+                }
+            })
+            .collect();
+        let areas = Layout::vertical(rows).split(area);
+        for (g, (group, area)) in self.groups.iter().zip(areas.iter()).enumerate() {
+            let items: Vec<ListItem> = group
+                .presets
+                .iter()
+                .map(|p| {
+                    ListItem::new(Line::from(vec![
+                        Span::styled(
+                            p.name.clone(),
+                            Style::default().add_modifier(Modifier::BOLD),
+                        ),
+                        Span::raw("  "),
+                        Span::raw(p.description.clone()),
+                    ]))
+                })
+                .collect();
+            list(
+                &format!(" {} ", group.title),
+                items,
+                "None.",
+                self.focus == HomeFocus::Presets(g),
+                self.preset_index.get(g).copied().unwrap_or(0),
+                *area,
+                buf,
+            );
+        }
     }
 }
 

@@ -38,7 +38,7 @@ impl Widget for &App {
             Constraint::Length(1),
         ])
         .areas(area);
-        header_line(self).render(header, buf);
+        header_line(self, header.width).render(header, buf);
         match self.mode {
             Mode::Home => self.home.render(body, buf),
             Mode::Params => self.params.render(body, buf),
@@ -46,7 +46,7 @@ impl Widget for &App {
         }
         footer_line(self).render(footer, buf);
         match self.overlay {
-            Some(Overlay::Help) => help::render(self.mode, area, buf),
+            Some(Overlay::Help) => help::render(self.mode, &self.run.layout, area, buf),
             Some(Overlay::ConfirmQuit) => quit::render(&self.run, area, buf),
             None => {}
         }
@@ -64,19 +64,34 @@ fn too_small(area: Rect, buf: &mut Buffer) {
         .render(area, buf);
 }
 
-fn header_line(app: &App) -> Line<'static> {
+/// The header; on the run screen a long title is cut short (`…`) so the status, which
+/// matters more, always shows.
+fn header_line(app: &App, width: u16) -> Line<'static> {
     let title = Style::default().add_modifier(Modifier::BOLD);
     let mut spans = vec![Span::styled(" Shearbox", title), Span::raw(" · ")];
     match app.mode {
         Mode::Home => spans.push(Span::raw("home")),
         Mode::Params => spans.push(Span::raw("parameters")),
         Mode::Run => {
-            spans.push(Span::raw(app.run.title.clone()));
+            let status = run::status_span(&app.run.status);
+            let fixed = " Shearbox ·  · ".chars().count() + status.content.chars().count();
+            let room = (width as usize).saturating_sub(fixed);
+            spans.push(Span::raw(shorten(&app.run.title, room)));
             spans.push(Span::raw(" · "));
-            spans.push(run::status_span(&app.run.status));
+            spans.push(status);
         }
     }
     Line::from(spans)
+}
+
+/// `text`, or its start and `…` when it has more than `max` characters.
+fn shorten(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        return text.to_string();
+    }
+    let mut s: String = text.chars().take(max.saturating_sub(1)).collect();
+    s.push('…');
+    s
 }
 
 fn footer_line(app: &App) -> Line<'static> {
@@ -87,19 +102,45 @@ fn footer_line(app: &App) -> Line<'static> {
         ));
     }
     let hints = match app.mode {
-        Mode::Home => "↑↓ select  tab switch list  enter open  ? help  q quit",
+        Mode::Home => "↑↓ select  tab switch list  enter open  ? help  q quit".to_string(),
         Mode::Params => {
             "↑↓ move  ←→ choose  type/⌫ edit  del clear  enter next/start  esc back  F1 help"
+                .to_string()
         }
-        Mode::Run if app.run_in_progress() => {
-            "space pause/resume  s step  e export  c checkpoint  ? help  q quit"
-        }
-        Mode::Run => "e export  esc home  ? help  q quit",
+        Mode::Run => run_hints(app),
     };
     Line::from(Span::styled(
         format!(" {hints}"),
         Style::default().fg(Color::DarkGray),
     ))
+}
+
+/// The run screen's keys: only those that do something now, for this kind of run (no
+/// step, export or checkpoint while the specimen is being prepared).
+fn run_hints(app: &App) -> String {
+    let layout = &app.run.layout;
+    let mut keys: Vec<&str> = Vec::new();
+    if app.run_in_progress() {
+        keys.push("space pause/resume");
+        if !app.run.status.is_preparing() {
+            if layout.single_step {
+                keys.push("s step");
+            }
+            if layout.export {
+                keys.push("e export");
+            }
+            if layout.checkpoints {
+                keys.push("c checkpoint");
+            }
+        }
+    } else {
+        if layout.export {
+            keys.push("e export");
+        }
+        keys.push("esc home");
+    }
+    keys.extend(["? help", "q quit"]);
+    keys.join("  ")
 }
 
 /// A box of at most `width` × `height` centred in `area`, for overlays.

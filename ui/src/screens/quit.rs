@@ -13,13 +13,29 @@ pub(super) fn render(run: &RunView, area: Rect, buf: &mut Buffer) {
     let key = Style::default()
         .fg(Color::Cyan)
         .add_modifier(Modifier::BOLD);
+    let (state, keep) = if run.status.is_preparing() {
+        (
+            "The specimen is still being prepared. Quitting stops the run before it starts."
+                .to_string(),
+            "To keep it: n, and let it start.",
+        )
+    } else {
+        (
+            format!(
+                "The run is at {:.0}% (step {}). Quitting stops it and loses what is not saved.",
+                run.progress * 100.0,
+                run.step
+            ),
+            if run.layout.checkpoints {
+                "To keep it: n, then c saves a checkpoint."
+            } else {
+                "To keep it: n, and let it finish."
+            },
+        )
+    };
     let lines = vec![
-        Line::raw(format!(
-            "The run is at {:.0}% (step {}). Quitting stops it and loses what is not saved.",
-            run.progress * 100.0,
-            run.step
-        )),
-        Line::raw("To keep it: n, then c saves a checkpoint."),
+        Line::raw(state),
+        Line::raw(keep),
         Line::raw(""),
         Line::from(vec![
             Span::styled("y", key),

@@ -1,8 +1,9 @@
-//! The run screen: the two history charts, the particle picture, counters, energy and the
-//! progress gauge.
+//! The run screen: the history charts of the run's layout (one or two), the particle
+//! picture, counters, the result, energy and the progress gauge.
 //!
 //! Under 120 × 34 the compact layout puts the charts side by side above the picture and a
-//! condensed panel, so 80 × 24 still shows everything.
+//! condensed panel, so 80 × 24 still shows everything. Which panels appear, and what the
+//! charts and readouts are called, is the [`RunLayout`](crate::RunLayout)'s.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -25,6 +26,7 @@ const ENERGY_ERROR_WARN: f64 = 0.05;
 
 pub(crate) fn status_span(status: &RunStatus) -> Span<'static> {
     let color = match status {
+        RunStatus::Preparing { .. } => Color::Magenta,
         RunStatus::Running => Color::Green,
         RunStatus::Paused => Color::Yellow,
         RunStatus::Finished => Color::Cyan,
@@ -46,26 +48,66 @@ impl Widget for &RunView {
     }
 }
 
-fn compact(view: &RunView, area: Rect, buf: &mut Buffer) {
-    let [gauge, top, bottom] = Layout::vertical([
-        Constraint::Length(1),
-        Constraint::Percentage(50),
-        Constraint::Min(0),
-    ])
-    .areas(area);
-    progress(view, gauge, buf);
-    let [stress, dilation] =
-        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(top);
-    stress_chart(view).render(stress, buf);
-    dilation_chart(view).render(dilation, buf);
-    let [picture, panel] =
-        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(bottom);
+/// The charts of the layout side by side (`horizontal`) or stacked.
+fn charts(view: &RunView, area: Rect, horizontal: bool, buf: &mut Buffer) {
+    let Some(second) = second_chart(view) else {
+        first_chart(view).render(area, buf);
+        return;
+    };
+    let halves = [Constraint::Percentage(50), Constraint::Percentage(50)];
+    let [a, b] = if horizontal {
+        Layout::horizontal(halves).areas(area)
+    } else {
+        Layout::vertical(halves).areas(area)
+    };
+    first_chart(view).render(a, buf);
+    second.render(b, buf);
+}
+
+fn picture(view: &RunView) -> ParticleCanvas<'_> {
     ParticleCanvas {
         layers: view.particles.as_ref(),
+        live: view.status.in_progress(),
     }
-    .render(picture, buf);
-    let mut lines = counter_lines(view);
-    lines.extend(energy_compact(view.energy.as_ref()));
+}
+
+/// A picture at least about as tall as wide (a compression sample, a disc) gets a full-
+/// height column in the compact layout; a wide one (a joint band) the bottom row.
+fn portrait_picture(view: &RunView) -> bool {
+    view.particles.as_ref().is_some_and(|p| {
+        let (w, h) = (
+            p.x_range_mm[1] - p.x_range_mm[0],
+            p.y_range_mm[1] - p.y_range_mm[0],
+        );
+        h >= 0.8 * w && h > 0.0
+    })
+}
+
+fn compact(view: &RunView, area: Rect, buf: &mut Buffer) {
+    let [gauge, body] = Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(area);
+    progress(view, gauge, buf);
+    let (top, picture_area, panel) = if portrait_picture(view) {
+        let [left, right] =
+            Layout::horizontal([Constraint::Percentage(70), Constraint::Percentage(30)])
+                .areas(body);
+        let [top, panel] =
+            Layout::vertical([Constraint::Percentage(50), Constraint::Min(0)]).areas(left);
+        (top, right, panel)
+    } else {
+        let [top, bottom] =
+            Layout::vertical([Constraint::Percentage(50), Constraint::Min(0)]).areas(body);
+        let [picture_area, panel] =
+            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
+                .areas(bottom);
+        (top, picture_area, panel)
+    };
+    charts(view, top, true, buf);
+    picture(view).render(picture_area, buf);
+    let mut lines = result_lines(view);
+    lines.extend(counter_lines(view));
+    if view.layout.energy {
+        lines.extend(energy_compact(view.energy.as_ref()));
+    }
     Paragraph::new(lines)
         .block(Block::bordered().title(" run "))
         .wrap(Wrap { trim: true })
@@ -74,29 +116,40 @@ fn compact(view: &RunView, area: Rect, buf: &mut Buffer) {
 
 fn roomy(view: &RunView, area: Rect, buf: &mut Buffer) {
     let [body, gauge] = Layout::vertical([Constraint::Min(0), Constraint::Length(3)]).areas(area);
-    let [charts, side] =
+    let [charts_area, side] =
         Layout::horizontal([Constraint::Percentage(60), Constraint::Percentage(40)]).areas(body);
-    let [stress, dilation] =
-        Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(charts);
-    stress_chart(view).render(stress, buf);
-    dilation_chart(view).render(dilation, buf);
-    let [picture, counters, energy] = Layout::vertical([
+    charts(view, charts_area, false, buf);
+    let counters = counter_lines(view);
+    let result = result_lines(view);
+    let mut rows = vec![
         Constraint::Min(0),
-        Constraint::Length(8),
-        Constraint::Length(8),
-    ])
-    .areas(side);
-    ParticleCanvas {
-        layers: view.particles.as_ref(),
+        Constraint::Length(counters.len() as u16 + 2),
+    ];
+    if view.layout.energy {
+        rows.push(Constraint::Length(8));
     }
-    .render(picture, buf);
-    Paragraph::new(counter_lines(view))
+    if !result.is_empty() {
+        rows.push(Constraint::Length(result.len() as u16 + 2));
+    }
+    let areas = Layout::vertical(rows).split(side);
+    picture(view).render(areas[0], buf);
+    Paragraph::new(counters)
         .block(Block::bordered().title(" run "))
         .wrap(Wrap { trim: true })
-        .render(counters, buf);
-    Paragraph::new(energy_full(view.energy.as_ref()))
-        .block(Block::bordered().title(" energy balance (J) "))
-        .render(energy, buf);
+        .render(areas[1], buf);
+    let mut next = 2;
+    if view.layout.energy {
+        Paragraph::new(energy_full(view.energy.as_ref()))
+            .block(Block::bordered().title(" energy balance (J) "))
+            .render(areas[next], buf);
+        next += 1;
+    }
+    if !result.is_empty() {
+        Paragraph::new(result)
+            .block(Block::bordered().title(" result "))
+            .wrap(Wrap { trim: true })
+            .render(areas[next], buf);
+    }
     let block = Block::bordered().title(" progress ");
     let inner = block.inner(gauge);
     block.render(gauge, buf);
@@ -106,6 +159,7 @@ fn roomy(view: &RunView, area: Rect, buf: &mut Buffer) {
 fn progress(view: &RunView, area: Rect, buf: &mut Buffer) {
     let eta = match (&view.status, view.eta_s) {
         (RunStatus::Finished, _) => "done".to_string(),
+        (RunStatus::Preparing { .. }, _) => "preparing the specimen".to_string(),
         (_, Some(s)) => format!("ETA {}", duration(s)),
         (_, None) => "ETA —".to_string(),
     };
@@ -117,37 +171,59 @@ fn progress(view: &RunView, area: Rect, buf: &mut Buffer) {
         .render(area, buf);
 }
 
-fn stress_chart(view: &RunView) -> HistoryChart<'_> {
+fn first_chart(view: &RunView) -> HistoryChart<'_> {
+    let labels = &view.layout.chart;
     HistoryChart {
-        title: "shear stress (MPa)",
-        x_title: "mm",
-        y_title: "",
-        data: &view.stress_series,
-        x_extent: view.shear_disp,
-        y_extent: view.shear_stress,
-        x_min_span: view.max_shear_disp_mm,
+        title: &labels.title,
+        x_title: &labels.x_title,
+        y_title: &labels.y_title,
+        data: &view.first_series,
+        x_extent: view.x,
+        y_extent: view.y1,
+        x_min_span: view.layout.x_min_span,
         color: Color::Yellow,
     }
 }
 
-fn dilation_chart(view: &RunView) -> HistoryChart<'_> {
-    HistoryChart {
-        title: "normal displacement (mm)",
-        x_title: "mm",
-        y_title: "",
-        data: &view.dilation_series,
-        x_extent: view.shear_disp,
-        y_extent: view.normal_disp,
-        x_min_span: view.max_shear_disp_mm,
+fn second_chart(view: &RunView) -> Option<HistoryChart<'_>> {
+    let labels = view.layout.second_chart.as_ref()?;
+    Some(HistoryChart {
+        title: &labels.title,
+        x_title: &labels.x_title,
+        y_title: &labels.y_title,
+        data: &view.second_series,
+        x_extent: view.x,
+        y_extent: view.y2,
+        x_min_span: view.layout.x_min_span,
         color: Color::Magenta,
-    }
+    })
 }
 
 fn key(s: &str) -> Span<'static> {
     Span::styled(format!("{s:<9}"), Style::default().fg(Color::DarkGray))
 }
 
+/// The result the binary sent, bold: it is what the run was for.
+fn result_lines(view: &RunView) -> Vec<Line<'static>> {
+    let Some(result) = &view.result else {
+        return Vec::new();
+    };
+    result
+        .iter()
+        .map(|r| {
+            Line::from(vec![
+                key(&r.label),
+                Span::styled(
+                    r.value.clone(),
+                    Style::default().add_modifier(Modifier::BOLD),
+                ),
+            ])
+        })
+        .collect()
+}
+
 fn counter_lines(view: &RunView) -> Vec<Line<'static>> {
+    let layout = &view.layout;
     let mut lines = Vec::new();
     if let RunStatus::Failed(msg) = &view.status {
         lines.push(Line::styled(
@@ -168,14 +244,22 @@ fn counter_lines(view: &RunView) -> Vec<Line<'static>> {
         ),
     ]));
     let peak = match view.peak {
-        Some((tau, at)) => format!("{} MPa at {} mm", short_number(tau), short_number(at)),
+        Some((y, at)) => format!(
+            "{} {} at {} {}",
+            short_number(y),
+            layout.y_unit,
+            short_number(at),
+            layout.x_unit
+        ),
         None => "—".to_string(),
     };
-    lines.push(Line::from(vec![key("peak τ"), Span::raw(peak)]));
-    let sigma = view
-        .normal_stress_mpa()
-        .map_or("—".to_string(), |s| format!("{} MPa", short_number(s)));
-    lines.push(Line::from(vec![key("σn"), Span::raw(sigma)]));
+    lines.push(Line::from(vec![key(&layout.peak_label), Span::raw(peak)]));
+    if let Some((name, unit)) = &layout.level {
+        let level = view
+            .level()
+            .map_or("—".to_string(), |s| format!("{} {unit}", short_number(s)));
+        lines.push(Line::from(vec![key(name), Span::raw(level)]));
+    }
     lines.push(Line::from(vec![
         key("steps"),
         Span::raw(format!("{}  ({:.0}/s)", view.step, view.steps_per_second)),

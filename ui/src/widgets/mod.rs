@@ -4,9 +4,10 @@ pub mod particles;
 pub mod plot;
 
 /// A number for an axis label or a panel: few digits, no exponent for everyday magnitudes.
+/// A value that rounds to zero reads without a sign.
 pub fn short_number(v: f64) -> String {
     let a = v.abs();
-    if a >= 100.0 {
+    let s = if a >= 100.0 {
         format!("{v:.0}")
     } else if a >= 10.0 {
         format!("{v:.1}")
@@ -14,7 +15,8 @@ pub fn short_number(v: f64) -> String {
         format!("{v:.2}")
     } else {
         format!("{v:.3}")
-    }
+    };
+    plot::without_negative_zero(s)
 }
 
 /// Seconds as `1h 02m`, `2m 05s` or `45s`.
@@ -48,5 +50,8 @@ mod tests {
         assert_eq!(short_number(12.345), "12.3");
         assert_eq!(short_number(0.0123), "0.012");
         assert_eq!(short_number(0.0), "0.00");
+        assert_eq!(short_number(-0.0), "0.00");
+        assert_eq!(short_number(-0.0002), "0.000");
+        assert_eq!(short_number(-0.002), "-0.002");
     }
 }

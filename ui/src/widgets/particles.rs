@@ -18,6 +18,8 @@ pub const SHEAR_CRACK: Color = Color::LightBlue;
 
 pub struct ParticleCanvas<'a> {
     pub layers: Option<&'a ParticleLayers>,
+    /// The run is going, so a missing picture is still to come.
+    pub live: bool,
 }
 
 /// Widens one of the ranges so a millimetre is as long across as up. A braille cell holds
@@ -45,7 +47,12 @@ impl Widget for ParticleCanvas<'_> {
             Span::raw(" "),
         ]));
         let Some(layers) = self.layers else {
-            Paragraph::new("waiting for the first picture from the engine")
+            let why = if self.live {
+                "waiting for the first picture from the engine"
+            } else {
+                "no picture of this run"
+            };
+            Paragraph::new(why)
                 .style(Style::default().fg(Color::DarkGray))
                 .block(block)
                 .render(area, buf);

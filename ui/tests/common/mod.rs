@@ -10,7 +10,10 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
-use shearbox_ui::{App, AppConfig, Command, ParamValue, ParamValues, Preset, RecentRun, draw};
+use shearbox_ui::{
+    App, AppConfig, ChartLabels, Command, FieldKind, FieldSpec, FormSpec, ParamValue, ParamValues,
+    Preset, PresetGroup, RecentRun, RunLayout, draw,
+};
 
 pub fn presets() -> Vec<Preset> {
     vec![
@@ -20,6 +23,7 @@ pub fn presets() -> Vec<Preset> {
             values: ParamValues::new()
                 .with("profile", ParamValue::Choice("planar".into()))
                 .with("joint_method", ParamValue::Choice("genesis".into())),
+            ..Default::default()
         },
         Preset {
             name: "sawtooth-15-removal".into(),
@@ -28,6 +32,7 @@ pub fn presets() -> Vec<Preset> {
                 .with("profile", ParamValue::Choice("sawtooth-15".into()))
                 .with("joint_method", ParamValue::Choice("bond-removal".into()))
                 .with("normal_stress_mpa", ParamValue::Float(2.0)),
+            ..Default::default()
         },
         Preset {
             name: "jrc-18-20-4mpa".into(),
@@ -35,7 +40,76 @@ pub fn presets() -> Vec<Preset> {
             values: ParamValues::new()
                 .with("profile", ParamValue::Choice("jrc-18-20".into()))
                 .with("normal_stress_mpa", ParamValue::Float(4.0)),
+            ..Default::default()
         },
+    ]
+}
+
+fn float(key: &str, label: &str, unit: &str, min: f64, max: f64, default: f64) -> FieldSpec {
+    FieldSpec {
+        key: key.into(),
+        label: label.into(),
+        unit: unit.into(),
+        kind: FieldKind::Float { min, max },
+        default: ParamValue::Float(default),
+        enabled_when: None,
+    }
+}
+
+/// A test of another kind, as a binary would describe it: its own form and run screen
+/// (one chart, no energy, no single step, checkpoint or export).
+pub fn compression_form() -> FormSpec {
+    FormSpec {
+        fields: vec![
+            float("width_mm", "width", "mm", 5.0, 200.0, 20.0),
+            float("height_mm", "height", "mm", 5.0, 400.0, 40.0),
+        ],
+        order_rules: Vec::new(),
+    }
+}
+
+pub fn compression_layout() -> RunLayout {
+    RunLayout {
+        chart: ChartLabels::new("axial stress (MPa)", "axial strain (%)"),
+        second_chart: None,
+        x_min_span: 0.0,
+        x_unit: "%".into(),
+        y_unit: "MPa".into(),
+        peak_label: "peak σ".into(),
+        level: None,
+        energy: false,
+        single_step: false,
+        checkpoints: false,
+        export: false,
+    }
+}
+
+pub fn lab_presets() -> Vec<Preset> {
+    vec![
+        Preset {
+            name: "uniaxial compression".into(),
+            description: "UCS, E and ν of a 20 × 40 mm sample".into(),
+            form: Some(compression_form()),
+            layout: Some(compression_layout()),
+            ..Default::default()
+        },
+        Preset {
+            name: "Brazilian disc".into(),
+            description: "tensile strength σt of a 20 mm disc".into(),
+            form: Some(compression_form()),
+            layout: Some(compression_layout()),
+            ..Default::default()
+        },
+    ]
+}
+
+pub fn preset_groups() -> Vec<PresetGroup> {
+    vec![
+        PresetGroup::new(
+            "Direct shear presets: enter edits the parameters",
+            presets(),
+        ),
+        PresetGroup::new("Laboratory tests: enter sets the sample up", lab_presets()),
     ]
 }
 
@@ -44,22 +118,27 @@ pub fn recent_runs() -> Vec<RecentRun> {
         RecentRun {
             out_dir: PathBuf::from("out/planar-genesis-1mpa"),
             date: "2026-03-02 14:21".into(),
-            peak_shear_stress_mpa: Some(2.314),
+            result: Some("peak τ 2.31 MPa".into()),
         },
         RecentRun {
             out_dir: PathBuf::from("out/jrc-18-20-4mpa"),
             date: "2026-03-01 09:05".into(),
-            peak_shear_stress_mpa: None,
+            result: None,
         },
     ]
 }
 
 pub fn sample_app() -> App {
     App::new(AppConfig {
-        presets: presets(),
+        presets: preset_groups(),
         recent_runs: recent_runs(),
         ..AppConfig::default()
     })
+}
+
+/// The direct shear run screen of the synthetic stream.
+pub fn shear_layout() -> RunLayout {
+    RunLayout::direct_shear(synthetic::MAX_SHEAR_DISP_MM)
 }
 
 pub fn key(code: KeyCode) -> KeyEvent {
@@ -89,6 +168,13 @@ pub fn type_text(app: &mut App, text: &str) {
 pub fn feed(app: &mut App, count: usize, total: usize) {
     for m in 0..count {
         app.apply_telemetry(synthetic::message(m, total, 20));
+    }
+}
+
+/// Feeds messages `0..count` of a synthetic compression test of `total` points.
+pub fn feed_compression(app: &mut App, count: usize, total: usize) {
+    for m in 0..count {
+        app.apply_telemetry(synthetic::compression_message(m, total, 20));
     }
 }
 

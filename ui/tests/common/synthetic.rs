@@ -4,7 +4,7 @@
 //! deterministic so that screens drawn from it can be compared with snapshots.
 
 use shearbox_ui::{
-    EnergyBalance, HistoryPoint, ParticleClass, ParticlePicture, ParticlePoint, RunStatus,
+    EnergyBalance, HistoryPoint, ParticleClass, ParticlePicture, ParticlePoint, Readout, RunStatus,
     Telemetry,
 };
 
@@ -30,10 +30,10 @@ pub fn history_point(x: f64) -> HistoryPoint {
         -0.003 + 0.12 * (1.0 - (-(x - 0.3)).exp())
     };
     HistoryPoint {
-        shear_disp_mm: x,
-        shear_stress_mpa: tau,
-        normal_disp_mm: normal,
-        normal_stress_mpa: NORMAL_STRESS_MPA,
+        x,
+        y1: tau,
+        y2: normal,
+        level: NORMAL_STRESS_MPA,
     }
 }
 
@@ -128,6 +128,95 @@ pub fn message(m: usize, total: usize, per_message: usize) -> Telemetry {
         } else {
             RunStatus::Running
         },
-        notice: None,
+        ..Default::default()
+    }
+}
+
+pub const UCS_MPA: f64 = 27.4;
+pub const STRAIN_AT_PEAK_PCT: f64 = 0.7;
+pub const MAX_STRAIN_PCT: f64 = 1.0;
+
+/// A fake uniaxial compression test: axial stress (MPa) against axial strain (%), linear,
+/// then bending over to the peak and dropping after it.
+pub fn stress_strain(strain_pct: f64) -> HistoryPoint {
+    let r = strain_pct / STRAIN_AT_PEAK_PCT;
+    let stress = if r <= 1.0 {
+        UCS_MPA * r * (2.0 - r)
+    } else {
+        UCS_MPA * (1.0 - 1.5 * (r - 1.0) * (r - 1.0)).max(0.3)
+    };
+    HistoryPoint {
+        x: strain_pct,
+        y1: stress,
+        y2: 0.0,
+        level: 0.0,
+    }
+}
+
+/// A 10 × 20 mm specimen of staggered dots, cracks appearing along a diagonal band.
+pub fn specimen_picture(cracks: u64) -> ParticlePicture {
+    let mut points = Vec::new();
+    for row in 0..40 {
+        for col in 0..20 {
+            points.push(ParticlePoint {
+                x_mm: col as f64 * 0.5 + if row % 2 == 0 { 0.0 } else { 0.25 },
+                y_mm: row as f64 * 0.5,
+                class: ParticleClass::LowerBlock,
+            });
+        }
+    }
+    for k in 0..cracks {
+        let t = (k as f64 * 0.37) % 1.0;
+        points.push(ParticlePoint {
+            x_mm: 1.0 + 8.0 * t,
+            y_mm: 2.0 + 16.0 * t,
+            class: if k % 4 == 3 {
+                ParticleClass::ShearCrack
+            } else {
+                ParticleClass::TensileCrack
+            },
+        });
+    }
+    ParticlePicture {
+        x_range_mm: [0.0, 10.0],
+        y_range_mm: [0.0, 20.0],
+        points,
+    }
+}
+
+/// Message `m` of a compression test of `total` points; the last one is `Finished` and
+/// carries the result.
+pub fn compression_message(m: usize, total: usize, per_message: usize) -> Telemetry {
+    let start = m * per_message;
+    let end = ((m + 1) * per_message).min(total);
+    let strain_of = |i: usize| MAX_STRAIN_PCT * i as f64 / (total - 1) as f64;
+    let history: Vec<HistoryPoint> = (start..end).map(|i| stress_strain(strain_of(i))).collect();
+    let strain = strain_of(end.saturating_sub(1));
+    let cracks = (200.0 * (strain / MAX_STRAIN_PCT).powi(3)) as u64;
+    let finished = end == total;
+    Telemetry {
+        history_start: start,
+        history,
+        tensile_cracks: cracks - cracks / 4,
+        shear_cracks: cracks / 4,
+        steps_per_second: 8000.0,
+        sim_time_s: strain * 1e-2 * 0.04 / 0.1,
+        step: (strain * 20_000.0) as u64,
+        progress: strain / MAX_STRAIN_PCT,
+        eta_s: Some((1.0 - strain / MAX_STRAIN_PCT) * 40.0),
+        particles: m.is_multiple_of(5).then(|| specimen_picture(cracks)),
+        status: if finished {
+            RunStatus::Finished
+        } else {
+            RunStatus::Running
+        },
+        result: finished.then(|| {
+            vec![
+                Readout::new("UCS", format!("{UCS_MPA:.2} MPa")),
+                Readout::new("E", "4.20 GPa"),
+                Readout::new("ν", "0.200"),
+            ]
+        }),
+        ..Default::default()
     }
 }

@@ -1,0 +1,447 @@
+//! The laboratory tests as the home screen offers them (issue 3): uniaxial compression,
+//! the Brazilian disc and biaxial compression, each a preset with its own form and run
+//! screen, and a validated form mapped back onto the lab's spec.
+//!
+//! The default sample is small, so a test finishes in a minute or two: 20 × 40 mm (a
+//! 20 mm disc) with the study's particles (Dmin 0.28, Dmax 0.42 mm), about 7 000
+//! particles. The study's 42 × 84 mm is a matter of typing it in.
+
+use std::path::{Path, PathBuf};
+
+use shearbox::assets::{DEFAULT_MATERIAL, MATERIALS};
+use shearbox::labs::biaxial::BiaxialSpec;
+use shearbox::labs::brazilian::BrazilianSpec;
+use shearbox::labs::common::SampleSpec;
+use shearbox::labs::uniaxial::UniaxialSpec;
+use shearbox_ui::{
+    ChartLabels, FieldKind, FieldSpec, FormSpec, OrderRule, ParamValue, ParamValues, Preset,
+    RunLayout, RunRequest,
+};
+
+/// The three laboratory tests.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LabKind {
+    Uniaxial,
+    Brazilian,
+    Biaxial,
+}
+
+impl LabKind {
+    pub const ALL: [LabKind; 3] = [LabKind::Uniaxial, LabKind::Brazilian, LabKind::Biaxial];
+
+    /// The preset's name on the home screen, and so the request's.
+    pub fn preset_name(self) -> &'static str {
+        match self {
+            LabKind::Uniaxial => "uniaxial-compression",
+            LabKind::Brazilian => "brazilian-disc",
+            LabKind::Biaxial => "biaxial-compression",
+        }
+    }
+
+    fn description(self) -> &'static str {
+        match self {
+            LabKind::Uniaxial => "UCS, E and ν of a 20 × 40 mm sample (study 42 × 84)",
+            LabKind::Brazilian => "tensile strength σt of a 20 mm disc (study 42 mm)",
+            LabKind::Biaxial => "peak σ1 of a 20 × 40 mm sample at σ3 = 5 MPa",
+        }
+    }
+
+    pub fn from_preset(name: &str) -> Option<LabKind> {
+        LabKind::ALL.into_iter().find(|k| k.preset_name() == name)
+    }
+
+    /// The run screen: its curve with its axis titles, the peak named as the lab names it;
+    /// no energy panel (the labs do not keep the ledger), and none of the keys a lab cannot
+    /// honour (it reports once per record, and has no checkpoint format).
+    pub fn layout(self) -> RunLayout {
+        let (title, x_title, x_unit, y_unit, peak, level) = match self {
+            LabKind::Uniaxial => (
+                "axial stress (MPa)",
+                "axial strain (%)",
+                "%",
+                "MPa",
+                "peak σ",
+                None,
+            ),
+            LabKind::Biaxial => (
+                "axial stress σ1 (MPa)",
+                "axial strain (%)",
+                "%",
+                "MPa",
+                "peak σ1",
+                Some(("σ3".to_string(), "MPa".to_string())),
+            ),
+            LabKind::Brazilian => (
+                "load (kN/m)",
+                "platen displacement (mm)",
+                "mm",
+                "kN/m",
+                "peak F",
+                None,
+            ),
+        };
+        RunLayout {
+            chart: ChartLabels::new(title, x_title),
+            second_chart: None,
+            x_min_span: 0.0,
+            x_unit: x_unit.into(),
+            y_unit: y_unit.into(),
+            peak_label: peak.into(),
+            level,
+            energy: false,
+            single_step: false,
+            checkpoints: false,
+            export: true,
+        }
+    }
+
+    /// Short name of the kind in folder names and summaries.
+    pub fn slug(self) -> &'static str {
+        match self {
+            LabKind::Uniaxial => "uniaxial",
+            LabKind::Brazilian => "brazilian",
+            LabKind::Biaxial => "biaxial",
+        }
+    }
+}
+
+fn float(key: &str, label: &str, unit: &str, min: f64, max: f64, default: f64) -> FieldSpec {
+    FieldSpec {
+        key: key.into(),
+        label: label.into(),
+        unit: unit.into(),
+        kind: FieldKind::Float { min, max },
+        default: ParamValue::Float(default),
+        enabled_when: None,
+    }
+}
+
+/// The form of one lab. Ranges are what the form can check alone; the lab refuses the
+/// rest with the field named (a specimen at least five particles across, a disc ten).
+pub fn form_spec(kind: LabKind) -> FormSpec {
+    let mut fields = match kind {
+        LabKind::Uniaxial | LabKind::Biaxial => vec![
+            float("width_mm", "width", "mm", 2.0, 200.0, 20.0),
+            float("height_mm", "height", "mm", 4.0, 400.0, 40.0),
+        ],
+        LabKind::Brazilian => vec![float("diameter_mm", "diameter", "mm", 3.0, 200.0, 20.0)],
+    };
+    if kind == LabKind::Biaxial {
+        fields.push(float(
+            "confining_stress_mpa",
+            "confining stress σ3",
+            "MPa",
+            0.1,
+            200.0,
+            5.0,
+        ));
+    }
+    let velocity = match kind {
+        LabKind::Brazilian => 0.02,
+        _ => 0.05,
+    };
+    fields.extend([
+        float("dmin_mm", "Dmin", "mm", 0.05, 2.0, 0.28),
+        float("dmax_mm", "Dmax", "mm", 0.05, 3.0, 0.42),
+        float(
+            "platen_velocity_m_s",
+            "platen velocity",
+            "m/s",
+            0.001,
+            1.0,
+            velocity,
+        ),
+        FieldSpec {
+            key: "material".into(),
+            label: "material".into(),
+            unit: String::new(),
+            kind: FieldKind::Choice {
+                options: MATERIALS.iter().map(|(n, _)| n.to_string()).collect(),
+            },
+            default: ParamValue::Choice(DEFAULT_MATERIAL.into()),
+            enabled_when: None,
+        },
+        FieldSpec {
+            key: "seed".into(),
+            label: "seed".into(),
+            unit: String::new(),
+            kind: FieldKind::Integer {
+                min: 0,
+                max: u32::MAX as i64,
+            },
+            default: ParamValue::Int(1),
+            enabled_when: None,
+        },
+    ]);
+    FormSpec {
+        fields,
+        order_rules: vec![OrderRule {
+            lower: "dmin_mm".into(),
+            upper: "dmax_mm".into(),
+        }],
+    }
+}
+
+/// The home screen's second group.
+pub fn ui_presets() -> Vec<Preset> {
+    LabKind::ALL
+        .into_iter()
+        .map(|kind| Preset {
+            name: kind.preset_name().into(),
+            description: kind.description().into(),
+            values: ParamValues::new(),
+            form: Some(form_spec(kind)),
+            layout: Some(kind.layout()),
+        })
+        .collect()
+}
+
+/// A lab's spec, ready to run.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "test", rename_all = "lowercase")]
+pub enum LabSpec {
+    Uniaxial(UniaxialSpec),
+    Brazilian(BrazilianSpec),
+    Biaxial(BiaxialSpec),
+}
+
+impl LabSpec {
+    pub fn kind(&self) -> LabKind {
+        match self {
+            LabSpec::Uniaxial(_) => LabKind::Uniaxial,
+            LabSpec::Brazilian(_) => LabKind::Brazilian,
+            LabSpec::Biaxial(_) => LabKind::Biaxial,
+        }
+    }
+
+    /// Particles the genesis will make, about.
+    pub fn particle_estimate(&self) -> usize {
+        let (area_mm2, porosity, dmin, dmax) = match self {
+            LabSpec::Uniaxial(s) => sample_area(&s.sample),
+            LabSpec::Biaxial(s) => sample_area(&s.base.sample),
+            LabSpec::Brazilian(s) => (
+                std::f64::consts::PI / 4.0 * s.diameter_mm * s.diameter_mm,
+                0.16,
+                s.dmin_mm,
+                s.dmax_mm,
+            ),
+        };
+        shearbox::genesis::particle_count(area_mm2 * 1e-6, porosity, dmin * 1e-3, dmax * 1e-3)
+    }
+
+    pub fn platen_velocity_m_s(&self) -> f64 {
+        match self {
+            LabSpec::Uniaxial(s) => s.platen_velocity_m_s,
+            LabSpec::Biaxial(s) => s.base.platen_velocity_m_s,
+            LabSpec::Brazilian(s) => s.platen_velocity_m_s,
+        }
+    }
+}
+
+fn sample_area(s: &SampleSpec) -> (f64, f64, f64, f64) {
+    (s.width_mm * s.height_mm, s.porosity, s.dmin_mm, s.dmax_mm)
+}
+
+/// A lab to run, with its name (and so its folder `out/<name>`) and the run screen's title.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LabLaunch {
+    pub spec: LabSpec,
+    pub name: String,
+    pub title: String,
+    pub dir: PathBuf,
+}
+
+fn float_of(v: &ParamValues, key: &str) -> Result<f64, String> {
+    v.float(key)
+        .ok_or_else(|| format!("the form sent no number for {key}"))
+}
+
+/// `20`, `0.28`, `2.5`: a number as a folder name spells it.
+fn num(v: f64) -> String {
+    format!("{v}")
+}
+
+/// The lab a request asks for, if it asks for one (its preset is a lab's).
+pub fn lab_request(req: &RunRequest, out_root: &Path) -> Option<Result<LabLaunch, String>> {
+    let kind = LabKind::from_preset(req.preset.as_deref()?)?;
+    Some(launch(kind, &req.values, out_root))
+}
+
+fn launch(kind: LabKind, v: &ParamValues, out_root: &Path) -> Result<LabLaunch, String> {
+    let material_name = v
+        .choice("material")
+        .ok_or("the form sent no material")?
+        .to_string();
+    let material = shearbox::assets::material(&material_name).map_err(|e| e.to_string())?;
+    let seed = v
+        .int("seed")
+        .ok_or("the form sent no seed")
+        .and_then(|s| u64::try_from(s).map_err(|_| "the seed must not be negative"))?;
+    let (dmin, dmax) = (float_of(v, "dmin_mm")?, float_of(v, "dmax_mm")?);
+    let velocity = float_of(v, "platen_velocity_m_s")?;
+    let particles = format!("d{}-seed{seed}", num(dmin));
+    let rectangle = || -> Result<(SampleSpec, String), String> {
+        let (w, h) = (float_of(v, "width_mm")?, float_of(v, "height_mm")?);
+        Ok((
+            SampleSpec {
+                width_mm: w,
+                height_mm: h,
+                dmin_mm: dmin,
+                dmax_mm: dmax,
+                porosity: 0.16,
+                seed,
+            },
+            format!("{}x{}mm", num(w), num(h)),
+        ))
+    };
+    let (spec, size, shown) = match kind {
+        LabKind::Uniaxial => {
+            let (sample, size) = rectangle()?;
+            let shown = format!("{} × {} mm", num(sample.width_mm), num(sample.height_mm));
+            let mut spec = UniaxialSpec::study(material, seed);
+            spec.sample = sample;
+            spec.platen_velocity_m_s = velocity;
+            (LabSpec::Uniaxial(spec), size, shown)
+        }
+        LabKind::Biaxial => {
+            let (sample, size) = rectangle()?;
+            let s3 = float_of(v, "confining_stress_mpa")?;
+            let shown = format!(
+                "{} × {} mm · σ3 {} MPa",
+                num(sample.width_mm),
+                num(sample.height_mm),
+                num(s3)
+            );
+            let mut base = UniaxialSpec::study(material, seed);
+            base.sample = sample;
+            base.platen_velocity_m_s = velocity;
+            let spec = BiaxialSpec {
+                base,
+                confining_stress_mpa: s3,
+            };
+            (
+                LabSpec::Biaxial(spec),
+                format!("{}MPa-{size}", num(s3)),
+                shown,
+            )
+        }
+        LabKind::Brazilian => {
+            let d = float_of(v, "diameter_mm")?;
+            let mut spec = BrazilianSpec::standard(material, seed);
+            spec.diameter_mm = d;
+            spec.dmin_mm = dmin;
+            spec.dmax_mm = dmax;
+            spec.platen_velocity_m_s = velocity;
+            (
+                LabSpec::Brazilian(spec),
+                format!("{}mm", num(d)),
+                format!("⌀ {} mm", num(d)),
+            )
+        }
+    };
+    let mut name = format!("{}-{size}-{particles}", kind.slug());
+    if material_name != DEFAULT_MATERIAL {
+        name.push_str(&format!("-{material_name}"));
+    }
+    Ok(LabLaunch {
+        title: format!(
+            "{} · {shown} · Dmin {} mm · seed {seed}",
+            kind.preset_name().replace('-', " "),
+            num(dmin)
+        ),
+        dir: out_root.join(&name),
+        name,
+        spec,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use shearbox_ui::Form;
+
+    fn request(kind: LabKind, edits: &[(&str, ParamValue)]) -> RunRequest {
+        let form = Form::new(form_spec(kind));
+        let mut values = form.values().expect("the defaults are valid");
+        for (k, val) in edits {
+            values.insert(k, val.clone());
+        }
+        RunRequest {
+            preset: Some(kind.preset_name().into()),
+            values,
+        }
+    }
+
+    #[test]
+    fn each_lab_preset_maps_its_defaults_onto_the_small_sample() {
+        let root = Path::new("out");
+        let presets = ui_presets();
+        assert_eq!(presets.len(), 3);
+        for kind in LabKind::ALL {
+            let l = lab_request(&request(kind, &[]), root).unwrap().unwrap();
+            assert_eq!(l.spec.kind(), kind);
+            assert!(l.dir.starts_with("out"), "{}", l.dir.display());
+            let estimate = l.spec.particle_estimate();
+            assert!((1_000..10_000).contains(&estimate), "{kind:?}: {estimate}");
+        }
+        let l = lab_request(&request(LabKind::Uniaxial, &[]), root)
+            .unwrap()
+            .unwrap();
+        assert_eq!(l.name, "uniaxial-20x40mm-d0.28-seed1");
+        assert_eq!(
+            l.title,
+            "uniaxial compression · 20 × 40 mm · Dmin 0.28 mm · seed 1"
+        );
+        let LabSpec::Uniaxial(s) = &l.spec else {
+            unreachable!()
+        };
+        assert_eq!((s.sample.width_mm, s.sample.height_mm), (20.0, 40.0));
+        assert_eq!((s.sample.dmin_mm, s.sample.dmax_mm), (0.28, 0.42));
+        assert_eq!(s.platen_velocity_m_s, 0.05);
+    }
+
+    #[test]
+    fn the_studys_full_size_is_a_parameter() {
+        let req = request(
+            LabKind::Biaxial,
+            &[
+                ("width_mm", ParamValue::Float(42.0)),
+                ("height_mm", ParamValue::Float(84.0)),
+                ("confining_stress_mpa", ParamValue::Float(10.0)),
+                ("seed", ParamValue::Int(3)),
+            ],
+        );
+        let l = lab_request(&req, Path::new("out")).unwrap().unwrap();
+        assert_eq!(l.name, "biaxial-10MPa-42x84mm-d0.28-seed3");
+        let LabSpec::Biaxial(s) = &l.spec else {
+            unreachable!()
+        };
+        assert_eq!(
+            (s.base.sample.width_mm, s.base.sample.height_mm),
+            (42.0, 84.0)
+        );
+        assert_eq!(s.confining_stress_mpa, 10.0);
+        assert_eq!(s.base.sample.seed, 3);
+
+        let req = request(
+            LabKind::Brazilian,
+            &[("diameter_mm", ParamValue::Float(42.0))],
+        );
+        let l = lab_request(&req, Path::new("out")).unwrap().unwrap();
+        assert_eq!(l.name, "brazilian-42mm-d0.28-seed1");
+        assert!(l.title.contains("⌀ 42 mm"), "{}", l.title);
+    }
+
+    #[test]
+    fn direct_shear_requests_are_not_labs_and_bad_ones_say_why() {
+        let shear = RunRequest {
+            preset: Some("planar-genesis".into()),
+            values: ParamValues::new(),
+        };
+        assert!(lab_request(&shear, Path::new("out")).is_none());
+        let mut req = request(LabKind::Uniaxial, &[]);
+        req.values.0.remove("height_mm");
+        let err = lab_request(&req, Path::new("out")).unwrap().unwrap_err();
+        assert!(err.contains("height_mm"), "{err}");
+    }
+}
