@@ -172,12 +172,13 @@ fn markdown(
     }
     let _ = writeln!(
         m,
-        "Reproduces (and goes beyond) Bahaaddini, Sharrock & Hebblewhite (2013), *Numerical direct shear tests to model the shear behaviour of rock joints*, Computers and Geotechnics 51, 101–115. Rerun with `shearbox study {} --out DIR` (finished runs are kept).\n",
+        "Reproduces (and goes beyond) Bahaaddini, Sharrock & Hebblewhite (2013), *Numerical direct shear tests to model the shear behaviour of rock joints*, Computers and Geotechnics 51, 101–115. Rerun with `shearbox study {} --quality {} --out DIR` (finished runs are kept).\n",
         if crate::study::presets::names().contains(&s.name.as_str()) {
             s.name.clone()
         } else {
             plan.file.clone()
-        }
+        },
+        s.quality
     );
     let _ = writeln!(
         m,
@@ -223,7 +224,14 @@ fn markdown(
         if r.missing.is_empty() {
             String::new()
         } else {
-            format!(" (not yet: {})", r.missing.join(", "))
+            let first: Vec<&str> = r.missing.iter().take(6).map(String::as_str).collect();
+            let more = r.missing.len() - first.len();
+            let tail = if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            };
+            format!(" (not yet: {}{tail})", first.join(", "))
         }
     );
     let agrees = r
@@ -241,7 +249,11 @@ fn markdown(
         m,
         "{agrees} of {judged} judged findings agree. Where a finding differs, the likeliest reasons are named in *How to read it* below.\n"
     );
-    m.push_str(&tables::findings_markdown(&r.findings));
+    if r.rows.is_empty() {
+        let _ = writeln!(m, "No run has finished yet.");
+    } else {
+        m.push_str(&tables::findings_markdown(&r.findings));
+    }
     let clashed: Vec<&EnvelopeRow> = r
         .envelopes
         .iter()
