@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use super::common::{self, LabError, Observer, Progress, SampleSpec, SideTracker, invalid};
+use super::common::{self, LabError, LateralStrain, Observer, Progress, SampleSpec, invalid};
 use crate::Simulation;
 use crate::genesis::GenesisReport;
 use crate::material::RockMaterial;
@@ -132,11 +132,8 @@ pub fn compress(
     sim.walls.walls[top].velocity = [0.0, -v];
     let y = |s: &Simulation, k: usize| s.walls.walls[k].vertices[0][1];
     let h0 = y(sim, top) - y(sim, bot);
-    let dmax = spec.sample.dmax_mm * 1e-3;
-    let left = SideTracker::new(sim, 0.0, 1.5 * dmax);
-    let right = SideTracker::new(sim, w0, 1.5 * dmax);
-    let ids = sim.particles.index_of_ids();
-    let width0 = right.mean_x(sim, &ids) - left.mean_x(sim, &ids);
+    let y_bot = y(sim, bot);
+    let lateral = LateralStrain::new(sim, y_bot + 0.25 * h0, y_bot + 0.75 * h0);
     let (t0, s0) = (sim.cracks.tensile, sim.cracks.shear);
     // A record every 2·10⁻⁵ of axial strain: about 300 points up to a typical peak.
     let every = ((2e-5 * h0 / (2.0 * v * sim.dt)).round() as u64).max(1);
@@ -148,10 +145,9 @@ pub fn compress(
         sim.load_state = strain;
         let stress = 0.5 * (sim.walls.walls[top].force[1] - sim.walls.walls[bot].force[1]) / w0;
         let ids = sim.particles.index_of_ids();
-        let width = right.mean_x(sim, &ids) - left.mean_x(sim, &ids);
         let rec = UniaxialRecord {
             axial_strain: strain,
-            lateral_strain: (width - width0) / width0,
+            lateral_strain: lateral.strain(sim, &ids),
             axial_stress_mpa: stress / 1e6,
             cracks_tensile: sim.cracks.tensile - t0,
             cracks_shear: sim.cracks.shear - s0,
