@@ -88,7 +88,8 @@ pub(super) fn smooth_joint(g: &Group, out: &mut Vec<Finding>) {
     }
 }
 
-/// Fig. 6: bond removal gives a fake cohesion and a bilinear envelope.
+/// Fig. 6: bond removal gives a fake cohesion and a bilinear envelope, even for a planar
+/// joint; two findings, as the paper makes them separately.
 pub(super) fn bond_removal(g: &Group, out: &mut Vec<Finding>) {
     let (low, high, c) = match g.profile {
         "planar" => ("0.82σn + 0.28", "0.43σn + 0.89", 0.28),
@@ -96,32 +97,50 @@ pub(super) fn bond_removal(g: &Group, out: &mut Vec<Finding>) {
         _ => return,
     };
     let e = g.envelope;
-    let published = format!(
-        "bilinear envelope τ = {low} (low σn), {high} (high σn): a fake cohesion of {c} MPa (ours: low-σn cohesion ≥ 0.1 MPa, high slope below 0.8 × low slope)"
+    let cohesion = format!(
+        "a fake cohesion of {c} MPa at low σn (τ = {low}) (ours: low-σn line's cohesion ≥ 0.1 MPa)"
     );
-    let (measured, verdict) = match (
+    let bilinear = format!(
+        "a bilinear envelope: τ = {low} at low σn, {high} at high σn (ours: high slope below 0.8 × low slope)"
+    );
+    match (
         e.low_cohesion_mpa,
         e.low_slope,
         e.high_cohesion_mpa,
         e.high_slope,
     ) {
-        (Some(c0), Some(s0), Some(c1), Some(s1)) => (
-            format!(
-                "τ = {s0:.2}σn {:+.2} (low), {s1:.2}σn {:+.2} (high), crossing at {}",
-                c0,
-                c1,
-                e.bilinear_transition_mpa
-                    .map_or("—".into(), |t| format!("{t:.2} MPa"))
-            ),
-            Verdict::of(c0 >= 0.1 && s1 < 0.8 * s0),
-        ),
-        _ => match (e.line_cohesion_mpa, e.line_slope) {
-            (Some(c0), Some(s0)) => (
-                format!("τ = {s0:.2}σn {c0:+.2} (too few σn for two lines)"),
+        (Some(c0), Some(s0), Some(c1), Some(s1)) => {
+            out.push(finding(
+                g.name,
+                &cohesion,
+                format!("τ = {s0:.2}σn {c0:+.2} at low σn"),
+                Verdict::of(c0 >= 0.1),
+            ));
+            out.push(finding(
+                g.name,
+                &bilinear,
+                format!(
+                    "τ = {s0:.2}σn {c0:+.2} (low), {s1:.2}σn {c1:+.2} (high), crossing at {}",
+                    e.bilinear_transition_mpa
+                        .map_or("—".into(), |t| format!("{t:.2} MPa"))
+                ),
+                Verdict::of(s1 < 0.8 * s0),
+            ));
+        }
+        _ => {
+            let measured = match (e.line_cohesion_mpa, e.line_slope) {
+                (Some(c0), Some(s0)) => {
+                    format!("τ = {s0:.2}σn {c0:+.2} (too few σn for two lines)")
+                }
+                _ => "too few runs".into(),
+            };
+            out.push(finding(
+                g.name,
+                &cohesion,
+                measured.clone(),
                 Verdict::NotJudged,
-            ),
-            _ => ("too few runs".into(), Verdict::NotJudged),
-        },
-    };
-    out.push(finding(g.name, &published, measured, verdict));
+            ));
+            out.push(finding(g.name, &bilinear, measured, Verdict::NotJudged));
+        }
+    }
 }
