@@ -5,7 +5,7 @@
 //! full-size runs are documented commands in the README.
 
 use shearbox::labs::direct_shear::{DirectShear, NormalLoading, Phase, ShearRecord, ShearSummary};
-use shearbox::scene::{Quality, presets};
+use shearbox::scene::{Quality, SJ_FRICTION, presets};
 
 fn run(
     preset: &str,
@@ -44,11 +44,11 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
         "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
         s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
     );
-    // μ_j = 0.78. With 1 mm disks only ~20 pairs cross a 60 mm joint at a time and each new
+    // μ_j = SJ_FRICTION (0.75). With 1 mm disks only ~20 pairs cross a 60 mm joint at a time and each new
     // pair's shear spring starts unloaded, so the mean mobilised friction sits a few per
-    // cent below μ_j and ripples by about ±10% (measured 0.69–0.78 on 100 mm specimens).
+    // cent below μ_j and ripples by about ±10% (measured 0.88–1.0 μ_j on 100 mm specimens).
     assert!(
-        (plateau / 0.78 - 0.93).abs() < 0.1,
+        (plateau / SJ_FRICTION - 0.93).abs() < 0.1,
         "plateau τ/σn = {plateau}"
     );
     // A flat plateau: the peak stays within 20% of the mean of the plateau (the ripple).
@@ -114,7 +114,7 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
     let (_, s) = run("planar-bond-removal", 0.5, 1.0, |_| {});
     eprintln!("bond removal: {s:?}");
     assert!(
-        s.peak_shear_stress_mpa > 0.5 * 0.78,
+        s.peak_shear_stress_mpa > 0.5 * SJ_FRICTION,
         "peak {}",
         s.peak_shear_stress_mpa
     );
@@ -129,10 +129,10 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
 fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     let (h, s) = run("sawtooth15-genesis", 1.0, 1.5, |_| {});
     // Patton: τ = σn tan(φμ + i) with the joint's own basic friction. The planar test above
-    // mobilises about 0.93 μ_j; take φμ = atan(0.93 × 0.78) = 35.96°, i = 15°:
-    // τ = tan(50.96°) = 1.233 MPa. Coarse teeth of three disks' height and the ripple allow
+    // mobilises about 0.93 μ_j; take φμ = atan(0.93 × 0.7504) = 34.91°, i = 15°:
+    // τ = tan(49.91°) = 1.187 MPa. Coarse teeth of three disks' height and the ripple allow
     // 15%.
-    let patton = (0.93f64 * 0.78).atan().to_degrees() + 15.0;
+    let patton = (0.93 * SJ_FRICTION).atan().to_degrees() + 15.0;
     let patton = patton.to_radians().tan();
     let plateau = mean(&h, 0.5, 1.5, |r| r.shear_stress_mpa);
     // Sliding up the teeth: dilation at the asperity angle, within 4° (disk-scale bumps).

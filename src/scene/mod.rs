@@ -132,7 +132,7 @@ pub struct JointSection {
     pub band_width_mm: Option<f64>,
     #[serde(default = "default_joint_friction")]
     pub joint_friction: f64,
-    /// Smooth joint properties (Table 3 of the study by default).
+    /// Smooth joint micro-properties (calibrated against Table 3 of the study by default).
     #[serde(default = "default_sj_kn")]
     pub sj_normal_stiffness_mpa_per_mm: f64,
     #[serde(default = "default_sj_ks")]
@@ -148,14 +148,22 @@ pub struct JointSection {
 fn default_joint_friction() -> f64 {
     0.005
 }
+/// Smooth-joint micro-properties from `shearbox calibrate-joint --quality draft` against
+/// Table 3 of the study (Kn 28.77 MPa/mm, Ks 6.42 MPa/mm, φ 37.62°); the run and its
+/// iterations are kept in `assets/calibration/smooth-joint-draft.toml`. The study's own
+/// micro-values (200, 50, 0.78) give Kn 38.2 MPa/mm and φ 38.3° in this engine.
+pub const SJ_NORMAL_STIFFNESS_MPA_PER_MM: f64 = 94.05;
+pub const SJ_SHEAR_STIFFNESS_MPA_PER_MM: f64 = 55.98;
+pub const SJ_FRICTION: f64 = 0.7504;
+
 fn default_sj_kn() -> f64 {
-    200.0
+    SJ_NORMAL_STIFFNESS_MPA_PER_MM
 }
 fn default_sj_ks() -> f64 {
-    50.0
+    SJ_SHEAR_STIFFNESS_MPA_PER_MM
 }
 fn default_sj_mu() -> f64 {
-    0.78
+    SJ_FRICTION
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
