@@ -17,6 +17,7 @@ pub mod material;
 pub mod measure;
 pub mod output;
 pub mod rng;
+pub mod run_folder;
 pub mod scene;
 #[cfg(feature = "figures")]
 pub mod snapshot;

@@ -5,20 +5,11 @@
 
 use std::path::Path;
 
-use serde::Serialize;
-
 use super::{StudyError, io_error};
-use crate::genesis::GenesisReport;
 use crate::labs::direct_shear::{DirectShear, ShearRecord, ShearSpec, ShearSummary};
 use crate::output;
+pub use crate::run_folder::{CHECKPOINT, HISTORY, SCENE, SUMMARY};
 use crate::scene::Scene;
-use crate::state::CrackKind;
-
-pub const SCENE: &str = "scene.toml";
-pub const HISTORY: &str = "history.csv";
-pub const CRACKS: &str = "cracks.csv";
-pub const SUMMARY: &str = "summary.json";
-pub const CHECKPOINT: &str = "checkpoint.json";
 
 /// What a run folder holds for the run the plan asks for.
 #[derive(Debug)]
@@ -27,27 +18,6 @@ pub enum RunStatus {
     Finished(Box<ShearSummary>),
     /// Nothing finished (maybe nothing at all): the run is to be done.
     Pending,
-}
-
-#[derive(Serialize)]
-struct SummaryFile<'a> {
-    #[serde(flatten)]
-    summary: ShearSummary,
-    scene: &'a str,
-    quality: &'a str,
-    genesis: &'a [GenesisReport],
-}
-
-#[derive(Serialize)]
-struct CrackRow {
-    kind: &'static str,
-    x_mm: f64,
-    y_mm: f64,
-    angle_deg: f64,
-    length_mm: f64,
-    shear_disp_mm: f64,
-    step: u64,
-    time_s: f64,
 }
 
 /// A finished summary in `dir`, if there is one that parses.
@@ -107,34 +77,7 @@ pub fn write_checkpoint(dir: &Path, test: &DirectShear) -> Result<(), StudyError
 
 /// history.csv, cracks.csv, then summary.json; the checkpoint goes once they are written.
 pub fn write_results(dir: &Path, test: &DirectShear, scene: &Scene) -> Result<(), StudyError> {
-    output::write_csv(&dir.join(HISTORY), &test.history)?;
-    let cracks: Vec<CrackRow> = test
-        .sim
-        .cracks
-        .cracks
-        .iter()
-        .map(|c| CrackRow {
-            kind: match c.kind {
-                CrackKind::Tensile => "tensile",
-                CrackKind::Shear => "shear",
-            },
-            x_mm: c.position[0] * 1e3,
-            y_mm: c.position[1] * 1e3,
-            angle_deg: c.angle.to_degrees(),
-            length_mm: c.length * 1e3,
-            shear_disp_mm: c.load,
-            step: c.step,
-            time_s: c.time,
-        })
-        .collect();
-    output::write_csv(&dir.join(CRACKS), &cracks)?;
-    let summary = SummaryFile {
-        summary: test.summary(),
-        scene: &scene.name,
-        quality: scene.quality.name(),
-        genesis: &test.genesis,
-    };
-    output::write_json(&dir.join(SUMMARY), &summary)?;
+    crate::run_folder::write_shear_results(dir, test, &scene.name, scene.quality.name())?;
     let ck = dir.join(CHECKPOINT);
     if ck.exists() {
         std::fs::remove_file(&ck).map_err(|e| io_error(&ck, e))?;
