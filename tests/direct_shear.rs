@@ -157,14 +157,14 @@ fn sawtooth15_shears_asperities_off_at_high_normal_stress() {
     let (_, s) = run("sawtooth15-genesis", 6.0, 1.5, |_| {});
     eprintln!("saw-tooth 15° at 6 MPa: {s:?}");
     // The asperities break: many cracks, most of them tensile (asperity damage starts in
-    // tension, §9), and the dilation angle at the peak falls well below i = 15°.
+    // tension, §9), and the joint rises far less than its teeth: over the whole shear the
+    // mean dilation angle stays under half of i = 15° (sliding at 1 MPa rises at ~15°;
+    // measured 4.8° here). The local slope at the peak is no measure of it: the peak may
+    // fall on the ride over the sheared debris, whose slope is steep for a few records.
     assert!(s.cracks_tensile + s.cracks_shear > 30);
     assert!(s.cracks_tensile > s.cracks_shear);
-    assert!(
-        s.peak_dilation_deg < 12.0,
-        "peak dilation {}",
-        s.peak_dilation_deg
-    );
+    let mean_dilation = (s.max_normal_disp_mm / 1.5).atan().to_degrees();
+    assert!(mean_dilation < 7.5, "mean dilation {mean_dilation}°");
 }
 
 #[test]

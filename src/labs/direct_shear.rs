@@ -338,9 +338,21 @@ impl DirectShear {
         Ok(self.phase)
     }
 
-    /// Local damping measured from the upper box's motion (see `StepConfig`).
+    /// While shearing, the upper box is one rigid frame, as in a laboratory shear box: its
+    /// side walls rise and settle with the servo-controlled platen, from the box gap set
+    /// under the consolidated normal load. Side walls that only moved sideways
+    /// would stay at their starting height while the upper block dilates, and a rising
+    /// asperity of the lower block would meet the upper-left wall's lower end after
+    /// (gap/2)/tan i of shear (2.2 mm for a 15° saw-tooth): the rig, not the joint, would
+    /// carry the shear from there. Local damping is measured from the same motion (see
+    /// `StepConfig`).
     fn follow_upper_block(&mut self) {
         let top = self.sim.walls.walls[self.walls.top].velocity;
+        if self.phase == Phase::Shearing {
+            for w in [self.walls.upper_left, self.walls.upper_right] {
+                self.sim.walls.walls[w].velocity[1] = top[1];
+            }
+        }
         let frames = &mut self.sim.config.damping_frames;
         frames.resize(2, [0.0; 2]);
         frames[assembly::UPPER as usize] = [

@@ -188,7 +188,7 @@ pub fn run_row(r: &RunResult, c: &CriteriaInputs) -> RunRow {
     let m = mode::classify(rho, drop);
     let p = predict(profile_kind(&r.run.profile), c, r.run.normal_stress_mpa);
     let tau = s.peak_shear_stress_mpa;
-    let clash = clash::box_clash_mm(&r.run.spec);
+    let clash = clash::box_clash_mm(&r.run.spec, &r.history);
     RunRow {
         run: r.run.name.clone(),
         profile: r.run.profile.clone(),
