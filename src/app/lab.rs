@@ -156,6 +156,19 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     let mut log = String::new();
     let (mut material, converged, iterations) = if args.check_only {
         eprintln!("checking {} as it is (no calibration)", start.name);
+        // The file's own comment lines (e.g. the iterations of the calibration that made
+        // it) go on into the checked file, with "Unverified" marks dropped.
+        let path = std::path::Path::new(&args.material);
+        if path.is_file() {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            for l in text.lines().filter_map(|l| l.strip_prefix("# ")) {
+                if !l.starts_with("Unverified") {
+                    log.push_str(l);
+                    log.push('\n');
+                }
+            }
+        }
         (start.clone(), true, 0)
     } else {
         let seeds: Vec<u64> = (1..=args.seeds).collect();
@@ -229,15 +242,25 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     let table = check.table(Some(&targets));
     outln!("{table}");
     let toml_text = format!(
-        "# Calibrated by `shearbox calibrate` against UCS {} MPa, E {} GPa, ν {} on {} × {} mm\n# samples ({} seeds per iteration, {} iterations, converged: {}).\n{}# Check on {} × {} mm samples, seeds {:?}:\n{}\n{}",
-        args.ucs_mpa,
-        args.e_gpa,
-        args.poisson,
-        args.width_mm,
-        args.height_mm,
-        args.seeds,
-        iterations,
-        converged,
+        "{}{}# Check on {} × {} mm samples, seeds {:?}:\n{}\n{}",
+        if args.check_only {
+            format!(
+                "# Checked by `shearbox calibrate --check-only --material {}`.\n",
+                args.material
+            )
+        } else {
+            format!(
+                "# Calibrated by `shearbox calibrate` against UCS {} MPa, E {} GPa, ν {} on {} × {} mm\n# samples ({} seeds per iteration, {} iterations, converged: {}).\n",
+                args.ucs_mpa,
+                args.e_gpa,
+                args.poisson,
+                args.width_mm,
+                args.height_mm,
+                args.seeds,
+                iterations,
+                converged
+            )
+        },
         log.lines().map(|l| format!("# {l}\n")).collect::<String>(),
         args.check_width_mm,
         args.check_height_mm,
