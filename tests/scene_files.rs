@@ -24,8 +24,18 @@ fn scene_files_equal_the_presets() {
             std::fs::create_dir_all(dir).unwrap();
             std::fs::write(&path, &want).unwrap();
         }
-        let got = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e} (regenerate with SHEARBOX_REGEN_SCENES=1)", path.display()));
-        assert_eq!(got, want, "{} is stale: regenerate with SHEARBOX_REGEN_SCENES=1", path.display());
+        let got = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+            panic!(
+                "{}: {e} (regenerate with SHEARBOX_REGEN_SCENES=1)",
+                path.display()
+            )
+        });
+        assert_eq!(
+            got,
+            want,
+            "{} is stale: regenerate with SHEARBOX_REGEN_SCENES=1",
+            path.display()
+        );
         let parsed = Scene::parse(&got, &path.display().to_string()).unwrap();
         assert_eq!(parsed, presets::preset(&name).unwrap());
     }
