@@ -3,13 +3,23 @@
 use crate::material::RockMaterial;
 
 /// (name, TOML text) of each embedded material.
-pub const MATERIALS: &[(&str, &str)] = &[(
-    "hawkesbury-table1",
-    include_str!("../assets/materials/hawkesbury-table1.toml"),
-)];
+pub const MATERIALS: &[(&str, &str)] = &[
+    (
+        "hawkesbury",
+        include_str!("../assets/materials/hawkesbury.toml"),
+    ),
+    (
+        "hawkesbury-table1",
+        include_str!("../assets/materials/hawkesbury-table1.toml"),
+    ),
+];
 
-/// The material a scene gets when it names none.
-pub const DEFAULT_MATERIAL: &str = "hawkesbury-table1";
+/// The material a scene or a lab test gets when it names none: Hawkesbury sandstone as
+/// calibrated in this engine against the study's Table 2 (see the file's header).
+pub const DEFAULT_MATERIAL: &str = "hawkesbury";
+
+/// The study's own micro-properties (Table 1), where a calibration starts.
+pub const TABLE1_MATERIAL: &str = "hawkesbury-table1";
 
 #[derive(Debug, thiserror::Error)]
 pub enum AssetError {
@@ -65,5 +75,9 @@ mod tests {
             super::material("hawkesbury-table1").unwrap(),
             crate::material::RockMaterial::hawkesbury_table1()
         );
+        // The calibrated preset stays within a few per cent of Table 1 (one iteration).
+        let cal = super::material(super::DEFAULT_MATERIAL).unwrap();
+        let t1 = crate::material::RockMaterial::hawkesbury_table1();
+        assert!((cal.ball_modulus_gpa / t1.ball_modulus_gpa - 1.0).abs() < 0.05);
     }
 }

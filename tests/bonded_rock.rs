@@ -133,3 +133,29 @@ fn brazilian_disc_fails_in_tension_below_the_ucs() {
     );
     assert!(r.cracks_tensile > r.cracks_shear, "splitting is tensile");
 }
+
+#[test]
+fn a_brazilian_test_does_not_stop_on_the_platens_seating() {
+    // Seed 3 of the calibrated material: the load rises to 0.4 kN/m as the platens seat,
+    // falls back while the rim relaxes, and used to end the test there (σt 0.02 MPa, no
+    // crack). The split must come first, at several MPa, with cracks.
+    let material = shearbox::assets::material("hawkesbury").unwrap();
+    let mut spec = BrazilianSpec::standard(material, 3);
+    spec.diameter_mm = 12.0;
+    let r = brazilian::run(&spec, &mut Silent).unwrap();
+    eprintln!(
+        "σt {:.3} MPa, cracks {} T / {} S",
+        r.tensile_strength_mpa, r.cracks_tensile, r.cracks_shear
+    );
+    assert!(
+        r.cracks_tensile > 10,
+        "the disc split: {} tensile cracks",
+        r.cracks_tensile
+    );
+    // As above: σc/σt of 3–8 for bonded disks.
+    assert!(
+        (2.5..10.0).contains(&r.tensile_strength_mpa),
+        "σt {}",
+        r.tensile_strength_mpa
+    );
+}

@@ -96,9 +96,14 @@ fn smooth_joint_in_one_assembly_locks_up_past_dmin() {
         "smooth joint: τ before Dmin {before:.3}, max after {after_peak:.3}; dn before {dn_before:.4}, max {dn_after:.4}; {s:?}"
     );
     assert!(dn_before < 0.03, "dilation before Dmin: {dn_before}");
+    // The locked disks either lift the upper block or break their bonds: a planar smooth
+    // joint alone does neither. Which one wins is a matter of a few per cent of bond
+    // strength (the Table 1 material lifted the block by 0.5 mm; the calibrated one, 2.8%
+    // weaker, breaks 37 bonds and lifts it by 0.01 mm).
+    let cracks = s.cracks_tensile + s.cracks_shear;
     assert!(
-        dn_after > dn_before + 0.1,
-        "no dilation from interlocking: {dn_before} then {dn_after}"
+        dn_after > dn_before + 0.1 || cracks > 10,
+        "no dilation and no damage from interlocking: dn {dn_before} then {dn_after}, {cracks} cracks"
     );
     assert!(
         after_peak > 1.1 * before,

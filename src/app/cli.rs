@@ -80,7 +80,7 @@ pub struct LabArgs {
 #[derive(Args, Debug)]
 pub struct CalibrateArgs {
     /// Starting micro-properties: embedded material name or TOML file.
-    #[arg(long, default_value = shearbox::assets::DEFAULT_MATERIAL)]
+    #[arg(long, default_value = shearbox::assets::TABLE1_MATERIAL)]
     pub material: String,
     #[arg(long, default_value_t = 27.4)]
     pub ucs_mpa: f64,

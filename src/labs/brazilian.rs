@@ -136,7 +136,11 @@ pub fn run(spec: &BrazilianSpec, obs: &mut dyn Observer) -> Result<BrazilianResu
         if !obs.progress(&sim, &pr) {
             return Err(LabError::Stopped { at: pr.phase });
         }
-        if (peak > 0.0 && load < spec.stop_fraction_of_peak * peak) || disp > 0.05 * d {
+        // A load that falls before any bond has broken is the platens seating on the
+        // disc's relaxing rim, not the split (it stopped seed 3 of the calibrated
+        // material at 0.02 MPa): the post-peak rule waits for the first crack.
+        let cracked = rec.cracks_tensile + rec.cracks_shear > 0;
+        if (cracked && peak > 0.0 && load < spec.stop_fraction_of_peak * peak) || disp > 0.05 * d {
             break;
         }
     }

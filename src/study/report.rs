@@ -316,7 +316,7 @@ fn markdown(
     );
     let _ = writeln!(
         m,
-        "- **Where the inputs come from**: σc is the laboratory UCS (Table 2); φb the laboratory friction angle of the sawn planar joint (Table 3); σT Mogi's transition stress, as the study; σt is not in the study: the default is Shearbox's Brazilian test of the Table 1 material (12 mm disc, 4.56 MPa)."
+        "- **Where the inputs come from**: σc is the laboratory UCS (Table 2); φb the laboratory friction angle of the sawn planar joint (Table 3); σT Mogi's transition stress, as the study; σt is not in the study: the default is the mean of Shearbox's Brazilian tests of the calibrated material (12 mm discs, five seeds, 3.9 MPa; the Table 1 material gives 4.7 MPa)."
     );
     let _ = writeln!(
         m,

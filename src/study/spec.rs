@@ -115,8 +115,10 @@ pub struct CriteriaInputs {
     /// σc, the laboratory UCS of Hawkesbury sandstone (Table 2).
     pub ucs_mpa: f64,
     /// σt, for Ladanyi–Archambault's n = σc/σt. The study does not report one; the default
-    /// is Shearbox's own Brazilian test of the Table 1 material (12 mm disc, seed 3:
-    /// 4.56 MPa, `shearbox lab brazilian --width-mm 12 --seed 3`, tests/bonded_rock.rs).
+    /// is the mean of Shearbox's own Brazilian tests of the default (calibrated) material,
+    /// 12 mm discs, seeds 1–5: 3.29, 4.48, 4.59, 3.06, 4.25 MPa, mean 3.93, SD 0.7
+    /// (`shearbox lab brazilian --width-mm 12 --seed N`). The Table 1 material gives a
+    /// mean of 4.69 MPa over the same seeds.
     pub tensile_strength_mpa: f64,
     /// φb, the basic friction angle of the sawn planar joint (Table 3, laboratory).
     pub basic_friction_deg: f64,
@@ -130,7 +132,7 @@ impl Default for CriteriaInputs {
     fn default() -> Self {
         CriteriaInputs {
             ucs_mpa: 27.4,
-            tensile_strength_mpa: 4.6,
+            tensile_strength_mpa: 3.9,
             basic_friction_deg: 37.62,
             transition_stress_mpa: 26.3,
             jcs_mpa: None,
