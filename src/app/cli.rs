@@ -96,6 +96,10 @@ pub struct CalibrateArgs {
     /// Seeds of the final check (the study ran ten).
     #[arg(long, default_value_t = 10)]
     pub check_seeds: u64,
+    /// First seed of the final check (seeds 1, 2, … calibrate; a check on other seeds
+    /// tests the material on samples it was not fitted to)
+    #[arg(long, default_value_t = 101)]
+    pub check_first_seed: u64,
     /// Specimen width and height, mm (the study's 42 × 84 by default).
     #[arg(long, default_value_t = 42.0)]
     pub width_mm: f64,

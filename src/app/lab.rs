@@ -237,7 +237,8 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         "checking with {} seeds on {} × {} mm samples …",
         args.check_seeds, args.check_width_mm, args.check_height_mm
     );
-    let check_seeds: Vec<u64> = (101..101 + args.check_seeds).collect();
+    let check_seeds: Vec<u64> =
+        (args.check_first_seed..args.check_first_seed + args.check_seeds).collect();
     let (check, results) = calibrate::measure(&check_base, &material, &check_seeds, &mut on_test)?;
     let table = check.table(Some(&targets));
     outln!("{table}");
