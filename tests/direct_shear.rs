@@ -44,20 +44,23 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
         "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
         s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
     );
-    // μ_j = SJ_FRICTION (0.75). With 1 mm disks only ~20 pairs cross a 60 mm joint at a time and each new
-    // pair's shear spring starts unloaded, so the mean mobilised friction sits a few per
-    // cent below μ_j and ripples by about ±10% (measured 0.88–1.0 μ_j on 100 mm specimens).
+    // μ_j = SJ_FRICTION (0.75). Once sliding, every smooth joint sits on its Coulomb limit
+    // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
+    // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
+    // unloaded, so it ripples by a few per cent (measured 1.00 μ_j here).
     assert!(
-        (plateau / SJ_FRICTION - 0.93).abs() < 0.1,
+        (plateau / SJ_FRICTION - 1.0).abs() < 0.07,
         "plateau τ/σn = {plateau}"
     );
-    // A flat plateau: the peak stays within 20% of the mean of the plateau (the ripple).
+    // A flat plateau: the residual within 5% of the peak (issue 4; measured 3.7%). The box
+    // reaches its velocity along a ramp: started at full speed it kicked the upper block
+    // and the peak overshot the plateau by 20% at 1 MPa.
     assert!(
-        s.peak_shear_stress_mpa < 1.2 * plateau,
-        "peak {} vs plateau {plateau}",
-        s.peak_shear_stress_mpa
+        s.residual_shear_stress_mpa > 0.95 * s.peak_shear_stress_mpa,
+        "peak {} vs residual {}",
+        s.peak_shear_stress_mpa,
+        s.residual_shear_stress_mpa
     );
-    assert!((s.residual_shear_stress_mpa / plateau - 1.0).abs() < 0.15);
     // Negligible dilation: a smooth joint between flat faces does not ride up. 0.05 mm is
     // one twentieth of a disk diameter.
     assert!(

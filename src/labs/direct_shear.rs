@@ -146,8 +146,25 @@ pub struct DirectShear {
     cracks_at_start: (u64, u64),
     next_record_mm: f64,
     consolidation_steps: u64,
+    /// Simulated time at which shearing began (the start of the velocity ramp).
+    #[serde(default)]
+    shear_start_time: f64,
     /// Wall-clock seconds spent stepping, over every session of this run.
     pub wall_seconds: f64,
+}
+
+/// The upper box reaches its shear velocity over this much simulated time, along a
+/// smoothstep. Started at full speed, the box kicks the upper block (about 4 kg per metre
+/// of thickness on the joint's shear stiffness: a period near 0.5 ms) and the measured
+/// shear stress overshoots: a planar joint at 1 MPa peaked at 0.90 MPa at 0.5 m/s against
+/// 0.76 at 0.1 m/s, its plateau 0.75 either way. Two periods of ramp remove the kick; the
+/// box covers v·T/2 meanwhile (0.25 mm at the draft 0.5 m/s, 0.05 mm at the study's 0.1).
+pub const SHEAR_RAMP_S: f64 = 1e-3;
+
+/// The share of the shear velocity reached `t` seconds into the shear.
+fn ramp(t: f64) -> f64 {
+    let x = (t / SHEAR_RAMP_S).clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -276,6 +293,7 @@ impl DirectShear {
             cracks_at_start: (0, 0),
             next_record_mm: 0.0,
             consolidation_steps: 0,
+            shear_start_time: 0.0,
             wall_seconds: t0.elapsed().as_secs_f64(),
             spec,
             sim,
@@ -378,11 +396,9 @@ impl DirectShear {
     }
 
     fn start_shearing(&mut self) {
-        let v = self.spec.shear_velocity_m_s;
+        self.shear_start_time = self.sim.time;
+        self.set_shear_velocity();
         let w = &mut self.sim.walls.walls;
-        w[self.walls.upper_left].velocity = [v, 0.0];
-        w[self.walls.upper_right].velocity = [v, 0.0];
-        self.servo.carry = [v, 0.0];
         self.shear_start_x = w[self.walls.upper_left].displacement[0];
         self.normal_start_y = w[self.walls.top].displacement[1];
         self.cracks_at_start = (self.sim.cracks.tensile, self.sim.cracks.shear);
@@ -392,7 +408,17 @@ impl DirectShear {
         self.next_record_mm = self.spec.record_every_mm;
     }
 
+    /// The upper box's velocity along the ramp (see `SHEAR_RAMP_S`).
+    fn set_shear_velocity(&mut self) {
+        let v = self.spec.shear_velocity_m_s * ramp(self.sim.time - self.shear_start_time);
+        let w = &mut self.sim.walls.walls;
+        w[self.walls.upper_left].velocity[0] = v;
+        w[self.walls.upper_right].velocity[0] = v;
+        self.servo.carry = [v, 0.0];
+    }
+
     fn shear_step(&mut self) -> Result<(), LabError> {
+        self.set_shear_velocity();
         if let NormalLoading::Cns {
             stiffness_mpa_per_mm,
         } = self.spec.loading
