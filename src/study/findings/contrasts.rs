@@ -25,16 +25,31 @@ pub(super) fn planar_genesis(g: &Group, out: &mut Vec<Finding>) {
         Verdict::of((phi - 37.81).abs() <= 2.0),
     ));
     let drop = g.rows.iter().map(|r| r.post_peak_drop).fold(0.0, f64::max);
+    // The dilation over the whole shear, atan(max |v| / u_max): on a planar joint the local
+    // slope at the peak is a few microns of jitter over a ±2% window (up to 5° measured on
+    // runs that rose 0.016 mm in 3 mm), no measure of riding up.
     let dil = g
-        .rows
+        .results
         .iter()
-        .map(|r| r.peak_dilation_deg.abs())
+        .filter_map(|res| {
+            let u = res
+                .history
+                .iter()
+                .map(|r| r.shear_disp_mm)
+                .fold(0.0, f64::max);
+            let v = res
+                .history
+                .iter()
+                .map(|r| r.normal_disp_mm.abs())
+                .fold(0.0, f64::max);
+            (u > 0.0).then(|| (v / u).atan().to_degrees())
+        })
         .fold(0.0, f64::max);
     out.push(finding(
         g.name,
-        "a flat post-peak plateau and almost no dilation (ours: drop < 10%, |dilation| < 2°)",
+        "a flat post-peak plateau and almost no dilation (ours: drop < 10%, dilation over the shear < 2°)",
         format!(
-            "largest drop {:.1}%, largest |peak dilation| {dil:.2}°",
+            "largest drop {:.1}%, largest dilation over the shear {dil:.2}°",
             100.0 * drop
         ),
         Verdict::of(drop < 0.10 && dil < 2.0),
