@@ -6,7 +6,7 @@ use shearbox::genesis::{self, GenesisSpec, polygon};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSummary};
 use shearbox::material::{BondModel, RockMaterial};
 use shearbox::scene::{Quality, Scene, presets};
-use shearbox::state::{BallMaterial, ParticleSet, Wall, WallSet};
+use shearbox::state::{BallMaterial, ParticleSet, WallSet};
 use shearbox::{Simulation, StepConfig, StepError, TimeStep};
 
 fn boxed(w: f64, h: f64, kw: f64) -> WallSet {

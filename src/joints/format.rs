@@ -106,16 +106,16 @@ fn parse_text(text: &str, file: &str, default_name: &str) -> Result<Profile, Pro
         }
         let x = parse_number(fields[0], "x_mm", file, line)?;
         let y = parse_number(fields[1], "y_mm", file, line)?;
-        if let Some(&(previous, _)) = points.last() {
-            if x <= previous {
-                return Err(ProfileError::NotIncreasing {
-                    file: file.to_string(),
-                    line,
-                    value: x,
-                    previous,
-                    previous_line,
-                });
-            }
+        if let Some(&(previous, _)) = points.last()
+            && x <= previous
+        {
+            return Err(ProfileError::NotIncreasing {
+                file: file.to_string(),
+                line,
+                value: x,
+                previous,
+                previous_line,
+            });
         }
         points.push((x, y));
         previous_line = line;

@@ -86,7 +86,7 @@ impl ShearSpec {
         if let NormalLoading::Cns {
             stiffness_mpa_per_mm: k,
         } = self.loading
-            && !(k.is_finite() && k >= 0.0 && k <= 1e4)
+            && !(k.is_finite() && (0.0..=1e4).contains(&k))
         {
             return Err(invalid(
                 "cns_stiffness_mpa_per_mm",
@@ -385,7 +385,7 @@ impl DirectShear {
         self.follow_upper_block();
         self.sim.step()?;
         self.consolidation_steps += 1;
-        if self.consolidation_steps % 100 == 0 {
+        if self.consolidation_steps.is_multiple_of(100) {
             let err = (self.normal_stress_mpa() / self.spec.normal_stress_mpa - 1.0).abs();
             let settled = err < 0.01 && crate::genesis::relax::unbalanced_ratio(&self.sim) < 1e-3;
             if settled || self.consolidation_steps >= self.spec.consolidation_max_steps {

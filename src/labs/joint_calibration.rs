@@ -160,6 +160,9 @@ pub fn update(
     }
 }
 
+// The inputs are the calibration's own (the two test specs, the start, the targets, the
+// stresses, the rock's share, the budget, the reporter); a struct would only rename them.
+#[allow(clippy::too_many_arguments)]
 pub fn calibrate(
     base: &ShearSpec,
     normal: &NormalDeformabilitySpec,

@@ -172,9 +172,9 @@ impl ParticleSet {
         let n = self.len();
         let mut map = vec![u32::MAX; n];
         let mut w = 0;
-        for k in 0..n {
+        for (k, slot) in map.iter_mut().enumerate() {
             if keep(k) {
-                map[k] = w as u32;
+                *slot = w as u32;
                 self.move_entry(k, w);
                 w += 1;
             }
