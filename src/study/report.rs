@@ -263,7 +263,7 @@ fn markdown(
         let _ = writeln!(m, "\n### Rig check: peaks past the box clash\n");
         let _ = writeln!(
             m,
-            "The rig's side walls end half the box gap ({} mm) beyond the joint's end heights; the upper box rises with the dilation, but where the joint dilated less than its lower block's surface rose (worn or sheared asperities), past the shear listed below the upper box's left wall pushes the lower block's first asperity and the shear stress jumps: a rig effect, not the joint's. These groups' peaks (marked † in the runs table, with the peak before the clash beside them) lie past it, and so do the findings drawn from them:\n",
+            "The rig's side walls end half the box gap ({} mm) beyond the joint's end heights; the upper box rises with the dilation, but where the joint dilated less than its lower block's surface rose (worn or sheared asperities), past the shear listed below the upper box's left wall pushes the lower block's first asperity and the shear stress jumps: a rig effect, not the joint's. These groups' peaks (marked † in the runs table, with the peak before the clash beside them) lie past it, and so do the findings drawn from them (a mode transition decided by runs that peaked before the clash is still judged):\n",
             plan.runs.first().map_or(0.0, |r| r.spec.box_gap_mm)
         );
         for e in clashed {

@@ -47,6 +47,10 @@ pub struct Finding {
     pub published: String,
     pub measured: String,
     pub verdict: Verdict,
+    /// Drawn only from runs whose peaks came before any box clash, so a clash elsewhere in
+    /// the group does not void it.
+    #[serde(skip)]
+    pub clash_safe: bool,
 }
 
 /// One group's rows and results, in plan order.
@@ -81,7 +85,18 @@ fn finding(scope: &str, published: &str, measured: String, verdict: Verdict) -> 
         published: published.to_string(),
         measured,
         verdict,
+        clash_safe: false,
     }
+}
+
+/// The runs that decide a group's mode transition (every run at or below the first
+/// non-sliding σn, all of them if every run slid) peaked before any box clash.
+fn transition_clear_of_clash(g: &Group) -> bool {
+    let upto = g.envelope.mode_transition_mpa.unwrap_or(f64::INFINITY);
+    g.rows
+        .iter()
+        .filter(|r| r.normal_stress_mpa <= upto)
+        .all(|r| !r.peak_past_clash)
 }
 
 /// Every finding the study published that this study's groups can be held against.
@@ -148,7 +163,7 @@ pub fn findings(rows: &[RunRow], results: &[RunResult], envelopes: &[EnvelopeRow
 fn rig_clash(e: &EnvelopeRow, findings: &mut [Finding]) {
     for f in findings
         .iter_mut()
-        .filter(|f| f.verdict != Verdict::NotJudged)
+        .filter(|f| f.verdict != Verdict::NotJudged && !f.clash_safe)
     {
         f.measured = format!(
             "{} — not judged: {} of {} peaks of {} lie past the box clash at {} mm",

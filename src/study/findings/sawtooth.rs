@@ -37,7 +37,9 @@ pub(super) fn findings(g: &Group, angle: f64, out: &mut Vec<Finding>) {
             (_, None) => Verdict::NotJudged,
             (x, Some(first)) => Verdict::of(x == Some(first)),
         };
-        out.push(finding(g.name, &text, measured, verdict));
+        let mut f = finding(g.name, &text, measured, verdict);
+        f.clash_safe = super::transition_clear_of_clash(g);
+        out.push(f);
     }
     let sliding: Vec<f64> = g
         .rows
@@ -179,7 +181,12 @@ pub(super) fn across(groups: &[Group], out: &mut Vec<Finding>) {
     // A joint that slid at every stress has its transition above the sweep.
     let key = |t: Option<f64>| t.unwrap_or(f64::INFINITY);
     let falls = saw.windows(2).all(|w| key(w[0].1) > key(w[1].1));
-    out.push(finding(
+    let clear = groups
+        .iter()
+        .filter(|g| g.method == "genesis")
+        .filter(|g| matches!(profile_kind(g.profile), Some(ProfileKind::SawTooth { .. })))
+        .all(super::transition_clear_of_clash);
+    let mut f = finding(
         "saw-tooth joints, genesis",
         "the transition stress falls as the base angle rises: 3, 2 and 1 MPa for 15°, 25°, 35°",
         saw.iter()
@@ -193,5 +200,7 @@ pub(super) fn across(groups: &[Group], out: &mut Vec<Finding>) {
             .collect::<Vec<_>>()
             .join(", "),
         Verdict::of(falls),
-    ));
+    );
+    f.clash_safe = clear;
+    out.push(f);
 }
