@@ -132,7 +132,7 @@ pub fn criterion_curves(
 }
 
 /// One row of `results.csv`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct RunRow {
     pub run: String,
     pub profile: String,

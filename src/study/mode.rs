@@ -23,9 +23,10 @@ pub const DAMAGE_CRACKS_PER_DIAMETER: f64 = 0.1;
 /// δ at and above which a damaged joint has sheared its asperities off.
 pub const SHEAR_OFF_DROP: f64 = 0.2;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Mode {
+    #[default]
     Sliding,
     AsperityWear,
     ShearingOff,

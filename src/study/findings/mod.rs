@@ -176,3 +176,49 @@ fn rig_clash(e: &EnvelopeRow, findings: &mut [Finding]) {
         f.verdict = Verdict::NotJudged;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(sigma_n: f64, past_clash: bool) -> RunRow {
+        RunRow {
+            normal_stress_mpa: sigma_n,
+            peak_past_clash: past_clash,
+            ..RunRow::default()
+        }
+    }
+
+    fn clear(rows: &[RunRow], transition: Option<f64>) -> bool {
+        let envelope = EnvelopeRow {
+            mode_transition_mpa: transition,
+            ..EnvelopeRow::default()
+        };
+        let g = Group {
+            name: "g",
+            profile: "sawtooth35",
+            method: "genesis",
+            rows: rows.iter().collect(),
+            results: Vec::new(),
+            envelope: &envelope,
+        };
+        transition_clear_of_clash(&g)
+    }
+
+    #[test]
+    fn a_transition_stands_when_only_later_peaks_clash() {
+        let rows = [
+            row(0.5, false),
+            row(1.0, false),
+            row(4.0, true),
+            row(5.0, true),
+        ];
+        // Decided by 0.5 and 1 MPa, both before the clash.
+        assert!(clear(&rows, Some(1.0)));
+        // Decided by a run that clashed.
+        assert!(!clear(&rows, Some(4.0)));
+        // Every run slid: all of them decide it, and two clashed.
+        assert!(!clear(&rows, None));
+        assert!(clear(&rows[..2], None));
+    }
+}
