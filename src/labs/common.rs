@@ -229,3 +229,24 @@ pub fn at_fraction_of_peak(xs: &[f64], ys: &[f64], frac: f64) -> Option<(usize, 
     let t = (target - ys[k - 1]) / (ys[k] - ys[k - 1]);
     Some((k, xs[k - 1] + t * (xs[k] - xs[k - 1])))
 }
+
+/// A specimen's simulation as a test loads it: its smooth joints (if it has any) take the
+/// test's properties, so one specimen serves tests of other joint properties. Returns it
+/// with the normal and shear stiffness of the test's platens: 10% above the stiffest
+/// ball, so a platen is never the softest spring of the contact it makes.
+pub fn loaded_specimen(
+    mut sim: Simulation,
+    spec: &crate::joints::assembly::SpecimenSpec,
+) -> (Simulation, f64, f64) {
+    if !sim.config.joints.is_empty() {
+        sim.config.joints = vec![spec.smooth_joint];
+    }
+    let kn = 1.1
+        * sim
+            .particles
+            .materials
+            .iter()
+            .map(|m| m.kn)
+            .fold(0.0, f64::max);
+    (sim, kn, kn / spec.material.ball_kn_over_ks)
+}

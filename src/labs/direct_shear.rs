@@ -224,27 +224,21 @@ impl DirectShear {
     pub fn mount(spec: ShearSpec, specimen: assembly::Specimen) -> Result<Self, LabError> {
         spec.validate()?;
         let t0 = Instant::now();
-        let mut sim = specimen.sim;
-        if !sim.config.joints.is_empty() {
-            sim.config.joints = vec![spec.specimen.smooth_joint];
-        }
+        let assembly::Specimen {
+            sim,
+            trace,
+            genesis,
+        } = specimen;
+        let (mut sim, kn, ks) = super::common::loaded_specimen(sim, &spec.specimen);
         let (l, h) = (
             spec.specimen.length_mm * 1e-3,
             spec.specimen.height_mm * 1e-3,
         );
-        let tr = &specimen.trace;
+        let tr = &trace;
         let gap = spec.box_gap_mm * 1e-3;
         let edge = [tr[0][1], tr.last().unwrap()[1]];
         let lower_top = edge[0].min(edge[1]) - 0.5 * gap;
         let upper_bottom = edge[0].max(edge[1]) + 0.5 * gap;
-        let kn = 1.1
-            * sim
-                .particles
-                .materials
-                .iter()
-                .map(|m| m.kn)
-                .fold(0.0, f64::max);
-        let ks = kn / spec.specimen.material.ball_kn_over_ks;
         let margin = 2.0 * spec.specimen.dmax_mm * 1e-3;
         let above = h + 0.25 * h;
         // Each wall is listed so its left normal points into the specimen.
@@ -277,8 +271,8 @@ impl DirectShear {
         let mut ds = DirectShear {
             phase: Phase::Consolidating,
             history: Vec::new(),
-            genesis: specimen.genesis,
-            trace: specimen.trace.clone(),
+            genesis,
+            trace,
             walls: RigWalls {
                 bottom,
                 lower_left,

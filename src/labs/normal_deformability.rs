@@ -84,22 +84,11 @@ pub fn run_on(
 ) -> Result<NormalDeformabilityResult, LabError> {
     let v = spec.velocity_m_s;
     let t0 = Instant::now();
-    let mut sim = specimen.sim;
-    if !sim.config.joints.is_empty() {
-        sim.config.joints = vec![spec.specimen.smooth_joint];
-    }
+    let (mut sim, kn, ks) = super::common::loaded_specimen(specimen.sim, &spec.specimen);
     let (l, h) = (
         spec.specimen.length_mm * 1e-3,
         spec.specimen.height_mm * 1e-3,
     );
-    let kn = 1.1
-        * sim
-            .particles
-            .materials
-            .iter()
-            .map(|m| m.kn)
-            .fold(0.0, f64::max);
-    let ks = kn / spec.specimen.material.ball_kn_over_ks;
     let margin = 0.5 * l;
     sim.walls = crate::state::WallSet::default();
     sim.wall_contacts.clear();
