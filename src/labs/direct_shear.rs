@@ -161,9 +161,19 @@ pub struct DirectShear {
 /// box covers v·T/2 meanwhile (0.25 mm at the draft 0.5 m/s, 0.05 mm at the study's 0.1).
 pub const SHEAR_RAMP_S: f64 = 1e-3;
 
-/// The share of the shear velocity reached `t` seconds into the shear.
-fn ramp(t: f64) -> f64 {
-    let x = (t / SHEAR_RAMP_S).clamp(0.0, 1.0);
+/// The ramp never takes more shear than this (m): above 0.5 m/s it is shortened, so a
+/// fast test (already flagged by its inertial number) does not spend millimetres of its
+/// shear getting up to speed.
+pub const MAX_RAMP_SHEAR_M: f64 = 0.25e-3;
+
+/// The share of the shear velocity `v` reached `t` seconds into the shear.
+fn ramp(t: f64, v: f64) -> f64 {
+    let duration = if 0.5 * v * SHEAR_RAMP_S > MAX_RAMP_SHEAR_M {
+        2.0 * MAX_RAMP_SHEAR_M / v
+    } else {
+        SHEAR_RAMP_S
+    };
+    let x = (t / duration).clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
 }
 
@@ -404,7 +414,8 @@ impl DirectShear {
 
     /// The upper box's velocity along the ramp (see `SHEAR_RAMP_S`).
     fn set_shear_velocity(&mut self) {
-        let v = self.spec.shear_velocity_m_s * ramp(self.sim.time - self.shear_start_time);
+        let v0 = self.spec.shear_velocity_m_s;
+        let v = v0 * ramp(self.sim.time - self.shear_start_time, v0);
         let w = &mut self.sim.walls.walls;
         w[self.walls.upper_left].velocity[0] = v;
         w[self.walls.upper_right].velocity[0] = v;
@@ -557,4 +568,35 @@ fn slope(rs: &[&ShearRecord]) -> Option<f64> {
         .map(|r| (r.shear_disp_mm - mx) * (r.normal_disp_mm - my))
         .sum();
     (sxx > 0.0).then(|| sxy / sxx)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Shear covered during the ramp: ∫ v·ramp dt, by the midpoint rule.
+    fn ramp_shear(v: f64) -> f64 {
+        let dt = 1e-7;
+        (0..40_000)
+            .map(|k| v * ramp((k as f64 + 0.5) * dt, v) * dt)
+            .sum::<f64>()
+    }
+
+    #[test]
+    fn the_ramp_reaches_full_speed_smoothly_and_within_a_quarter_millimetre() {
+        for v in [0.1, 0.5, 2.0, 10.0] {
+            assert_eq!(ramp(0.0, v), 0.0);
+            assert_eq!(ramp(SHEAR_RAMP_S, v), 1.0);
+            // Half-way in time, half the speed (the smoothstep is symmetric).
+            let duration = SHEAR_RAMP_S.min(2.0 * MAX_RAMP_SHEAR_M / v);
+            assert!((ramp(0.5 * duration, v) - 0.5).abs() < 1e-12);
+        }
+        // The shear lost to the ramp is v·T/2: 0.05 mm at 0.1 m/s, 0.25 mm at 0.5 m/s and
+        // no more than 0.25 mm above it.
+        for (v, lost_mm) in [(0.1, 0.05), (0.5, 0.25), (10.0, 0.25)] {
+            let full = v * 40_000.0 * 1e-7;
+            let lost = (full - ramp_shear(v)) * 1e3;
+            assert!((lost - lost_mm).abs() < 1e-3, "v {v}: lost {lost} mm");
+        }
+    }
 }
