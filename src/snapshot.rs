@@ -368,17 +368,10 @@ fn cracks(
         return Vec::new();
     }
     let p = &sim.particles;
-    // Stable id → present index; ids are dense from 0, so a table beats a map.
+    // Stable id → present index.
     let index_of: Vec<u32> = match placement {
         CrackPlacement::AsRecorded => Vec::new(),
-        CrackPlacement::FollowParticles => {
-            let size = p.id.iter().copied().max().map_or(0, |m| m as usize + 1);
-            let mut t = vec![u32::MAX; size];
-            for (k, &id) in p.id.iter().enumerate() {
-                t[id as usize] = k as u32;
-            }
-            t
-        }
+        CrackPlacement::FollowParticles => p.index_of_ids(),
     };
     let find = |id: u32| {
         index_of

@@ -130,11 +130,7 @@ impl ParticleSet {
 
     /// Index of each stable id (ids absent from the set map to u32::MAX).
     pub fn index_of_ids(&self) -> Vec<u32> {
-        let mut map = vec![u32::MAX; self.next_id as usize];
-        for (k, &id) in self.id.iter().enumerate() {
-            map[id as usize] = k as u32;
-        }
-        map
+        index_of_ids(&self.id, self.next_id as usize)
     }
 
     /// Appends every particle of `other` (new ids, materials shared where identical) and
@@ -238,4 +234,15 @@ impl ParticleSet {
         apply(&mut self.group, order);
         apply(&mut self.material, order);
     }
+}
+
+/// Index of each stable id in `ids`, in a table of at least `size` entries (ids are dense
+/// from 0, so a table beats a map; absent ids map to u32::MAX).
+pub fn index_of_ids(ids: &[u32], size: usize) -> Vec<u32> {
+    let size = size.max(ids.iter().copied().max().map_or(0, |m| m as usize + 1));
+    let mut map = vec![u32::MAX; size];
+    for (k, &id) in ids.iter().enumerate() {
+        map[id as usize] = k as u32;
+    }
+    map
 }

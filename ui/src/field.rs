@@ -103,6 +103,47 @@ pub(crate) fn with_unit(text: &str, unit: &str) -> String {
 }
 
 impl FieldSpec {
+    /// A number in [min, max], always enabled.
+    pub fn float(key: &str, label: &str, unit: &str, min: f64, max: f64, default: f64) -> Self {
+        FieldSpec {
+            key: key.into(),
+            label: label.into(),
+            unit: unit.into(),
+            kind: FieldKind::Float { min, max },
+            default: ParamValue::Float(default),
+            enabled_when: None,
+        }
+    }
+
+    /// One of `options`, always enabled.
+    pub fn choice(key: &str, label: &str, options: &[&str], default: &str) -> Self {
+        FieldSpec {
+            key: key.into(),
+            label: label.into(),
+            unit: String::new(),
+            kind: FieldKind::Choice {
+                options: options.iter().map(|s| s.to_string()).collect(),
+            },
+            default: ParamValue::Choice(default.into()),
+            enabled_when: None,
+        }
+    }
+
+    /// The random seed of a run: any u32, 1 by default.
+    pub fn seed() -> Self {
+        FieldSpec {
+            key: "seed".into(),
+            label: "seed".into(),
+            unit: String::new(),
+            kind: FieldKind::Integer {
+                min: 0,
+                max: u32::MAX as i64,
+            },
+            default: ParamValue::Int(1),
+            enabled_when: None,
+        }
+    }
+
     /// The allowed values as text: `0.05–20 MPa`, or the options joined by `/`.
     pub fn allowed(&self) -> String {
         match &self.kind {

@@ -872,15 +872,16 @@ fn write_lab_exports(
         let plot = lab::curve_plot(kind, points, &title);
         written.push(shearbox::figures::write_plot(dir, "curve.png", &plot, &opts).map_err(e)?);
     }
+    Ok(exported(dir, &written))
+}
+
+/// The status line of an export: the folder and the files written.
+fn exported(dir: &Path, written: &[PathBuf]) -> String {
     let names: Vec<String> = written
         .iter()
         .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
         .collect();
-    Ok(format!(
-        "exported to {}: {}",
-        dir.display(),
-        names.join(" ")
-    ))
+    format!("exported to {}: {}", dir.display(), names.join(" "))
 }
 
 /// The PNGs of an export: the frame, the curves and Fig. 22 with the frame below it.
@@ -912,15 +913,7 @@ fn write_exports(
     if written.is_empty() {
         return Err("nothing to draw yet".into());
     }
-    let names: Vec<String> = written
-        .iter()
-        .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
-        .collect();
-    Ok(format!(
-        "exported to {}: {}",
-        dir.display(),
-        names.join(" ")
-    ))
+    Ok(exported(dir, &written))
 }
 
 #[cfg(test)]

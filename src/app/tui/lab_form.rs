@@ -105,29 +105,25 @@ impl LabKind {
     }
 }
 
-fn float(key: &str, label: &str, unit: &str, min: f64, max: f64, default: f64) -> FieldSpec {
-    FieldSpec {
-        key: key.into(),
-        label: label.into(),
-        unit: unit.into(),
-        kind: FieldKind::Float { min, max },
-        default: ParamValue::Float(default),
-        enabled_when: None,
-    }
-}
-
 /// The form of one lab. Ranges are what the form can check alone; the lab refuses the
 /// rest with the field named (a specimen at least five particles across, a disc ten).
 pub fn form_spec(kind: LabKind) -> FormSpec {
     let mut fields = match kind {
         LabKind::Uniaxial | LabKind::Biaxial => vec![
-            float("width_mm", "width", "mm", 2.0, 200.0, 20.0),
-            float("height_mm", "height", "mm", 4.0, 400.0, 40.0),
+            FieldSpec::float("width_mm", "width", "mm", 2.0, 200.0, 20.0),
+            FieldSpec::float("height_mm", "height", "mm", 4.0, 400.0, 40.0),
         ],
-        LabKind::Brazilian => vec![float("diameter_mm", "diameter", "mm", 3.0, 200.0, 20.0)],
+        LabKind::Brazilian => vec![FieldSpec::float(
+            "diameter_mm",
+            "diameter",
+            "mm",
+            3.0,
+            200.0,
+            20.0,
+        )],
     };
     if kind == LabKind::Biaxial {
-        fields.push(float(
+        fields.push(FieldSpec::float(
             "confining_stress_mpa",
             "confining stress σ3",
             "MPa",
@@ -141,9 +137,9 @@ pub fn form_spec(kind: LabKind) -> FormSpec {
         _ => 0.05,
     };
     fields.extend([
-        float("dmin_mm", "Dmin", "mm", 0.05, 2.0, 0.28),
-        float("dmax_mm", "Dmax", "mm", 0.05, 3.0, 0.42),
-        float(
+        FieldSpec::float("dmin_mm", "Dmin", "mm", 0.05, 2.0, 0.28),
+        FieldSpec::float("dmax_mm", "Dmax", "mm", 0.05, 3.0, 0.42),
+        FieldSpec::float(
             "platen_velocity_m_s",
             "platen velocity",
             "m/s",
@@ -161,17 +157,7 @@ pub fn form_spec(kind: LabKind) -> FormSpec {
             default: ParamValue::Choice(DEFAULT_MATERIAL.into()),
             enabled_when: None,
         },
-        FieldSpec {
-            key: "seed".into(),
-            label: "seed".into(),
-            unit: String::new(),
-            kind: FieldKind::Integer {
-                min: 0,
-                max: u32::MAX as i64,
-            },
-            default: ParamValue::Int(1),
-            enabled_when: None,
-        },
+        FieldSpec::seed(),
     ]);
     FormSpec {
         fields,

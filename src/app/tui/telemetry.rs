@@ -183,12 +183,7 @@ fn crack_points(src: &PictureSource, window: Window) -> Vec<ParticlePoint> {
     if shown().next().is_none() {
         return Vec::new();
     }
-    // Stable id → present index; ids are dense from 0, so a table beats a map.
-    let size = src.id.iter().copied().max().map_or(0, |m| m as usize + 1);
-    let mut index_of = vec![u32::MAX; size];
-    for (k, &id) in src.id.iter().enumerate() {
-        index_of[id as usize] = k as u32;
-    }
+    let index_of = shearbox::state::particles::index_of_ids(src.id, 0);
     let at = |id: u32| {
         index_of
             .get(id as usize)

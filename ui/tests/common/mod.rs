@@ -11,8 +11,8 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 use shearbox_ui::{
-    App, AppConfig, ChartLabels, Command, FieldKind, FieldSpec, FormSpec, ParamValue, ParamValues,
-    Preset, PresetGroup, RecentRun, RunLayout, draw,
+    App, AppConfig, ChartLabels, Command, FieldSpec, FormSpec, ParamValue, ParamValues, Preset,
+    PresetGroup, RecentRun, RunLayout, draw,
 };
 
 pub fn presets() -> Vec<Preset> {
@@ -45,24 +45,13 @@ pub fn presets() -> Vec<Preset> {
     ]
 }
 
-fn float(key: &str, label: &str, unit: &str, min: f64, max: f64, default: f64) -> FieldSpec {
-    FieldSpec {
-        key: key.into(),
-        label: label.into(),
-        unit: unit.into(),
-        kind: FieldKind::Float { min, max },
-        default: ParamValue::Float(default),
-        enabled_when: None,
-    }
-}
-
 /// A test of another kind, as a binary would describe it: its own form and run screen
 /// (one chart, no energy, no single step, checkpoint or export).
 pub fn compression_form() -> FormSpec {
     FormSpec {
         fields: vec![
-            float("width_mm", "width", "mm", 5.0, 200.0, 20.0),
-            float("height_mm", "height", "mm", 5.0, 400.0, 40.0),
+            FieldSpec::float("width_mm", "width", "mm", 5.0, 200.0, 20.0),
+            FieldSpec::float("height_mm", "height", "mm", 5.0, 400.0, 40.0),
         ],
         order_rules: Vec::new(),
     }
