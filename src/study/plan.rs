@@ -106,39 +106,28 @@ fn scene_for(spec: &StudySpec, profile: &str, method: &str, sn: f64, seed: u64) 
         checkpoint_every_mm: spec.checkpoint_every_mm,
         ..OutputSection::default()
     };
+    // `set` for plain fields; an optional field keeps the scene's value unless overridden.
     let (sp, o) = (&mut s.specimen, &spec.specimen);
     set(&mut sp.length_mm, o.length_mm);
     set(&mut sp.height_mm, o.height_mm);
-    if o.dmin_mm.is_some() {
-        sp.dmin_mm = o.dmin_mm;
-    }
-    if o.dmax_mm.is_some() {
-        sp.dmax_mm = o.dmax_mm;
-    }
+    sp.dmin_mm = o.dmin_mm.or(sp.dmin_mm);
+    sp.dmax_mm = o.dmax_mm.or(sp.dmax_mm);
     set(&mut sp.porosity, o.porosity);
     set(&mut sp.material, o.material.clone());
     set(&mut sp.isotropic_stress_mpa, o.isotropic_stress_mpa);
     let (t, o) = (&mut s.test, &spec.test);
     set(&mut t.loading, o.loading.clone());
     set(&mut t.cns_stiffness_mpa_per_mm, o.cns_stiffness_mpa_per_mm);
-    if o.shear_velocity_m_s.is_some() {
-        t.shear_velocity_m_s = o.shear_velocity_m_s;
-    }
-    if o.record_every_mm.is_some() {
-        t.record_every_mm = o.record_every_mm;
-    }
+    t.shear_velocity_m_s = o.shear_velocity_m_s.or(t.shear_velocity_m_s);
+    t.record_every_mm = o.record_every_mm.or(t.record_every_mm);
     set(&mut t.box_gap_mm, o.box_gap_mm);
     set(&mut t.damping, o.damping);
     set(&mut t.consolidation_max_steps, o.consolidation_max_steps);
-    if o.timestep_s.is_some() {
-        t.timestep_s = o.timestep_s;
-    }
+    t.timestep_s = o.timestep_s.or(t.timestep_s);
     set(&mut t.timestep_safety, o.timestep_safety);
     set(&mut t.reduce_timestep, o.reduce_timestep);
     let (j, o) = (&mut s.joint, &spec.joint);
-    if o.band_width_mm.is_some() {
-        j.band_width_mm = o.band_width_mm;
-    }
+    j.band_width_mm = o.band_width_mm.or(j.band_width_mm);
     set(&mut j.joint_friction, o.joint_friction);
     set(
         &mut j.sj_normal_stiffness_mpa_per_mm,
