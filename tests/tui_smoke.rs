@@ -99,6 +99,13 @@ impl Pane {
         self.wait(text, |s| s.contains(text))
     }
 
+    /// Waits for one capture that holds every text: tmux can be captured halfway through
+    /// a frame, so a capture that shows the first line may not yet show the rest.
+    fn wait_for_all(&self, texts: &[&str]) -> String {
+        let what = format!("all of {texts:?}");
+        self.wait(&what, |s| texts.iter().all(|t| s.contains(t)))
+    }
+
     /// After the binary exits: exit code 0, the main screen back, cooked mode with echo.
     fn assert_exited_cleanly(&self) {
         self.assert_exited_with(0);
@@ -189,9 +196,11 @@ fn run_screen_pauses_shows_help_and_quits_after_asking() {
         &shell_line("run planar-genesis --quality draft --max-shear-mm 0.05"),
     );
     // The run screen comes up at once; the specimen is prepared behind it.
-    let s = pane.wait_for("planar-genesis · draft · CNL 1 MPa");
-    assert!(s.contains("shear stress (MPa)"), "{s}");
-    assert!(s.contains("normal displacement (mm)"), "{s}");
+    pane.wait_for_all(&[
+        "planar-genesis · draft · CNL 1 MPa",
+        "shear stress (MPa)",
+        "normal displacement (mm)",
+    ]);
     let s = pane.wait_for("preparing the specimen");
     assert!(s.lines().next().unwrap().ends_with("· preparing"), "{s}");
 
@@ -199,8 +208,7 @@ fn run_screen_pauses_shows_help_and_quits_after_asking() {
     pane.keys(&["Space"]);
     pane.wait_for("· preparing, paused");
     pane.keys(&["?"]);
-    let help = pane.wait_for(" Keys ");
-    assert!(help.contains("pause / resume"), "{help}");
+    pane.wait_for_all(&[" Keys ", "pause / resume"]);
     pane.keys(&["Escape"]);
     pane.wait("the help to close", |s| !s.contains(" Keys "));
 
@@ -220,9 +228,10 @@ fn a_short_run_draws_its_curves_finishes_and_writes_results() {
     // Genesis and 0.3 mm of shear take a few seconds.
     write_tiny_scene(&dir, 0.3);
     let pane = Pane::start("finish", 80, 24, &dir, &shell_line("run tiny.toml"));
-    let s = pane.wait_for("· finished");
-    assert!(has_braille(&s), "no curve was drawn:\n{s}");
-    assert!(s.contains("peak τ"), "{s}");
+    // The curve (braille cells) is asked for in the same capture as the rest.
+    pane.wait("the finished run with its curve", |s| {
+        s.contains("· finished") && s.contains("peak τ") && has_braille(s)
+    });
     for f in ["history.csv", "summary.json", "scene.toml"] {
         assert!(dir.join("out/tiny").join(f).exists(), "{f} not written");
     }
@@ -245,18 +254,16 @@ fn home_lists_presets_and_recent_runs() {
     )
     .unwrap();
     let pane = Pane::start("home", 160, 48, &dir, &shell_line(""));
-    let s = pane.wait_for("Direct shear presets");
-    assert!(s.contains("sawtooth25-genesis"), "{s}");
-    assert!(s.contains("Laboratory tests"), "{s}");
-    for lab in [
+    pane.wait_for_all(&[
+        "Direct shear presets",
+        "sawtooth25-genesis",
+        "Laboratory tests",
         "uniaxial-compression",
         "brazilian-disc",
         "biaxial-compression",
-    ] {
-        assert!(s.contains(lab), "{lab}:\n{s}");
-    }
-    assert!(s.contains("out/earlier"), "{s}");
-    assert!(s.contains("peak τ 2.75 MPa"), "{s}");
+        "out/earlier",
+        "peak τ 2.75 MPa",
+    ]);
     pane.keys(&["q"]);
     pane.assert_exited_cleanly();
 }
@@ -326,11 +333,8 @@ fn a_lab_test_from_home_runs_shows_its_result_and_joins_the_recent_runs() {
         pane.keys(&["Down"]);
     }
     pane.keys(&["Enter"]);
-    let s = pane.wait_for("axial stress (MPa)");
-    assert!(s.contains("axial strain (%)"), "{s}");
-    let s = pane.wait_for("· finished");
-    assert!(s.contains("UCS"), "{s}");
-    assert!(s.contains("peak σ"), "{s}");
+    pane.wait_for_all(&["axial stress (MPa)", "axial strain (%)"]);
+    let s = pane.wait_for_all(&["· finished", "UCS", "peak σ"]);
     assert!(!s.contains("shear stress"), "{s}");
     let out = dir.join("out/uniaxial-6x12mm-d0.4-seed1");
     for f in ["curve.csv", "summary.json", "spec.json"] {
@@ -338,8 +342,7 @@ fn a_lab_test_from_home_runs_shows_its_result_and_joins_the_recent_runs() {
     }
     // Home again: the list was read anew and holds the test with its UCS.
     pane.keys(&["Escape"]);
-    let s = pane.wait_for("out/uniaxial-6x12mm-d0.4-seed1");
-    assert!(s.contains("UCS "), "{s}");
+    pane.wait_for_all(&["out/uniaxial-6x12mm-d0.4-seed1", "UCS "]);
     pane.keys(&["q"]);
     pane.assert_exited_cleanly();
 }
