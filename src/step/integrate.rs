@@ -51,16 +51,14 @@ impl IntegrateSums {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn damped(f: f64, v: f64, alpha: f64) -> f64 {
-    // F − α|F| sign(v); sign(0) = 0 so a particle at rest feels no damping.
-    if v > 0.0 {
-        f - alpha * f.abs()
-    } else if v < 0.0 {
-        f + alpha * f.abs()
-    } else {
-        f
-    }
+    // F − α|F| sign(v); sign(0) = 0 so a particle at rest feels no damping. Without
+    // branches: the sign of a jiggling particle's velocity is a coin toss, and three
+    // mispredicted branches per particle cost more than the rest of its update. The
+    // product by ±1 or 0 is exact, so this is bit-identical to the branching form.
+    let sign = (v > 0.0) as i32 as f64 - (v < 0.0) as i32 as f64;
+    f - alpha * f.abs() * sign
 }
 
 pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
@@ -203,4 +201,31 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
     parts
         .into_iter()
         .fold(IntegrateSums::default(), IntegrateSums::add)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::damped;
+
+    #[test]
+    fn branchless_damping_is_bit_identical_to_the_branching_rule() {
+        let branching = |f: f64, v: f64, a: f64| {
+            if v > 0.0 {
+                f - a * f.abs()
+            } else if v < 0.0 {
+                f + a * f.abs()
+            } else {
+                f
+            }
+        };
+        let values = [0.0, -0.0, 1e-300, -3.7, 2.5e6, -1e-12, 0.1, 7.0 / 3.0];
+        for &f in &values {
+            for &v in &values {
+                for a in [0.0, 0.3, 0.7, 1.0] {
+                    let (x, y) = (damped(f, v, a), branching(f, v, a));
+                    assert_eq!(x.to_bits(), y.to_bits(), "f {f} v {v} α {a}: {x} vs {y}");
+                }
+            }
+        }
+    }
 }
