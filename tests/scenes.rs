@@ -36,6 +36,10 @@ fn every_bad_scene_is_refused_naming_its_mistake() {
         ("cns_without_stiffness", &["test.cns_stiffness_mpa_per_mm"]),
         ("unknown_loading", &["test.loading", "cnx"]),
         ("damping_one", &["test.damping", "[0, 1)"]),
+        (
+            "negative_orientation_chord",
+            &["joint.sj_orientation_mm", "-0.5", "[0, 25]"],
+        ),
         ("porosity_out_of_range", &["specimen.porosity", "0.7"]),
         ("missing_joint", &["joint"]),
         ("wrong_type", &["normal_stress_mpa"]),

@@ -57,6 +57,10 @@ pub struct SpecimenSpec {
     pub profile: Profile,
     pub method: JointMethod,
     pub smooth_joint: SmoothJointProps,
+    /// Chord over which a smooth joint takes the profile's orientation (0: the segment
+    /// under the contact; see `laws::smooth_joint::profile_orientation`).
+    #[serde(default)]
+    pub sj_orientation_window_mm: f64,
     pub isotropic_stress_pa: f64,
     pub seed: u64,
 }
@@ -208,6 +212,7 @@ fn shear_box_genesis(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen,
         lower: LOWER,
         profile: tr.clone(),
         joint: 0,
+        window: spec.sj_orientation_window_mm * 1e-3,
     }];
     Ok(Specimen {
         sim,
@@ -333,6 +338,7 @@ fn one_assembly(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, Spec
             sim.config.joint_rules = vec![JointRule::Trace {
                 profile: tr.clone(),
                 joint: 0,
+                window: spec.sj_orientation_window_mm * 1e-3,
             }];
             // Contacts that already straddle the trace reopen, so the rule makes them
             // smooth joints at the next step, exactly as new contacts will be judged.

@@ -139,17 +139,24 @@ pub enum JointRule {
         joint: u16,
     },
     /// Contacts whose two centres lie on opposite sides of a joint trace y(x) (x
-    /// increasing), oriented along the trace segment under the contact point: the smooth
-    /// joint of one assembly, planar or rough.
-    Trace { profile: Vec<[f64; 2]>, joint: u16 },
+    /// increasing), oriented along the trace under the contact point (see
+    /// [`profile_orientation`] for `window`): the smooth joint of one assembly, planar or
+    /// rough.
+    Trace {
+        profile: Vec<[f64; 2]>,
+        joint: u16,
+        #[serde(default)]
+        window: f64,
+    },
     /// Every contact between a particle of group `upper` and one of group `lower`, oriented
-    /// along the segment of `profile` (x increasing, attached to the lower block) under the
-    /// contact point.
+    /// along `profile` (x increasing, attached to the lower block) under the contact point.
     BlockInterface {
         upper: u16,
         lower: u16,
         profile: Vec<[f64; 2]>,
         joint: u16,
+        #[serde(default)]
+        window: f64,
     },
 }
 
@@ -172,18 +179,24 @@ impl JointRule {
                 }
                 (*normal, sj >= 0.0)
             }
-            JointRule::Trace { profile, .. } => {
+            JointRule::Trace {
+                profile, window, ..
+            } => {
                 let si = pi[1] - profile_height(profile, pi[0]);
                 let sj = pj[1] - profile_height(profile, pj[0]);
                 if (si >= 0.0) == (sj >= 0.0) {
                     return None;
                 }
-                (profile_normal(profile, contact_point[0]), sj >= 0.0)
+                (
+                    profile_orientation(profile, contact_point[0], *window),
+                    sj >= 0.0,
+                )
             }
             JointRule::BlockInterface {
                 upper,
                 lower,
                 profile,
+                window,
                 ..
             } => {
                 let j_on_top = if gi == *lower && gj == *upper {
@@ -193,7 +206,10 @@ impl JointRule {
                 } else {
                     return None;
                 };
-                (profile_normal(profile, contact_point[0]), j_on_top)
+                (
+                    profile_orientation(profile, contact_point[0], *window),
+                    j_on_top,
+                )
             }
         };
         let joint = match self {
@@ -234,6 +250,34 @@ pub fn profile_height(profile: &[[f64; 2]], x: f64) -> f64 {
             a[1] + t * (b[1] - a[1])
         }
     }
+}
+
+/// Upward unit normal of the joint under abscissa `x`: of the profile segment under `x`
+/// when `window` is 0, else of the chord between the profile's heights at x ± window/2
+/// (cut at the profile's ends).
+///
+/// Why a window: a disk much larger than the profile's sampling cannot follow its finest
+/// bumps (the block faces built of such disks do not have them), yet a smooth joint
+/// oriented by one fine segment would still make the disk climb them, adding roughness no
+/// particle carries and no crack can shear off. Over the disk's own size the joint takes
+/// the roughness the particles can resolve.
+pub fn profile_orientation(profile: &[[f64; 2]], x: f64, window: f64) -> [f64; 2] {
+    if window <= 0.0 || profile.len() < 2 {
+        return profile_normal(profile, x);
+    }
+    let (x0, x1) = (profile[0][0], profile[profile.len() - 1][0]);
+    let a = (x - 0.5 * window).max(x0);
+    let b = (x + 0.5 * window).min(x1);
+    // A window squeezed to nothing at an end of the profile: its end segment.
+    if b - a < 1e-3 * window {
+        return profile_normal(profile, x);
+    }
+    let (dx, dy) = (
+        b - a,
+        profile_height(profile, b) - profile_height(profile, a),
+    );
+    let len = (dx * dx + dy * dy).sqrt();
+    [-dy / len, dx / len]
 }
 
 /// Upward unit normal of the profile segment under abscissa `x` (the end segments extend
@@ -288,6 +332,7 @@ mod tests {
             lower: 0,
             profile: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]],
             joint: 0,
+            window: 0.0,
         };
         let s = rule
             .assign([0.5, 0.0], [0.5, 1.0], 0, 1, [0.5, 0.5])
@@ -299,6 +344,52 @@ mod tests {
             .unwrap();
         assert!((s.normal[0] + h).abs() < 1e-12 && (s.normal[1] + h).abs() < 1e-12);
         assert!(rule.assign([0.0; 2], [1.0; 2], 0, 0, [0.5; 2]).is_none());
+    }
+
+    #[test]
+    fn a_window_takes_the_chord_over_its_width() {
+        // A 0.5-sampled zigzag of ±0.1 around a 10% ramp: each segment is steep
+        // (slope 0.1 ± 0.4) but any chord over whole periods has the ramp's slope.
+        let profile: Vec<[f64; 2]> = (0..=40)
+            .map(|k| {
+                let x = 0.5 * k as f64;
+                let bump = if k % 2 == 0 { 0.1 } else { -0.1 };
+                [x, 0.1 * x + bump]
+            })
+            .collect();
+        let ramp = [-0.1 / 1.01f64.sqrt(), 1.0 / 1.01f64.sqrt()];
+        // x = 5 is a crest (even k): a window of 2 spans from crest to crest.
+        let n = profile_orientation(&profile, 5.0, 2.0);
+        assert!((n[0] - ramp[0]).abs() < 1e-12 && (n[1] - ramp[1]).abs() < 1e-12);
+        // Window 0: the segment under x, slope 0.1 − 0.4 on [5, 5.5].
+        let seg = profile_orientation(&profile, 5.2, 0.0);
+        assert_eq!(seg, profile_normal(&profile, 5.2));
+        assert!((seg[0] / seg[1] - 0.3).abs() < 1e-12);
+        // At an end the window is cut to the profile: from x = 0 (crest) to 1 (crest).
+        let end = profile_orientation(&profile, 0.0, 2.0);
+        assert!((end[0] - ramp[0]).abs() < 1e-12);
+        // Beyond the end the cut window is empty: the end segment.
+        assert_eq!(
+            profile_orientation(&profile, 30.0, 2.0),
+            profile_normal(&profile, 30.0)
+        );
+    }
+
+    #[test]
+    fn block_rule_with_a_window_orients_by_the_chord() {
+        // A 45° tooth from 0 to 1 then down to 2: a window of 2 centred on the crest
+        // spans the whole tooth, whose chord is flat.
+        let rule = JointRule::BlockInterface {
+            upper: 1,
+            lower: 0,
+            profile: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]],
+            joint: 0,
+            window: 2.0,
+        };
+        let s = rule
+            .assign([1.0, 0.5], [1.0, 1.5], 0, 1, [1.0, 1.0])
+            .unwrap();
+        assert!(s.normal[0].abs() < 1e-12 && (s.normal[1] - 1.0).abs() < 1e-12);
     }
 
     #[test]

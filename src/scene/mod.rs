@@ -143,6 +143,12 @@ pub struct JointSection {
     /// joint slides on the blocks' translations only (see `SmoothJointProps::spin`).
     #[serde(default)]
     pub sj_spin: bool,
+    /// Chord, mm, over which a smooth joint takes the profile's orientation at its contact.
+    /// Default 0: the profile segment under the contact, the study's rule. A chord of about
+    /// a particle diameter keeps particles much coarser than the profile's sampling from
+    /// climbing bumps they cannot resolve (README, "Physics notes").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sj_orientation_mm: Option<f64>,
 }
 
 fn default_joint_friction() -> f64 {
@@ -427,6 +433,20 @@ impl Scene {
                 "must lie in [0, 10]",
             ));
         }
+        let window = match j.sj_orientation_mm {
+            Some(w) if !(w.is_finite() && (0.0..=0.25 * length).contains(&w)) => {
+                return Err(field(
+                    "joint.sj_orientation_mm",
+                    &w,
+                    &format!(
+                        "must lie in [0, {}] mm (a quarter of the length)",
+                        0.25 * length
+                    ),
+                ));
+            }
+            Some(w) => w,
+            None => 0.0,
+        };
         let t = &self.test;
         let loading = match t.loading.as_str() {
             "cnl" => NormalLoading::Cnl,
@@ -556,6 +576,7 @@ impl Scene {
                     spin: j.sj_spin,
                     ..SmoothJointProps::from_mpa_per_mm(kn, ks, j.sj_friction)
                 },
+                sj_orientation_window_mm: window,
                 isotropic_stress_pa: iso * 1e6,
                 seed: self.seed,
             },

@@ -78,6 +78,7 @@ pub fn preset(name: &str) -> Option<Scene> {
             sj_shear_stiffness_mpa_per_mm: super::SJ_SHEAR_STIFFNESS_MPA_PER_MM,
             sj_friction: super::SJ_FRICTION,
             sj_spin: false,
+            sj_orientation_mm: None,
         },
         test: TestSection::default(),
         output: OutputSection::default(),
