@@ -87,9 +87,11 @@ pub fn run(args: StudyArgs) -> Result<()> {
         };
         let rep = run_plan(&plan, &out, &opts, &stop, &print_event)?;
         eprintln!(
-            "ran {} run(s) ({} from a checkpoint), {} already finished, {} failed, {} stopped, in {}",
+            "ran {} run(s) ({} from a checkpoint) on {} specimen(s) built and {} read back, {} already finished, {} failed, {} stopped, in {}",
             rep.ran,
             rep.resumed,
+            rep.specimens_built,
+            rep.specimens_loaded,
             rep.already_finished,
             rep.failed.len(),
             rep.stopped,

@@ -66,7 +66,7 @@ pub struct SpecimenSpec {
 }
 
 /// A jointed specimen, still in its genesis vessel(s).
-#[derive(Clone)]
+#[derive(Clone, Serialize, Deserialize)]
 pub struct Specimen {
     pub sim: Simulation,
     /// The joint trace in metres, x from 0 to the length, mean height at mid-height.

@@ -22,6 +22,7 @@ pub mod run_files;
 mod run_one;
 pub mod runner;
 pub mod spec;
+pub mod specimens;
 pub mod tables;
 
 pub use plan::{Plan, PlannedRun};

@@ -7,6 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::plan::PlannedRun;
 use super::run_files;
+use super::specimens::SpecimenStore;
 use super::{StudyError, io_error};
 use crate::labs::direct_shear::{DirectShear, Phase, ShearSummary};
 
@@ -34,6 +35,7 @@ pub(super) fn execute(
     run: &PlannedRun,
     dir: &Path,
     checkpoint_every_mm: f64,
+    specimens: &SpecimenStore,
     stop: &AtomicBool,
     report: &mut dyn FnMut(Progress),
 ) -> Result<Outcome, StudyError> {
@@ -46,10 +48,13 @@ pub(super) fn execute(
         }
         None => {
             report(Progress::Fresh);
-            DirectShear::prepare(run.spec.clone()).map_err(|e| StudyError::Io {
+            let failed = |why: String| StudyError::Io {
                 path: dir.display().to_string(),
-                why: e.to_string(),
-            })?
+                why,
+            };
+            run.spec.validate().map_err(|e| failed(e.to_string()))?;
+            let specimen = specimens.get(&run.spec.specimen).map_err(failed)?;
+            DirectShear::mount(run.spec.clone(), specimen).map_err(|e| failed(e.to_string()))?
         }
     };
     let every = checkpoint_every_mm;

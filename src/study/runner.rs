@@ -17,6 +17,7 @@ use std::time::Instant;
 use super::plan::{Plan, PlannedRun};
 use super::run_files::{self, RunStatus};
 use super::run_one::{Outcome, Progress, execute};
+use super::specimens::{self, SpecimenStore};
 use super::{StudyError, io_error};
 use crate::labs::direct_shear::ShearSummary;
 
@@ -85,6 +86,10 @@ pub struct RunReport {
     pub stopped: usize,
     /// (run, error) of runs that failed; the others still ran.
     pub failed: Vec<(String, String)>,
+    /// Geneses run in this call, and specimens read back from an earlier call's store;
+    /// the other fresh runs mounted a copy of one of these.
+    pub specimens_built: usize,
+    pub specimens_loaded: usize,
     pub seconds: f64,
 }
 
@@ -140,6 +145,14 @@ pub fn run_plan(
     }
     let total = plan.runs.len();
     let already = total - pending.len();
+    // The first run of every specimen goes first, so the workers build different
+    // specimens side by side and the other runs find theirs ready.
+    let mut seen = std::collections::HashSet::new();
+    let (first, rest): (Vec<&PlannedRun>, Vec<&PlannedRun>) = pending
+        .iter()
+        .partition(|r| seen.insert(specimens::key(&r.spec.specimen)));
+    let pending: Vec<&PlannedRun> = first.into_iter().chain(rest).collect();
+    let store = SpecimenStore::new(out);
     let cores = if opts.threads == 0 {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
@@ -172,7 +185,8 @@ pub fn run_plan(
     let next = AtomicUsize::new(0);
     std::thread::scope(|scope| {
         for slot in 0..workers {
-            let (shared, report, next, pending) = (&shared, &report, &next, &pending);
+            let (shared, report, next, pending, store) =
+                (&shared, &report, &next, &pending, &store);
             scope.spawn(move || {
                 let pool = match rayon::ThreadPoolBuilder::new()
                     .num_threads(threads_per_run)
@@ -199,12 +213,19 @@ pub fn run_plan(
                     let mut resumed = false;
                     let result = pool.install(|| {
                         catch_unwind(AssertUnwindSafe(|| {
-                            execute(run, &dir, plan.spec.checkpoint_every_mm, stop, &mut |ev| {
-                                if let Progress::Resumed(_) = ev {
-                                    resumed = true;
-                                }
-                                progress(shared, slot, run, ev, on_event)
-                            })
+                            execute(
+                                run,
+                                &dir,
+                                plan.spec.checkpoint_every_mm,
+                                store,
+                                stop,
+                                &mut |ev| {
+                                    if let Progress::Resumed(_) = ev {
+                                        resumed = true;
+                                    }
+                                    progress(shared, slot, run, ev, on_event)
+                                },
+                            )
                         }))
                     });
                     let seconds = started.elapsed().as_secs_f64();
@@ -252,6 +273,13 @@ pub fn run_plan(
         }
     });
     let mut report = report.into_inner().unwrap();
+    (report.specimens_built, report.specimens_loaded) = store.counts();
+    // Every run has its results: the specimens have served.
+    if report.failed.is_empty() && report.stopped == 0 && !stop.load(Ordering::SeqCst) {
+        store
+            .clear()
+            .map_err(|e| io_error(&out.join(specimens::DIR), e))?;
+    }
     report.seconds = t0.elapsed().as_secs_f64();
     Ok(report)
 }

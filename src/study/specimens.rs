@@ -1,0 +1,125 @@
+//! One genesis per specimen in a study. Runs that differ only in their test (normal
+//! stress, loading, shear velocity) share a specimen spec, and the genesis is most of a
+//! run's cost (three quarters of a 2.5 mm draft run on the JRC 10–12 profile). The first
+//! run that needs a specimen builds it and keeps it in memory and in
+//! `DIR/specimens/`; the others, in this process or after a restart, mount a copy.
+//!
+//! Reuse does not change a number: genesis is a pure function of its spec, a clone is
+//! exact, and the stored copy round-trips f64 exactly (serde_json `float_roundtrip`).
+//! `tests/study_resume.rs` checks a shared-specimen run against one built alone.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
+
+use serde::{Deserialize, Serialize};
+
+use crate::joints::assembly::{self, Specimen, SpecimenSpec};
+use crate::output;
+
+pub const DIR: &str = "specimens";
+
+type Cell = Arc<OnceLock<Result<Arc<Specimen>, String>>>;
+
+pub struct SpecimenStore {
+    dir: PathBuf,
+    cells: Mutex<HashMap<String, Cell>>,
+    built: AtomicUsize,
+    loaded: AtomicUsize,
+}
+
+/// The file: the full spec beside the specimen, so a name clash can never mount the
+/// wrong one.
+#[derive(Serialize, Deserialize)]
+struct Stored {
+    engine: String,
+    spec: SpecimenSpec,
+    specimen: Specimen,
+}
+
+fn engine() -> String {
+    format!("shearbox {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// File stem for a spec: readable prefix plus a 64-bit FNV-1a hash of the whole spec.
+pub fn key(spec: &SpecimenSpec) -> String {
+    let text = serde_json::to_string(spec).unwrap_or_default();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!(
+        "{}-{}-seed{}-{h:016x}",
+        spec.profile.name,
+        spec.method.name(),
+        spec.seed
+    )
+}
+
+impl SpecimenStore {
+    pub fn new(study_dir: &Path) -> Self {
+        SpecimenStore {
+            dir: study_dir.join(DIR),
+            cells: Mutex::new(HashMap::new()),
+            built: AtomicUsize::new(0),
+            loaded: AtomicUsize::new(0),
+        }
+    }
+
+    /// A copy of the specimen for `spec`: built once, whoever asks first; others asking
+    /// meanwhile wait for it rather than build it again.
+    pub fn get(&self, spec: &SpecimenSpec) -> Result<Specimen, String> {
+        let key = key(spec);
+        let cell = self
+            .cells
+            .lock()
+            .unwrap()
+            .entry(key.clone())
+            .or_default()
+            .clone();
+        let built = cell.get_or_init(|| self.load_or_build(&key, spec).map(Arc::new));
+        built.as_ref().map(|s| (**s).clone()).map_err(Clone::clone)
+    }
+
+    fn load_or_build(&self, key: &str, spec: &SpecimenSpec) -> Result<Specimen, String> {
+        let path = self.dir.join(format!("{key}.json"));
+        if let Ok(text) = std::fs::read_to_string(&path)
+            && let Ok(stored) = serde_json::from_str::<Stored>(&text)
+            && stored.spec == *spec
+            && stored.engine == engine()
+        {
+            self.loaded.fetch_add(1, Ordering::Relaxed);
+            return Ok(stored.specimen);
+        }
+        self.built.fetch_add(1, Ordering::Relaxed);
+        let specimen = assembly::build(spec).map_err(|e| format!("specimen: {e}"))?;
+        std::fs::create_dir_all(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
+        let stored = Stored {
+            engine: engine(),
+            spec: spec.clone(),
+            specimen,
+        };
+        let text =
+            serde_json::to_string(&stored).map_err(|e| format!("{}: {e}", path.display()))?;
+        output::atomic_write(&path, text.as_bytes()).map_err(|e| e.to_string())?;
+        Ok(stored.specimen)
+    }
+
+    /// (built, loaded from a file) so far.
+    pub fn counts(&self) -> (usize, usize) {
+        (
+            self.built.load(Ordering::Relaxed),
+            self.loaded.load(Ordering::Relaxed),
+        )
+    }
+
+    /// Deletes the stored specimens (once every run that needs them has finished).
+    pub fn clear(&self) -> std::io::Result<()> {
+        match std::fs::remove_dir_all(&self.dir) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+            _ => Ok(()),
+        }
+    }
+}

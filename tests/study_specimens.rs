@@ -1,0 +1,98 @@
+//! Runs of a study that share a specimen (one genesis, several normal stresses) give the
+//! numbers a run with a genesis of its own gives, and a stored specimen loads back
+//! exactly. Equality is exact: reuse is a copy, never an approximation.
+
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+
+use shearbox::labs::direct_shear::{DirectShear, Phase};
+use shearbox::study::specimens::{self, SpecimenStore};
+use shearbox::study::{Plan, RunnerOptions, presets, run_plan};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("shearbox-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn ci_plan() -> Plan {
+    Plan::new(presets::preset("ci").unwrap().unwrap(), "ci").unwrap()
+}
+
+#[test]
+fn a_shared_specimen_gives_the_numbers_of_a_genesis_of_its_own() {
+    let plan = ci_plan();
+    // Two normal stresses, one profile and seed: one specimen for both runs.
+    assert_eq!(plan.runs.len(), 2);
+    let key = |k: usize| specimens::key(&plan.runs[k].spec.specimen);
+    assert_eq!(key(0), key(1));
+
+    let out = temp_dir("shared-specimen");
+    let never = AtomicBool::new(false);
+    let r = run_plan(&plan, &out, &RunnerOptions::default(), &never, &|_| {}).unwrap();
+    assert!(r.failed.is_empty(), "{:?}", r.failed);
+    assert_eq!(r.ran, 2);
+    assert_eq!((r.specimens_built, r.specimens_loaded), (1, 0), "{r:?}");
+    assert!(
+        !out.join(specimens::DIR).exists(),
+        "a finished study clears its specimens"
+    );
+
+    // Whichever run built the specimen, the other mounted a copy: both must match a
+    // run that builds its own, to the last digit of every history row.
+    for run in &plan.runs {
+        let mut alone = DirectShear::prepare(run.spec.clone()).unwrap();
+        while alone.advance(20_000).unwrap() != Phase::Finished {}
+        let path = out.join(format!("alone-{}.csv", run.name));
+        shearbox::output::write_csv(&path, &alone.history).unwrap();
+        let shared = std::fs::read(plan.run_dir(&out, run).join("history.csv")).unwrap();
+        assert!(
+            std::fs::read(&path).unwrap() == shared,
+            "{}: the shared-specimen history differs from a run built alone",
+            run.name
+        );
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
+fn a_stored_specimen_loads_back_exactly_and_a_damaged_file_is_rebuilt() {
+    let plan = ci_plan();
+    let spec = &plan.runs[0].spec;
+    let dir = temp_dir("specimen-store");
+    let store = SpecimenStore::new(&dir);
+    let built = store.get(&spec.specimen).unwrap();
+    // Asked again, the same store hands out a copy without building.
+    let _again = store.get(&spec.specimen).unwrap();
+    assert_eq!(store.counts(), (1, 0));
+    let file = dir
+        .join(specimens::DIR)
+        .join(format!("{}.json", specimens::key(&spec.specimen)));
+    assert!(file.is_file());
+
+    // A new store (a restarted study) reads the file instead of building again.
+    let restarted = SpecimenStore::new(&dir);
+    let loaded = restarted.get(&spec.specimen).unwrap();
+    assert_eq!(restarted.counts(), (0, 1));
+    let json = |s: &shearbox::joints::assembly::Specimen| serde_json::to_string(s).unwrap();
+    let original = json(&built);
+    assert!(original == json(&loaded), "the stored specimen differs");
+
+    // Mounted and stepped, the two stay identical (nothing was lost in the file).
+    let mut a = DirectShear::mount(spec.clone(), built).unwrap();
+    let mut b = DirectShear::mount(spec.clone(), loaded).unwrap();
+    a.advance(3000).unwrap();
+    b.advance(3000).unwrap();
+    assert!(serde_json::to_string(&a.sim).unwrap() == serde_json::to_string(&b.sim).unwrap());
+
+    // A truncated file (a crash mid-write cannot make one, a full disk elsewhere might)
+    // is not trusted: the specimen is built again and the file rewritten whole.
+    let text = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(&file, &text[..text.len() / 2]).unwrap();
+    let after_damage = SpecimenStore::new(&dir);
+    let rebuilt = after_damage.get(&spec.specimen).unwrap();
+    assert_eq!(after_damage.counts(), (1, 0));
+    assert!(json(&rebuilt) == original);
+    assert_eq!(std::fs::read_to_string(&file).unwrap().len(), text.len());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
