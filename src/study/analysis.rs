@@ -169,6 +169,8 @@ pub struct RunRow {
     pub peak_before_clash_mpa: Option<f64>,
     pub peak_past_clash: bool,
     pub particles: usize,
+    /// The run's own time: loading, consolidation and shear. In a study the genesis is
+    /// shared by the runs of a specimen (`study::specimens`) and is not in it.
     pub wall_seconds: f64,
     #[serde(skip)]
     pub mode_kind: Mode,
