@@ -11,7 +11,10 @@ pub const STUDIES: &[(&str, &str)] = &[
         include_str!("../../assets/studies/sawtooth.toml"),
     ),
     ("jrc", include_str!("../../assets/studies/jrc.toml")),
-    ("jrc-fine", include_str!("../../assets/studies/jrc-fine.toml")),
+    (
+        "jrc-fine",
+        include_str!("../../assets/studies/jrc-fine.toml"),
+    ),
     ("planar", include_str!("../../assets/studies/planar.toml")),
     (
         "bond-removal",
