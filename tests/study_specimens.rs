@@ -65,6 +65,16 @@ fn a_stored_specimen_loads_back_exactly_and_a_damaged_file_is_rebuilt() {
     // Asked again, the same store hands out a copy without building.
     let _again = store.get(&spec.specimen).unwrap();
     assert_eq!(store.counts(), (1, 0));
+    // A store told how many runs need the specimen lets it go after the last of them;
+    // a later request reads the file rather than building again.
+    let counted = SpecimenStore::new(&dir);
+    counted.expect(&spec.specimen);
+    counted.expect(&spec.specimen);
+    let _ = counted.get(&spec.specimen).unwrap();
+    let _ = counted.get(&spec.specimen).unwrap();
+    assert_eq!(counted.counts(), (0, 1), "kept for its second run");
+    let _ = counted.get(&spec.specimen).unwrap();
+    assert_eq!(counted.counts(), (0, 2), "released after its last run");
     let file = dir
         .join(specimens::DIR)
         .join(format!("{}.json", specimens::key(&spec.specimen)));

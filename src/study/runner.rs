@@ -153,6 +153,9 @@ pub fn run_plan(
         .partition(|r| seen.insert(specimens::key(&r.spec.specimen)));
     let pending: Vec<&PlannedRun> = first.into_iter().chain(rest).collect();
     let store = SpecimenStore::new(out);
+    for run in &pending {
+        store.expect(&run.spec.specimen);
+    }
     let cores = if opts.threads == 0 {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {

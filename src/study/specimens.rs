@@ -25,6 +25,9 @@ type Cell = Arc<OnceLock<Result<Arc<Specimen>, String>>>;
 pub struct SpecimenStore {
     dir: PathBuf,
     cells: Mutex<HashMap<String, Cell>>,
+    /// Runs still to mount each specimen (`expect`): the last one lets it go, so a study
+    /// of large specimens holds in memory only those still needed.
+    uses: Mutex<HashMap<String, usize>>,
     built: AtomicUsize,
     loaded: AtomicUsize,
 }
@@ -63,9 +66,15 @@ impl SpecimenStore {
         SpecimenStore {
             dir: study_dir.join(DIR),
             cells: Mutex::new(HashMap::new()),
+            uses: Mutex::new(HashMap::new()),
             built: AtomicUsize::new(0),
             loaded: AtomicUsize::new(0),
         }
+    }
+
+    /// Announces one more run that will mount the specimen of `spec`.
+    pub fn expect(&self, spec: &SpecimenSpec) {
+        *self.uses.lock().unwrap().entry(key(spec)).or_default() += 1;
     }
 
     /// A copy of the specimen for `spec`: built once, whoever asks first; others asking
@@ -80,7 +89,16 @@ impl SpecimenStore {
             .or_default()
             .clone();
         let built = cell.get_or_init(|| self.load_or_build(&key, spec).map(Arc::new));
-        built.as_ref().map(|s| (**s).clone()).map_err(Clone::clone)
+        let copy = built.as_ref().map(|s| (**s).clone()).map_err(Clone::clone);
+        let mut uses = self.uses.lock().unwrap();
+        if let Some(n) = uses.get_mut(&key) {
+            *n = n.saturating_sub(1);
+            if *n == 0 {
+                uses.remove(&key);
+                self.cells.lock().unwrap().remove(&key);
+            }
+        }
+        copy
     }
 
     fn load_or_build(&self, key: &str, spec: &SpecimenSpec) -> Result<Specimen, String> {
