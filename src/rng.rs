@@ -19,6 +19,17 @@ fn splitmix64(state: &mut u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// 64-bit FNV-1a of `bytes`: a stable hash (no per-process key), for stream labels and
+/// file names.
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xCBF2_9CE4_8422_2325;
+    for &b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01B3);
+    }
+    h
+}
+
 impl Rng {
     pub fn new(seed: u64) -> Self {
         let mut sm = seed;
@@ -34,12 +45,7 @@ impl Rng {
     /// An independent stream derived from this seed and a label, so that adding a new
     /// consumer of randomness does not shift the numbers an existing one draws.
     pub fn stream(seed: u64, label: &str) -> Self {
-        let mut h: u64 = 0xCBF2_9CE4_8422_2325;
-        for b in label.bytes() {
-            h ^= b as u64;
-            h = h.wrapping_mul(0x0000_0100_0000_01B3);
-        }
-        Rng::new(seed ^ h.rotate_left(17))
+        Rng::new(seed ^ fnv1a64(label.as_bytes()).rotate_left(17))
     }
 
     pub fn next_u64(&mut self) -> u64 {

@@ -48,11 +48,7 @@ fn engine() -> String {
 /// File stem for a spec: readable prefix plus a 64-bit FNV-1a hash of the whole spec.
 pub fn key(spec: &SpecimenSpec) -> String {
     let text = serde_json::to_string(spec).unwrap_or_default();
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
+    let h = crate::rng::fnv1a64(text.as_bytes());
     format!(
         "{}-{}-seed{}-{h:016x}",
         spec.profile.name,
