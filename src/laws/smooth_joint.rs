@@ -324,16 +324,21 @@ mod tests {
         assert_eq!(s.normal, [0.0, -1.0]);
     }
 
-    #[test]
-    fn block_rule_takes_the_segment_under_the_contact() {
-        // A 45° tooth rising from x = 0 to 1, then falling to 2.
-        let rule = JointRule::BlockInterface {
+    /// Upper block 1 on lower block 0 along a 45° tooth rising from x = 0 to 1, then
+    /// falling to 2.
+    fn tooth_rule(window: f64) -> JointRule {
+        JointRule::BlockInterface {
             upper: 1,
             lower: 0,
             profile: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]],
             joint: 0,
-            window: 0.0,
-        };
+            window,
+        }
+    }
+
+    #[test]
+    fn block_rule_takes_the_segment_under_the_contact() {
+        let rule = tooth_rule(0.0);
         let s = rule
             .assign([0.5, 0.0], [0.5, 1.0], 0, 1, [0.5, 0.5])
             .unwrap();
@@ -377,15 +382,8 @@ mod tests {
 
     #[test]
     fn block_rule_with_a_window_orients_by_the_chord() {
-        // A 45° tooth from 0 to 1 then down to 2: a window of 2 centred on the crest
-        // spans the whole tooth, whose chord is flat.
-        let rule = JointRule::BlockInterface {
-            upper: 1,
-            lower: 0,
-            profile: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]],
-            joint: 0,
-            window: 2.0,
-        };
+        // A window of 2 centred on the crest spans the whole tooth, whose chord is flat.
+        let rule = tooth_rule(2.0);
         let s = rule
             .assign([1.0, 0.5], [1.0, 1.5], 0, 1, [1.0, 1.0])
             .unwrap();
