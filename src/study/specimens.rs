@@ -24,10 +24,9 @@ type Cell = Arc<OnceLock<Result<Arc<Specimen>, String>>>;
 
 pub struct SpecimenStore {
     dir: PathBuf,
-    cells: Mutex<HashMap<String, Cell>>,
-    /// Runs still to mount each specimen (`expect`): the last one lets it go, so a study
-    /// of large specimens holds in memory only those still needed.
-    uses: Mutex<HashMap<String, usize>>,
+    /// Each specimen and the runs still to mount it (`expect`): the last one lets it go,
+    /// so a study of large specimens holds in memory only those still needed.
+    cells: Mutex<HashMap<String, (Cell, usize)>>,
     built: AtomicUsize,
     loaded: AtomicUsize,
 }
@@ -62,7 +61,6 @@ impl SpecimenStore {
         SpecimenStore {
             dir: study_dir.join(DIR),
             cells: Mutex::new(HashMap::new()),
-            uses: Mutex::new(HashMap::new()),
             built: AtomicUsize::new(0),
             loaded: AtomicUsize::new(0),
         }
@@ -70,7 +68,7 @@ impl SpecimenStore {
 
     /// Announces one more run that will mount the specimen of `spec`.
     pub fn expect(&self, spec: &SpecimenSpec) {
-        *self.uses.lock().unwrap().entry(key(spec)).or_default() += 1;
+        self.cells.lock().unwrap().entry(key(spec)).or_default().1 += 1;
     }
 
     /// A copy of the specimen for `spec`: built once, whoever asks first; others asking
@@ -83,15 +81,18 @@ impl SpecimenStore {
             .unwrap()
             .entry(key.clone())
             .or_default()
+            .0
             .clone();
         let built = cell.get_or_init(|| self.load_or_build(&key, spec).map(Arc::new));
         let copy = built.as_ref().map(|s| (**s).clone()).map_err(Clone::clone);
-        let mut uses = self.uses.lock().unwrap();
-        if let Some(n) = uses.get_mut(&key) {
-            *n = n.saturating_sub(1);
-            if *n == 0 {
-                uses.remove(&key);
-                self.cells.lock().unwrap().remove(&key);
+        let mut cells = self.cells.lock().unwrap();
+        // Only a specimen whose runs were announced is let go, after the last of them.
+        if let Some((_, uses)) = cells.get_mut(&key)
+            && *uses > 0
+        {
+            *uses -= 1;
+            if *uses == 0 {
+                cells.remove(&key);
             }
         }
         copy
