@@ -42,6 +42,10 @@ pub enum Command {
     /// Run a validation study (profiles × methods × normal stresses × seeds) over the
     /// cores, resumably, and write its tables, figures and REPORT.md.
     Study(super::study::StudyArgs),
+    /// Measure recorded direct shear histories by the summary's definitions (peak, peak
+    /// dilation, residual, stiffness, friction angles; docs/measurements.md), one JSON
+    /// line each.
+    Measure(super::measure::MeasureArgs),
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]

@@ -18,6 +18,7 @@ mod bench;
 mod cli;
 mod joint_cal;
 mod lab;
+mod measure;
 mod presets;
 mod profiles;
 mod run;
@@ -64,5 +65,6 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Command::Profiles(args) => profiles::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Study(args) => study::run(args),
+        Command::Measure(args) => measure::run(args),
     }
 }

@@ -78,11 +78,7 @@ pub fn batch(args: RunArgs) -> Result<()> {
         spec.max_shear_mm,
         dir.display()
     );
-    let inertial = shearbox::labs::direct_shear::inertial_number(
-        spec.shear_velocity_m_s,
-        spec.normal_stress_mpa * 1e6,
-        spec.specimen.material.density_kg_m3,
-    );
+    let inertial = spec.inertial_number();
     if inertial >= shearbox::labs::direct_shear::DYNAMIC_INERTIAL_NUMBER {
         eprintln!(
             "warning: inertial number {inertial:.2e}: this shear velocity is too fast for a quasi-static test; the summary will say so"

@@ -104,11 +104,24 @@ pub(super) fn column(h: &[ShearRecord], y: impl Fn(&ShearRecord) -> f64) -> Vec<
         .collect()
 }
 
-/// The record of the largest shear stress.
-pub(super) fn peak(h: &[ShearRecord]) -> Option<&ShearRecord> {
-    h.iter()
-        .filter(|r| r.shear_stress_mpa.is_finite())
-        .max_by(|a, b| a.shear_stress_mpa.total_cmp(&b.shear_stress_mpa))
+/// The peak (shear displacement, shear stress) by the definition the summary uses: the
+/// maximum of the filtered curve (`measure::shear_curve`), so the figure marks the number
+/// the run reports.
+pub(super) fn peak(h: &[ShearRecord]) -> Option<[f64; 2]> {
+    let finite: Vec<ShearRecord> = h
+        .iter()
+        .filter(|r| r.shear_stress_mpa.is_finite() && r.shear_disp_mm.is_finite())
+        .copied()
+        .collect();
+    if finite.is_empty() {
+        return None;
+    }
+    let m = curve_metrics(&finite);
+    Some([m.shear_disp_at_peak_mm, m.peak_shear_stress_mpa])
+}
+
+fn curve_metrics(h: &[ShearRecord]) -> crate::measure::shear_curve::CurveMetrics {
+    crate::measure::shear_curve::measure(&crate::labs::direct_shear::curve_points(h))
 }
 
 /// "Title: rest", or "Rest" without a title.
@@ -143,11 +156,8 @@ pub fn shear_curves(history: &[ShearRecord], opts: &FigureOptions) -> Result<Fig
         .with_series(Series::line("", column(history, |r| r.shear_stress_mpa)).color(Color::INK))
         .with_series(
             Series::markers(
-                format!(
-                    "Peak τ = {:.2} MPa at u = {:.2} mm",
-                    top.shear_stress_mpa, top.shear_disp_mm
-                ),
-                vec![[top.shear_disp_mm, top.shear_stress_mpa]],
+                format!("Peak τ = {:.2} MPa at u = {:.2} mm", top[1], top[0]),
+                vec![top],
                 MarkerShape::Circle,
             )
             .color(Color::TENSILE_RED),
@@ -156,7 +166,7 @@ pub fn shear_curves(history: &[ShearRecord], opts: &FigureOptions) -> Result<Fig
     let v = Plot::new(SHEAR_DISP, NORMAL_DISP)
         .with_series(Series::line("", column(history, |r| r.normal_disp_mm)).color(DILATION_GREEN))
         .legend(LegendPlacement::Hidden);
-    let (tau, v) = shared_axes(tau, v, &[history], &[top.shear_disp_mm]);
+    let (tau, v) = shared_axes(tau, v, &[history], &[top[0]]);
     let text = caption(
         opts.title.as_deref(),
         "(a) shear stress and (b) normal displacement against shear displacement.",

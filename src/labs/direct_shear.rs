@@ -13,6 +13,7 @@ use super::servo::Servo;
 use crate::Simulation;
 use crate::genesis::GenesisReport;
 use crate::joints::assembly::{self, SpecimenSpec};
+use crate::measure::shear_curve::{self, CurvePoint};
 use crate::state::Wall;
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -177,12 +178,30 @@ fn ramp(t: f64, v: f64) -> f64 {
     x * x * (3.0 - 2.0 * x)
 }
 
+/// The four numbers of a run and what they rest on. The curve's numbers are defined in
+/// `measure::shear_curve` (docs/measurements.md); keys read without a manual.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ShearSummary {
+    /// Peak of the shear stress filtered over `shear_curve::PEAK_FILTER_MM`.
     pub peak_shear_stress_mpa: f64,
+    /// The largest single recorded sample, ripple included.
+    #[serde(default)]
+    pub peak_shear_stress_raw_mpa: f64,
     pub shear_disp_at_peak_mm: f64,
+    /// Slope of dilation over `shear_curve::DILATION_WINDOW_MM` centred on the peak.
     pub peak_dilation_deg: f64,
+    /// Secant of dilation from the start of shear to the peak.
+    #[serde(default)]
+    pub mean_dilation_to_peak_deg: f64,
+    /// Mean over the final `shear_curve::RESIDUAL_INTERVAL_MM` of shear.
     pub residual_shear_stress_mpa: f64,
+    /// Secant to half the peak (ASTM D5607, ISRM).
+    #[serde(default)]
+    pub shear_stiffness_mpa_per_mm: f64,
+    #[serde(default)]
+    pub peak_friction_deg: f64,
+    #[serde(default)]
+    pub residual_friction_deg: f64,
     pub max_normal_disp_mm: f64,
     pub normal_stress_mpa: f64,
     pub cracks_tensile: u64,
@@ -197,23 +216,51 @@ pub struct ShearSummary {
     pub method: String,
     pub profile: String,
     pub finished: bool,
-    /// Inertial number of the shear, I = γ̇ d̄ √(ρ/σn) with γ̇ = v/(10 d̄) (a shear zone
-    /// ten disks thick): below 10⁻³ the test is quasi-static (GDR MiDi 2004), above 10⁻²
-    /// it measures inertia as much as strength.
+    /// Inertial number of the shear band, I = γ̇ d̄ √(ρ/σn) with γ̇ = v / h, d̄ the mean
+    /// particle diameter and h the band's thickness (`ShearSpec::shear_band_mm`).
     pub inertial_number: f64,
     pub quasi_static: bool,
     /// What a reader of the numbers must know (a test too fast to be quasi-static, a run
-    /// that stopped early).
+    /// that stopped early, a peak at the end of the record).
     pub warnings: Vec<String>,
 }
 
-/// Above this inertial number a shear test is dynamic and its strength not a property
-/// of the joint.
+/// Above this inertial number the peak strength of a direct shear test is no longer the
+/// joint's: measured on planar and 25° saw-tooth genesis joints at draft over 0.05–2 m/s
+/// (docs/measurements.md, "Quasi-static loading"), the peak departs from its slow-shear
+/// value by more than 2% from about this value up.
 pub const DYNAMIC_INERTIAL_NUMBER: f64 = 1e-2;
 
-/// The inertial number of shearing at `v` under `sigma_n` (Pa) for rock of density `rho`.
-pub fn inertial_number(v: f64, sigma_n: f64, rho: f64) -> f64 {
-    0.1 * v * (rho / sigma_n).sqrt()
+/// The inertial number I = γ̇ d̄ √(ρ/σn) of shearing at `v` (m/s) across a band `band_m`
+/// thick, of particles of mean diameter `d_m`, rock density `rho`, under `sigma_n` (Pa).
+/// (GDR MiDi 2004: below about 10⁻³ a granular shear is quasi-static.)
+pub fn inertial_number(v: f64, band_m: f64, d_m: f64, sigma_n: f64, rho: f64) -> f64 {
+    v / band_m * d_m * (rho / sigma_n).sqrt()
+}
+
+impl ShearSpec {
+    /// Thickness of the band that the shear displacement is spread over (mm): the gap
+    /// between the boxes, where the rig lets the joint shear, plus the joint's
+    /// peak-to-valley height, which the blocks ride over, plus one mean particle diameter
+    /// (the layer of particles on each face: a planar joint with no gap still shears a
+    /// layer of particles).
+    pub fn shear_band_mm(&self) -> f64 {
+        let ys = self.specimen.profile.points.iter().map(|p| p.1);
+        let amplitude = ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
+        let d = 0.5 * (self.specimen.dmin_mm + self.specimen.dmax_mm);
+        self.box_gap_mm + amplitude.max(0.0) + d
+    }
+
+    pub fn inertial_number(&self) -> f64 {
+        let d = 0.5 * (self.specimen.dmin_mm + self.specimen.dmax_mm) * 1e-3;
+        inertial_number(
+            self.shear_velocity_m_s,
+            self.shear_band_mm() * 1e-3,
+            d,
+            self.normal_stress_mpa * 1e6,
+            self.specimen.material.density_kg_m3,
+        )
+    }
 }
 
 impl DirectShear {
@@ -479,9 +526,21 @@ impl DirectShear {
     }
 }
 
-/// Peak, shear displacement at the peak, peak dilation angle (the slope of normal against
-/// shear displacement fitted over ±2% of the test's range around the peak), residual
-/// strength (the mean over the last tenth of the shear displacement).
+/// The points of a history as the curve measurements take them.
+pub fn curve_points(h: &[ShearRecord]) -> Vec<CurvePoint> {
+    h.iter()
+        .map(|r| CurvePoint {
+            shear_mm: r.shear_disp_mm,
+            tau_mpa: r.shear_stress_mpa,
+            normal_mm: r.normal_disp_mm,
+            sigma_mpa: r.normal_stress_mpa,
+        })
+        .collect()
+}
+
+/// The summary of a run from its history, spec and model: the curve's numbers by the
+/// definitions of `measure::shear_curve`, the crack counts at the peak and the end, and
+/// the warnings a reader needs.
 pub fn summarise(
     h: &[ShearRecord],
     spec: &ShearSpec,
@@ -501,11 +560,7 @@ pub fn summarise(
         finished,
         ..ShearSummary::default()
     };
-    s.inertial_number = inertial_number(
-        spec.shear_velocity_m_s,
-        spec.normal_stress_mpa * 1e6,
-        spec.specimen.material.density_kg_m3,
-    );
+    s.inertial_number = spec.inertial_number();
     s.quasi_static = s.inertial_number < DYNAMIC_INERTIAL_NUMBER;
     if !s.quasi_static {
         s.warnings.push(format!(
@@ -518,56 +573,32 @@ pub fn summarise(
             .push("the run stopped before the maximum shear displacement: partial results".into());
     }
     let Some(last) = h.last() else { return s };
-    let (k, peak) = h
-        .iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |acc, (k, r)| {
-            if r.shear_stress_mpa > acc.1 {
-                (k, r.shear_stress_mpa)
-            } else {
-                acc
-            }
-        });
-    s.peak_shear_stress_mpa = peak;
-    s.shear_disp_at_peak_mm = h[k].shear_disp_mm;
-    s.cracks_tensile_at_peak = h[k].cracks_tensile;
-    s.cracks_shear_at_peak = h[k].cracks_shear;
+    let m = shear_curve::measure(&curve_points(h));
+    s.peak_shear_stress_mpa = m.peak_shear_stress_mpa;
+    s.peak_shear_stress_raw_mpa = m.peak_shear_stress_raw_mpa;
+    s.shear_disp_at_peak_mm = m.shear_disp_at_peak_mm;
+    s.peak_dilation_deg = m.peak_dilation_deg;
+    s.mean_dilation_to_peak_deg = m.mean_dilation_to_peak_deg;
+    s.residual_shear_stress_mpa = m.residual_shear_stress_mpa;
+    s.shear_stiffness_mpa_per_mm = m.shear_stiffness_mpa_per_mm;
+    s.peak_friction_deg = m.peak_friction_deg;
+    s.residual_friction_deg = m.residual_friction_deg;
+    let at_peak = &h[m.peak_index];
+    s.cracks_tensile_at_peak = at_peak.cracks_tensile;
+    s.cracks_shear_at_peak = at_peak.cracks_shear;
     s.cracks_tensile = last.cracks_tensile;
     s.cracks_shear = last.cracks_shear;
     s.max_normal_disp_mm = h
         .iter()
         .map(|r| r.normal_disp_mm)
         .fold(f64::NEG_INFINITY, f64::max);
-    let half = (0.02 * spec.max_shear_mm).max(2.0 * spec.record_every_mm);
-    let window: Vec<&ShearRecord> = h
-        .iter()
-        .filter(|r| (r.shear_disp_mm - s.shear_disp_at_peak_mm).abs() <= half)
-        .collect();
-    s.peak_dilation_deg = slope(&window).map_or(0.0, |m| m.atan().to_degrees());
-    let tail_from = last.shear_disp_mm * 0.9;
-    let tail: Vec<f64> = h
-        .iter()
-        .filter(|r| r.shear_disp_mm >= tail_from)
-        .map(|r| r.shear_stress_mpa)
-        .collect();
-    s.residual_shear_stress_mpa = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
-    s
-}
-
-/// Least-squares slope of normal against shear displacement.
-fn slope(rs: &[&ShearRecord]) -> Option<f64> {
-    if rs.len() < 3 {
-        return None;
+    if m.peak_at_end && finished {
+        s.warnings.push(format!(
+            "the peak lies at the end of the record ({:.2} mm): the shear stress was still rising, so the strength was not reached — shear further",
+            m.shear_disp_at_peak_mm
+        ));
     }
-    let n = rs.len() as f64;
-    let mx = rs.iter().map(|r| r.shear_disp_mm).sum::<f64>() / n;
-    let my = rs.iter().map(|r| r.normal_disp_mm).sum::<f64>() / n;
-    let sxx: f64 = rs.iter().map(|r| (r.shear_disp_mm - mx).powi(2)).sum();
-    let sxy: f64 = rs
-        .iter()
-        .map(|r| (r.shear_disp_mm - mx) * (r.normal_disp_mm - my))
-        .sum();
-    (sxx > 0.0).then(|| sxy / sxx)
+    s
 }
 
 #[cfg(test)]

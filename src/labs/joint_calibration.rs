@@ -52,14 +52,14 @@ pub struct JointIteration {
     pub converged: bool,
 }
 
-/// System shear stiffness: the secant of τ against shear displacement at half the peak.
+/// System shear stiffness: the secant of τ against shear displacement to half the peak,
+/// by the run summary's own definition (`measure::shear_curve`).
 pub fn shear_stiffness(h: &[ShearRecord]) -> f64 {
-    let xs: Vec<f64> = h.iter().map(|r| r.shear_disp_mm).collect();
-    let ys: Vec<f64> = h.iter().map(|r| r.shear_stress_mpa).collect();
-    match super::common::at_fraction_of_peak(&xs, &ys, 0.5) {
-        Some((_, x)) if x > 0.0 => 0.5 * ys.iter().copied().fold(f64::NEG_INFINITY, f64::max) / x,
-        _ => 0.0,
-    }
+    curve(h).shear_stiffness_mpa_per_mm
+}
+
+fn curve(h: &[ShearRecord]) -> crate::measure::shear_curve::CurveMetrics {
+    crate::measure::shear_curve::measure(&super::direct_shear::curve_points(h))
 }
 
 /// Friction angle of a cohesionless envelope τ = σn tan φ through the origin (least
@@ -106,10 +106,7 @@ pub fn measure(
     let mut ks_sys = 0.0;
     for &sn in normal_stresses {
         let h = shear_test(base, specimen, props, sn)?;
-        let peak = h
-            .iter()
-            .map(|r| r.shear_stress_mpa)
-            .fold(f64::NEG_INFINITY, f64::max);
+        let peak = curve(&h).peak_shear_stress_mpa;
         if (sn - 1.0).abs() < 1e-9 || ks_sys == 0.0 {
             // The study reads the shear stiffness at 1 MPa (or the first stress given).
             ks_sys = shear_stiffness(&h);

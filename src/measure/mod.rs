@@ -3,5 +3,6 @@
 //! use them.
 
 pub mod circles;
+pub mod shear_curve;
 
 pub use circles::{CircleReading, MeasurementCircle};

@@ -81,8 +81,11 @@ pub struct RunView {
     pub x: Extent,
     pub y1: Extent,
     pub y2: Extent,
-    /// Peak of `y1` so far and the `x` where it occurred.
+    /// Peak of `y1` so far and the `x` where it occurred: the binary's own when its
+    /// telemetry carries one (`Telemetry::peak`), else the running maximum of the points.
     pub peak: Option<(f64, f64)>,
+    /// Whether `peak` came from the binary (and is no longer tracked point by point).
+    reported_peak: bool,
     pub tensile_cracks: u64,
     pub shear_cracks: u64,
     pub steps_per_second: f64,
@@ -110,6 +113,7 @@ impl RunView {
             y1: Extent::EMPTY,
             y2: Extent::EMPTY,
             peak: None,
+            reported_peak: false,
             tensile_cracks: 0,
             shear_cracks: 0,
             steps_per_second: 0.0,
@@ -144,6 +148,10 @@ impl RunView {
                 self.push_point(*p);
             }
         }
+        if let Some(peak) = t.peak {
+            self.peak = Some(peak);
+            self.reported_peak = true;
+        }
         self.tensile_cracks = t.tensile_cracks;
         self.shear_cracks = t.shear_cracks;
         self.steps_per_second = t.steps_per_second;
@@ -170,7 +178,7 @@ impl RunView {
         self.x.include(p.x);
         self.y1.include(p.y1);
         self.y2.include(p.y2);
-        if p.y1.is_finite() && self.peak.is_none_or(|(y, _)| p.y1 > y) {
+        if !self.reported_peak && p.y1.is_finite() && self.peak.is_none_or(|(y, _)| p.y1 > y) {
             self.peak = Some((p.y1, p.x));
         }
     }
@@ -185,6 +193,7 @@ impl RunView {
         self.y1 = Extent::EMPTY;
         self.y2 = Extent::EMPTY;
         self.peak = None;
+        self.reported_peak = false;
         for p in kept {
             self.push_point(p);
         }
@@ -292,5 +301,29 @@ mod tests {
         view.apply(message(0, &[]));
         assert_eq!(view.energy.map(|e| e.kinetic_j), Some(1.0));
         assert_eq!(view.particles.as_ref().map(|p| p.tensile.len()), Some(1));
+    }
+
+    #[test]
+    fn a_peak_from_the_binary_replaces_the_running_maximum() {
+        // A shear test's summary reads its peak from the filtered curve; the panel must
+        // show that number, not the largest single sample of the points.
+        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
+        let point = |x: f64, y1: f64| HistoryPoint {
+            x,
+            y1,
+            ..HistoryPoint::default()
+        };
+        view.apply(Telemetry {
+            history: vec![point(0.1, 1.0), point(0.2, 1.3), point(0.3, 1.1)],
+            peak: Some((1.15, 0.22)),
+            ..Default::default()
+        });
+        assert_eq!(view.peak, Some((1.15, 0.22)));
+        view.apply(Telemetry {
+            history_start: 3,
+            history: vec![point(0.4, 1.4)],
+            ..Default::default()
+        });
+        assert_eq!(view.peak, Some((1.15, 0.22)), "a later raw sample does not override it");
     }
 }

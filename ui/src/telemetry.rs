@@ -168,4 +168,9 @@ pub struct Telemetry {
     /// ([`Command::RefreshRecentRuns`](crate::Command::RefreshRecentRuns)).
     #[serde(default)]
     pub recent_runs: Option<Vec<RecentRun>>,
+    /// The peak of `y1` and the `x` where it lies, (y1, x), by the binary's own definition
+    /// (a shear test's filtered peak, the number its summary reports). When given it
+    /// replaces the running maximum the view keeps of the points.
+    #[serde(default)]
+    pub peak: Option<(f64, f64)>,
 }

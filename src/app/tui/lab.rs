@@ -522,6 +522,8 @@ impl LabRun {
             layout: announce.then(|| self.launch.spec.kind().layout()),
             result: self.result.take(),
             recent_runs: None,
+            // A lab's peak is its largest sample (the strength of a specimen that fails).
+            peak: None,
         }
     }
 }

@@ -239,6 +239,7 @@ impl PastRun {
             particles,
             status: RunStatus::Finished,
             notice: Some(notice),
+            peak: telemetry::shear_peak(&self.history),
             ..Default::default()
         }
     }

@@ -318,9 +318,19 @@ impl Reporter {
             energy: energy_balance(&test.sim.energy),
             particles,
             status,
+            peak: shear_peak(&test.history),
             ..Default::default()
         }
     }
+}
+
+/// The panel's peak by the summary's definition (`measure::shear_curve`): (τ, u).
+pub fn shear_peak(h: &[ShearRecord]) -> Option<(f64, f64)> {
+    if h.is_empty() {
+        return None;
+    }
+    let m = shearbox::measure::shear_curve::measure(&shearbox::labs::direct_shear::curve_points(h));
+    Some((m.peak_shear_stress_mpa, m.shear_disp_at_peak_mm))
 }
 
 #[cfg(test)]
