@@ -210,6 +210,17 @@ pub struct CalibrateJointArgs {
     pub e_gpa: f64,
     #[arg(long, default_value_t = 6)]
     pub max_iterations: usize,
+    /// Start from this smooth-joint normal stiffness (MPa/mm) instead of the scenes'
+    /// default; with the two below, `--start-normal-stiffness 200 --start-shear-stiffness 50
+    /// --start-friction 0.78` measures the study's own values in the first iteration
+    #[arg(long)]
+    pub start_normal_stiffness: Option<f64>,
+    /// Start from this smooth-joint shear stiffness (MPa/mm)
+    #[arg(long)]
+    pub start_shear_stiffness: Option<f64>,
+    /// Start from this smooth-joint friction coefficient
+    #[arg(long)]
+    pub start_friction: Option<f64>,
     /// Where to write the calibrated smooth-joint parameters (TOML lines for a scene's
     /// [joint] section).
     #[arg(long)]

@@ -333,4 +333,22 @@ mod tests {
         assert!(measure(&c).peak_at_end);
         assert_eq!(measure(&[]), CurveMetrics::default());
     }
+
+    #[test]
+    fn a_peak_near_the_start_is_measured_over_the_whole_dilation_window() {
+        // The peak comes at 0.2 mm; the normal displacement contracts by 10 µm over the
+        // first 0.1 mm and then climbs at 2°. A window cut at the start would fit half a
+        // millimetre dominated by the contraction; the window slides instead to [0, 1] mm,
+        // whose least-squares slope is set by the climb.
+        let climb = 2f64.to_radians().tan();
+        let c = curve(151, 0.01, |u| {
+            let tau = if u <= 0.2 { 5.0 * u } else { 1.0 - 0.1 * (u - 0.2) };
+            let v = if u <= 0.1 { -0.1 * u } else { -0.01 + climb * (u - 0.1) };
+            (tau, v)
+        });
+        let m = measure(&c);
+        let from_zero = dilation_slope(&c, 0.0, 1.0).unwrap().atan().to_degrees();
+        assert_eq!(m.peak_dilation_deg, from_zero);
+        assert!((m.peak_dilation_deg - 2.0).abs() < 1.0, "{}", m.peak_dilation_deg);
+    }
 }
