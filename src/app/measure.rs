@@ -15,7 +15,7 @@ pub struct MeasureArgs {
     /// shear_stress_mpa, normal_disp_mm, normal_stress_mpa; others are ignored)
     #[arg(required = true)]
     pub histories: Vec<PathBuf>,
-    /// Width of the moving average the peak is read from, mm (the summary's: 0.4)
+    /// Width of the moving average the peak is read from, mm (the summary's: 0.3)
     #[arg(long, default_value_t = shear_curve::PEAK_FILTER_MM)]
     pub peak_filter_mm: f64,
     /// Width of the window centred on the peak for the peak dilation angle, mm (the summary's: 1)

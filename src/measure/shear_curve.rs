@@ -10,12 +10,12 @@
 use serde::{Deserialize, Serialize};
 
 /// Width of the centred moving average that the peak is read from (mm). A planar genesis
-/// joint at draft ripples by 3–6% of its plateau (particles slipping past one another on a
-/// 0.8–1.2 mm packing, a few tenths of a millimetre apart); averaged over 0.4 mm its peak
-/// lies within 2.5% of its residual in every seed and normal stress measured, where
-/// 0.2 mm left up to 3.4%. A saw-tooth peak, on a rise of a millimetre or more, loses
-/// 2.8% against its largest single sample (docs/measurements.md has both tables).
-pub const PEAK_FILTER_MM: f64 = 0.4;
+/// joint at draft ripples by 2–6% of its plateau (particles slipping past one another on a
+/// 0.8–1.2 mm packing, a few tenths of a millimetre apart); averaged over 0.3 mm its peak
+/// lies within 3% of its residual in every seed and normal stress measured (0.2 mm left up
+/// to 3.4%). Wider windows cut sharp peaks: a bond-removal joint's brittle peak, 0.05 mm
+/// into the shear, lost 17% at 0.4 mm (docs/measurements.md has the tables).
+pub const PEAK_FILTER_MM: f64 = 0.3;
 
 /// Width of the window, centred on the peak where the record allows, over which the peak
 /// dilation angle is the least-squares slope of normal against shear displacement (mm).
@@ -264,7 +264,7 @@ mod tests {
     #[test]
     fn the_filter_removes_ripple_that_the_raw_maximum_keeps() {
         // A plateau of 1 MPa reached at 0.3 mm with a ±3% ripple of wavelength 0.1 mm: an
-        // integral average over 0.4 mm (four whole wavelengths, whose ends fall on records)
+        // integral average over 0.3 mm (three whole wavelengths, whose ends fall on records)
         // leaves the plateau exactly, up to rounding.
         let c = curve(201, 0.01, |u| {
             let tau = (u / 0.3).min(1.0) + 0.03 * (2.0 * std::f64::consts::PI * u / 0.1).sin();
@@ -287,8 +287,8 @@ mod tests {
     fn dilation_and_stiffness_of_an_ideal_saw_tooth_curve() {
         // τ rises at 10 MPa/mm to 1 MPa at 0.1 mm, more slowly to 2 MPa at 1 mm, then
         // falls at 0.5 MPa/mm; the normal displacement climbs a 30° face from 0.2 mm on.
-        // The filtered maximum of that corner lies where τ(u + 0.2) = τ(u − 0.2):
-        // (u − 0.3)/0.9 + 0.5 u = 1.4, u = 1.7333/1.6111 = 1.0759 mm. The peak dilation is the face's slope (exact for a
+        // The filtered maximum of that corner lies where τ(u + 0.15) = τ(u − 0.15):
+        // (u − 0.25)/0.9 + 0.5 u = 1.425, u = 1.7028/1.6111 = 1.0569 mm. The peak dilation is the face's slope (exact for a
         // straight line), the shear stiffness 10 MPa/mm (the curve is a line through the
         // origin up to half the peak).
         let slope = 30f64.to_radians().tan();
@@ -303,7 +303,7 @@ mod tests {
             (tau, slope * (u - 0.2).max(0.0))
         });
         let m = measure(&c);
-        assert!((m.shear_disp_at_peak_mm - 1.0759).abs() < 0.011, "{}", m.shear_disp_at_peak_mm);
+        assert!((m.shear_disp_at_peak_mm - 1.0569).abs() < 0.011, "{}", m.shear_disp_at_peak_mm);
         assert!((m.peak_dilation_deg - 30.0).abs() < 1e-9, "{}", m.peak_dilation_deg);
         let up = m.shear_disp_at_peak_mm;
         let mean = (slope * (up - 0.2) / up).atan().to_degrees();
