@@ -176,11 +176,11 @@ fn check_shear_curves(h: &[ShearRecord]) {
     let tau = first_plot(&fig);
     assert_eq!(tau.x_axis.label, "Shear displacement u (mm)");
     assert!(tau.y_axes[0].label.contains("(MPa)"));
-    // The peak marker sits on the largest recorded stress, drawn red.
-    let peak = h
-        .iter()
-        .map(|r| r.shear_stress_mpa)
-        .fold(f64::MIN, f64::max);
+    // The peak marker sits on the peak the summary reports (the filtered curve's maximum,
+    // docs/measurements.md), drawn red.
+    let m = shearbox::measure::shear_curve::measure(&shearbox::labs::direct_shear::curve_points(&h));
+    let peak = m.peak_shear_stress_mpa;
+    assert_eq!(marker_x(&tau), m.shear_disp_at_peak_mm);
     let marker = tau
         .series
         .iter()
@@ -280,6 +280,10 @@ fn check_study_plots() {
     assert!(peak_envelope(&[], &[], &opts).is_err());
     assert!(peak_dilation(&[], &[], &opts).is_err());
     assert!(write_plot(&dir, "../escape.png", &dilation, &opts).is_err());
+}
+
+fn marker_x(p: &Plot) -> f64 {
+    p.series.iter().find(|s| s.label.starts_with("Peak")).unwrap().points[0][0]
 }
 
 #[test]

@@ -231,9 +231,12 @@ fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
 
 #[test]
 fn shear_velocity_from_a_tenth_of_a_millimetre_per_second_to_ten_metres_per_second() {
-    // 10⁻⁴ m/s for 2 µm (tens of thousands of steps): quasi-static, no warning.
+    // 10⁻⁴ m/s for 2 µm (tens of thousands of steps): quasi-static, no warning but the
+    // one that 2 µm cannot reach the peak (it lies at the end of the record).
     let slow = shear(1.0, 1e-4, 0.002);
-    assert!(slow.quasi_static && slow.warnings.is_empty(), "{slow:?}");
+    assert!(slow.quasi_static, "{slow:?}");
+    assert_eq!(slow.warnings.len(), 1, "{slow:?}");
+    assert!(slow.warnings[0].contains("end of the record"), "{slow:?}");
     // 10 m/s is not a quasi-static test: it runs, stays finite, and says so.
     let fast = shear(1.0, 10.0, 1.0);
     assert!(!fast.quasi_static);
