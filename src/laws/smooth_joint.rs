@@ -80,8 +80,15 @@ pub fn force(
         s.fs = 0.0;
         return PairForce::default();
     }
+    if s.preload < 0.0 {
+        s.preload = s.un;
+    }
     let ksa = props.ks_per_area * area;
-    let fn_ = props.kn_per_area * area * onset(ri, rj, k.overlap) * s.un;
+    let fn_ = props.kn_per_area * area * loaded_un(s);
+    if fn_ <= 0.0 {
+        s.fs = 0.0;
+        return PairForce::default();
+    }
     let (fs_new, dissipated) =
         coulomb_slip(s.fs, s.fs - ksa * du_s, props.friction * fn_, ksa, du_s);
     s.fs = fs_new;
@@ -91,14 +98,63 @@ pub fn force(
     out
 }
 
-/// The joint force fades in over the first tenth of the smaller radius of circle
-/// overlap. The contact exists only while the circles overlap, but U_n is already the
-/// surfaces' interpenetration when they start to: without the ramp the force would jump
-/// from zero to k̄_n A U_n at that instant, and pairs at the edge of overlap would chatter
-/// on and off, pumping kinetic energy into a sample that should settle.
+/// A new joint contact of shaped faces (`geometric`) starts with the surfaces already
+/// interpenetrating by U_n > 0, so its force would jump from zero to k̄n·A·U_n at the step
+/// the circles start to overlap, and pairs at the edge of overlap would chatter on and
+/// off, pumping kinetic energy into a sample that should settle. Its
+/// preload (the U_n it formed with) is therefore let in linearly over this many periods of
+/// the pair's own normal oscillation (any approach after formation carries k̄n·A at once,
+/// see [`loaded_un`]), 2π√(m*/(k̄n A)): slow enough that the pair takes the preload
+/// quasi-statically, and a transient bounded in time, after which the law is exactly the
+/// declared one. (Until this change the fade followed the circles' overlap over a tenth of
+/// the smaller radius; since a joint contact lives only while the circles overlap, most
+/// loaded contacts sat inside that ramp for good and the joint carried about half of
+/// k̄n·A·U_n; see docs/model.md, "Smooth joint".)
+pub const FORMATION_PERIODS: f64 = 2.0;
+
+/// A joint contact of shaped faces forms when the circles start to overlap and ends only
+/// once they are apart by this share of the smaller radius. Its force does not vanish at
+/// the circles' edge (U_n is the faces' interpenetration, positive there), so a contact
+/// ended exactly where it began would switch on and off as a loaded pair trembles about
+/// that edge, each time fading in a preload from nothing; in a draft planar joint at
+/// 3 MPa the sample then never came to rest (consolidation ran 180 000 steps, against
+/// 16 000 with the old overlap ramp). The band is a twentieth of the radius, well inside
+/// the neighbour skin (a fifth of the mean radius), so the contact stays listed.
+pub const HOLD_GAP: f64 = 0.05;
+
+/// The part of U_n that carries force: all of it once formed; while forming, the
+/// interpenetration the faces met with (`preload`) only by the share the fade has reached,
+/// and every approach since then in full. A fade of the whole stiffness instead would let
+/// a pair that keeps approaching sink deep into the soft new contact and be thrown apart
+/// when its stiffness catches up (a disk left a draft saw-tooth at 4 m/s that way).
 #[inline]
-pub fn onset(ri: f64, rj: f64, circle_overlap: f64) -> f64 {
-    (circle_overlap / (0.1 * ri.min(rj))).clamp(0.0, 1.0)
+pub fn loaded_un(s: &SmoothJointState) -> f64 {
+    s.un - (1.0 - s.formation) * s.preload.max(0.0)
+}
+
+/// Advances a forming contact's fade by one step `dt`; `mi`, `mj` are the two masses.
+#[inline]
+pub fn advance_formation(
+    props: &SmoothJointProps,
+    ri: f64,
+    rj: f64,
+    mi: f64,
+    mj: f64,
+    dt: f64,
+    s: &mut SmoothJointState,
+) {
+    if s.formation >= 1.0 {
+        return;
+    }
+    let k = props.kn_per_area * props.area(ri, rj);
+    let reduced = mi * mj / (mi + mj);
+    let period = 2.0 * std::f64::consts::PI * (reduced / k).sqrt();
+    let rate = dt / (FORMATION_PERIODS * period);
+    s.formation = if rate.is_finite() && rate > 0.0 {
+        (s.formation + rate).min(1.0)
+    } else {
+        1.0
+    };
 }
 
 /// R_i + R_j − (x_j − x_i)·m, from the pair geometry.
@@ -107,22 +163,17 @@ pub fn surface_overlap(ri: f64, rj: f64, k: &PairKinematics, m: [f64; 2]) -> f64
     ri + rj - k.dist * (k.n[0] * m[0] + k.n[1] * m[1])
 }
 
-/// Elastic energy of the joint springs, with the normal stiffness as the onset ramp has
-/// it now, so a new contact's energy starts at zero as its force does.
-pub fn strain_energy(
-    props: &SmoothJointProps,
-    ri: f64,
-    rj: f64,
-    circle_overlap: f64,
-    s: &SmoothJointState,
-) -> f64 {
+/// Elastic energy of the joint springs, with the normal stiffness as the formation fade
+/// has it now, so a new contact's energy starts at zero as its force does.
+pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJointState) -> f64 {
     if s.un <= 0.0 {
         return 0.0;
     }
     let area = props.area(ri, rj);
-    let kn = props.kn_per_area * area * onset(ri, rj, circle_overlap);
+    let kn = props.kn_per_area * area;
     let ks = props.ks_per_area * area;
-    0.5 * kn * s.un * s.un + 0.5 * s.fs * s.fs / ks
+    let u = loaded_un(s).max(0.0);
+    0.5 * kn * u * u + 0.5 * s.fs * s.fs / ks
 }
 
 /// Which new contacts become smooth joints. Evaluated once, when a pair starts to touch
@@ -217,6 +268,7 @@ impl JointRule {
             | JointRule::Trace { joint, .. }
             | JointRule::BlockInterface { joint, .. } => *joint,
         };
+        let geometric = matches!(self, JointRule::BlockInterface { .. });
         let normal = if j_on_top {
             normal_up
         } else {
@@ -227,7 +279,11 @@ impl JointRule {
             normal,
             un: 0.0,
             fs: 0.0,
-            geometric: matches!(self, JointRule::BlockInterface { .. }),
+            geometric,
+            // Shaped faces meet already interpenetrating: fade in (see FORMATION_PERIODS).
+            // A joint cut through one assembly starts at U_n = 0 and needs no fade.
+            formation: if geometric { 0.0 } else { 1.0 },
+            preload: if geometric { -1.0 } else { 0.0 },
         })
     }
 }
@@ -399,6 +455,8 @@ mod tests {
             un: 0.0,
             fs: 0.0,
             geometric: true,
+            formation: 1.0,
+            preload: 0.0,
         };
         // j above i, sheared sideways by 0.1 mm in one step.
         let k = PairKinematics::new(
@@ -439,5 +497,87 @@ mod tests {
         let f = force(&props, 1e-4, 1e-4, &k, &mut s);
         assert_eq!(f.f, [0.0, 0.0]);
         assert_eq!(s.fs, 0.0);
+    }
+
+    /// A pair of 0.15 mm disks, j above i, their faces interpenetrating by `un` (m).
+    fn loaded_pair(un: f64, dx: f64) -> PairKinematics {
+        let r = 1.5e-4;
+        PairKinematics::new(
+            [0.0, 0.0],
+            [dx, 2.0 * r - un],
+            r,
+            r,
+            [0.0, 0.0],
+            [0.0, 0.0],
+            0.0,
+            0.0,
+            1e-7,
+        )
+    }
+
+    #[test]
+    fn a_formed_joint_has_exactly_its_declared_normal_and_shear_stiffness() {
+        // The study's Table 3 joint on two 0.15 mm disks; the fade is run to its end by the
+        // engine's own rule. The steady law is linear, so the secant over any two loads is
+        // k̄n·A; 1e-9 relative leaves room only for rounding (forces ~1e2 N, differences
+        // of 1e-15 m in U_n).
+        let props = SmoothJointProps::from_mpa_per_mm(200.0, 50.0, 0.78);
+        let r = 1.5e-4;
+        let area = props.area(r, r);
+        let mass = 2650.0 * std::f64::consts::PI * r * r * THICKNESS_M;
+        let mut s = rule_state(true);
+        let dt = 1e-8;
+        let period = 2.0 * std::f64::consts::PI * (0.5 * mass / (props.kn_per_area * area)).sqrt();
+        let steps = (FORMATION_PERIODS * period / dt).ceil() as usize;
+        for k in 0..steps {
+            assert!(s.formation < 1.0, "formed after {k} of {steps} steps");
+            advance_formation(&props, r, r, mass, mass, dt, &mut s);
+        }
+        assert_eq!(s.formation, 1.0, "the fade is bounded in time");
+        let fn_at = |un: f64, s: &mut SmoothJointState| force(&props, r, r, &loaded_pair(un, 0.0), s).f[1];
+        let (u1, u2) = (2e-6, 7e-6);
+        let k = (fn_at(u2, &mut s) - fn_at(u1, &mut s)) / (u2 - u1);
+        let declared = props.kn_per_area * area;
+        assert!((k / declared - 1.0).abs() < 1e-9, "{k} vs {declared}");
+        // Steady, whatever the circles' overlap: a pair offset sideways by 0.05 mm, its
+        // circles overlapping by 3 µm (a fiftieth of the radius, where the old fade held
+        // the force at a fifth), carries the same k̄n·A·U_n.
+        let f_offset = force(&props, r, r, &loaded_pair(u2, 5e-5), &mut s).f[1];
+        assert!((f_offset / (declared * u2) - 1.0).abs() < 1e-9, "{f_offset}");
+        // Shear below the slip limit: k̄s·A per unit tangential displacement. Move j by
+        // 0.1 µm along the joint in one step (the kinematics carry it as du).
+        let mut k_shear = loaded_pair(u2, 0.0);
+        k_shear.du = [1e-7, 0.0];
+        let fs = force(&props, r, r, &k_shear, &mut s).f[0];
+        let ks = props.ks_per_area * area;
+        assert!((fs / (-ks * 1e-7) - 1.0).abs() < 1e-9, "{fs} vs {}", -ks * 1e-7);
+    }
+
+    #[test]
+    fn a_new_geometric_joint_starts_unloaded_and_a_cut_joint_at_full_stiffness() {
+        let s = rule_state(true);
+        assert_eq!(s.formation, 0.0);
+        let props = SmoothJointProps::from_mpa_per_mm(200.0, 50.0, 0.78);
+        let mut s2 = s;
+        assert_eq!(force(&props, 1.5e-4, 1.5e-4, &loaded_pair(5e-6, 0.0), &mut s2).f, [0.0, 0.0]);
+        let cut = JointRule::Plane {
+            point: [0.0, 1e-4],
+            normal: [0.0, 1.0],
+            joint: 0,
+        };
+        let s = cut.assign([0.0, 0.0], [0.0, 2e-4], 0, 0, [0.0, 1e-4]).unwrap();
+        assert_eq!(s.formation, 1.0);
+    }
+
+    /// The state a block-interface rule gives j (group 1, above) against i (group 0).
+    fn rule_state(_geometric: bool) -> SmoothJointState {
+        let rule = JointRule::BlockInterface {
+            upper: 1,
+            lower: 0,
+            profile: vec![[-1.0, 1.5e-4], [1.0, 1.5e-4]],
+            joint: 0,
+            window: 0.0,
+        };
+        rule.assign([0.0, 0.0], [0.0, 2.9e-4], 0, 1, [0.0, 1.45e-4]).unwrap()
     }
 }

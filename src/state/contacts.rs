@@ -19,6 +19,20 @@ pub struct SmoothJointState {
     /// through one assembly). See `laws::smooth_joint`.
     #[serde(default)]
     pub geometric: bool,
+    /// How far the joint's start-up fade has gone, 0 → 1 (`laws::smooth_joint::FORMATION_PERIODS`):
+    /// the normal stiffness is k̄n·A times this while a new contact forms, k̄n·A exactly
+    /// once it has formed.
+    #[serde(default = "formed")]
+    pub formation: f64,
+    /// U_n when the contact formed (shaped faces meet already interpenetrating), the part
+    /// of U_n that the formation fade lets in gradually; negative until the first step
+    /// measures it.
+    #[serde(default)]
+    pub preload: f64,
+}
+
+fn formed() -> f64 {
+    1.0
 }
 
 /// Contact bond state: a bond at the contact point that carries tension and forbids

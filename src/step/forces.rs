@@ -67,9 +67,15 @@ fn kinematics(p: &ParticleSet, i: usize, j: usize, dt: f64) -> PairKinematics {
 
 #[inline(always)]
 fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
+    apart_by(p, i, j, 0.0)
+}
+
+/// Whether the circles are apart by at least `gap`.
+#[inline(always)]
+fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
     let (pi, pj) = (p.pos[i], p.pos[j]);
     let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
-    let reach = p.radius[i] + p.radius[j];
+    let reach = p.radius[i] + p.radius[j] + gap;
     dx * dx + dy * dy >= reach * reach
 }
 
@@ -176,7 +182,12 @@ pub fn side_laws(
     for e in cs.smooth_joints.iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
         let (i, j) = (ct.i as usize, ct.j as usize);
-        if apart(p, i, j) {
+        let hold = if e.state.geometric {
+            laws::smooth_joint::HOLD_GAP * p.radius[i].min(p.radius[j])
+        } else {
+            0.0
+        };
+        if apart_by(p, i, j, hold) {
             e.alive = false;
             ct.law = Law::Open;
             ct.fs = 0.0;
@@ -199,13 +210,22 @@ pub fn side_laws(
             )
         };
         let (ri, rj) = (p.radius[i], p.radius[j]);
+        laws::smooth_joint::advance_formation(
+            props,
+            ri,
+            rj,
+            p.mass[i],
+            p.mass[j],
+            inp.dt,
+            &mut e.state,
+        );
         let mut r = laws::smooth_joint::force(props, ri, rj, &kin, &mut e.state);
         if !props.spin {
             r.mi = 0.0;
             r.mj = 0.0;
         }
         if inp.energy {
-            sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, kin.overlap, &e.state);
+            sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, &e.state);
         }
         sums.touching += 1;
         sums.dissipated += r.dissipated;
