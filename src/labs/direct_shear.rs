@@ -226,9 +226,10 @@ pub struct ShearSummary {
 }
 
 /// Above this inertial number the peak strength of a direct shear test is no longer the
-/// joint's: measured on planar and 25° saw-tooth genesis joints at draft over 0.05–2 m/s
-/// (docs/measurements.md, "Quasi-static loading"), the peak departs from its slow-shear
-/// value by more than 2% from about this value up.
+/// joint's alone. Measured on a planar genesis joint at draft, 1 MPa, 0.1–2 m/s (README,
+/// "Speed against accuracy"): against 0.1 m/s the filtered peak is +0.6% at I = 4.3·10⁻³,
+/// +1.1% at 1.1·10⁻² and +3.6% at 2.1·10⁻², so the flag, from 10⁻², sits on the safe side of
+/// the 2% crossing.
 pub const DYNAMIC_INERTIAL_NUMBER: f64 = 1e-2;
 
 /// The inertial number I = γ̇ d̄ √(ρ/σn) of shearing at `v` (m/s) across a band `band_m`
