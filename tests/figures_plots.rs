@@ -178,7 +178,8 @@ fn check_shear_curves(h: &[ShearRecord]) {
     assert!(tau.y_axes[0].label.contains("(MPa)"));
     // The peak marker sits on the peak the summary reports (the filtered curve's maximum,
     // docs/measurements.md), drawn red.
-    let m = shearbox::measure::shear_curve::measure(&shearbox::labs::direct_shear::curve_points(&h));
+    let m =
+        shearbox::measure::shear_curve::measure(&shearbox::labs::direct_shear::curve_points(&h));
     let peak = m.peak_shear_stress_mpa;
     assert_eq!(marker_x(&tau), m.shear_disp_at_peak_mm);
     let marker = tau
@@ -283,7 +284,11 @@ fn check_study_plots() {
 }
 
 fn marker_x(p: &Plot) -> f64 {
-    p.series.iter().find(|s| s.label.starts_with("Peak")).unwrap().points[0][0]
+    p.series
+        .iter()
+        .find(|s| s.label.starts_with("Peak"))
+        .unwrap()
+        .points[0][0]
 }
 
 #[test]

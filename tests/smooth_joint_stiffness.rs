@@ -76,7 +76,10 @@ fn a_held_joint_pair_has_exactly_the_declared_normal_stiffness() {
     let f1 = force_at(&mut sim, [0.0, 2.0 * R - u1]);
     let f2 = force_at(&mut sim, [0.0, 2.0 * R - u2]);
     let k = (f2 - f1) / (u2 - u1);
-    assert!((k / declared - 1.0).abs() < 1e-9, "stiffness {k} vs k̄n·A {declared}");
+    assert!(
+        (k / declared - 1.0).abs() < 1e-9,
+        "stiffness {k} vs k̄n·A {declared}"
+    );
     assert!((f2 / (declared * u2) - 1.0).abs() < 1e-9, "force {f2}");
 }
 
@@ -95,7 +98,10 @@ fn a_joint_contact_holds_over_its_end_band_and_lets_go_beyond_it() {
     assert!((sim.particles.force[1][1] / full - 1.0).abs() < 1e-9);
     // Apart by half the band: still the same joint force (U_n is the faces').
     let inside = force_at(&mut sim, [dx_for_gap(0.5 * HOLD_GAP * R), dy]);
-    assert!((inside / full - 1.0).abs() < 1e-9, "inside the band: {inside} vs {full}");
+    assert!(
+        (inside / full - 1.0).abs() < 1e-9,
+        "inside the band: {inside} vs {full}"
+    );
     // Beyond the band: the contact has ended.
     let beyond = force_at(&mut sim, [dx_for_gap(1.5 * HOLD_GAP * R), dy]);
     assert_eq!(beyond, 0.0);

@@ -45,9 +45,18 @@ fn read(path: &PathBuf) -> Result<Vec<ShearRecord>> {
         csv::Reader::from_path(&file).with_context(|| format!("cannot read {}", file.display()))?;
     for (k, row) in reader.deserialize::<Row>().enumerate() {
         let r = row.with_context(|| format!("{}: record {}", file.display(), k + 1))?;
-        let values = [r.shear_disp_mm, r.shear_stress_mpa, r.normal_disp_mm, r.normal_stress_mpa];
+        let values = [
+            r.shear_disp_mm,
+            r.shear_stress_mpa,
+            r.normal_disp_mm,
+            r.normal_stress_mpa,
+        ];
         if values.iter().any(|v| !v.is_finite()) {
-            bail!("{}: record {} holds a value that is not a finite number", file.display(), k + 1);
+            bail!(
+                "{}: record {} holds a value that is not a finite number",
+                file.display(),
+                k + 1
+            );
         }
         rows.push(ShearRecord {
             shear_disp_mm: r.shear_disp_mm,
@@ -60,8 +69,14 @@ fn read(path: &PathBuf) -> Result<Vec<ShearRecord>> {
     if rows.is_empty() {
         bail!("{}: no records", file.display());
     }
-    if rows.windows(2).any(|w| w[1].shear_disp_mm < w[0].shear_disp_mm) {
-        bail!("{}: shear_disp_mm must not decrease from one record to the next", file.display());
+    if rows
+        .windows(2)
+        .any(|w| w[1].shear_disp_mm < w[0].shear_disp_mm)
+    {
+        bail!(
+            "{}: shear_disp_mm must not decrease from one record to the next",
+            file.display()
+        );
     }
     Ok(rows)
 }

@@ -247,7 +247,8 @@ impl ShearSpec {
     /// layer of particles).
     pub fn shear_band_mm(&self) -> f64 {
         let ys = self.specimen.profile.points.iter().map(|p| p.1);
-        let amplitude = ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
+        let amplitude =
+            ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
         let d = 0.5 * (self.specimen.dmin_mm + self.specimen.dmax_mm);
         self.box_gap_mm + amplitude.max(0.0) + d
     }

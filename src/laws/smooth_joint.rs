@@ -534,7 +534,8 @@ mod tests {
             advance_formation(&props, r, r, mass, mass, dt, &mut s);
         }
         assert_eq!(s.formation, 1.0, "the fade is bounded in time");
-        let fn_at = |un: f64, s: &mut SmoothJointState| force(&props, r, r, &loaded_pair(un, 0.0), s).f[1];
+        let fn_at =
+            |un: f64, s: &mut SmoothJointState| force(&props, r, r, &loaded_pair(un, 0.0), s).f[1];
         let (u1, u2) = (2e-6, 7e-6);
         let k = (fn_at(u2, &mut s) - fn_at(u1, &mut s)) / (u2 - u1);
         let declared = props.kn_per_area * area;
@@ -543,14 +544,21 @@ mod tests {
         // circles overlapping by 3 µm (a fiftieth of the radius, where the old fade held
         // the force at a fifth), carries the same k̄n·A·U_n.
         let f_offset = force(&props, r, r, &loaded_pair(u2, 5e-5), &mut s).f[1];
-        assert!((f_offset / (declared * u2) - 1.0).abs() < 1e-9, "{f_offset}");
+        assert!(
+            (f_offset / (declared * u2) - 1.0).abs() < 1e-9,
+            "{f_offset}"
+        );
         // Shear below the slip limit: k̄s·A per unit tangential displacement. Move j by
         // 0.1 µm along the joint in one step (the kinematics carry it as du).
         let mut k_shear = loaded_pair(u2, 0.0);
         k_shear.du = [1e-7, 0.0];
         let fs = force(&props, r, r, &k_shear, &mut s).f[0];
         let ks = props.ks_per_area * area;
-        assert!((fs / (-ks * 1e-7) - 1.0).abs() < 1e-9, "{fs} vs {}", -ks * 1e-7);
+        assert!(
+            (fs / (-ks * 1e-7) - 1.0).abs() < 1e-9,
+            "{fs} vs {}",
+            -ks * 1e-7
+        );
     }
 
     #[test]
@@ -559,13 +567,18 @@ mod tests {
         assert_eq!(s.formation, 0.0);
         let props = SmoothJointProps::from_mpa_per_mm(200.0, 50.0, 0.78);
         let mut s2 = s;
-        assert_eq!(force(&props, 1.5e-4, 1.5e-4, &loaded_pair(5e-6, 0.0), &mut s2).f, [0.0, 0.0]);
+        assert_eq!(
+            force(&props, 1.5e-4, 1.5e-4, &loaded_pair(5e-6, 0.0), &mut s2).f,
+            [0.0, 0.0]
+        );
         let cut = JointRule::Plane {
             point: [0.0, 1e-4],
             normal: [0.0, 1.0],
             joint: 0,
         };
-        let s = cut.assign([0.0, 0.0], [0.0, 2e-4], 0, 0, [0.0, 1e-4]).unwrap();
+        let s = cut
+            .assign([0.0, 0.0], [0.0, 2e-4], 0, 0, [0.0, 1e-4])
+            .unwrap();
         assert_eq!(s.formation, 1.0);
     }
 
@@ -578,6 +591,7 @@ mod tests {
             joint: 0,
             window: 0.0,
         };
-        rule.assign([0.0, 0.0], [0.0, 2.9e-4], 0, 1, [0.0, 1.45e-4]).unwrap()
+        rule.assign([0.0, 0.0], [0.0, 2.9e-4], 0, 1, [0.0, 1.45e-4])
+            .unwrap()
     }
 }

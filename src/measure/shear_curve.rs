@@ -195,13 +195,19 @@ pub fn measure_with(c: &[CurvePoint], w: &Windows) -> CurveMetrics {
     let (k, &(peak, sigma_at_peak)) = f
         .iter()
         .enumerate()
-        .fold(None, |best: Option<(usize, &(f64, f64))>, (k, v)| match best {
-            Some((_, b)) if b.0 >= v.0 => best,
-            _ => Some((k, v)),
-        })
+        .fold(
+            None,
+            |best: Option<(usize, &(f64, f64))>, (k, v)| match best {
+                Some((_, b)) if b.0 >= v.0 => best,
+                _ => Some((k, v)),
+            },
+        )
         .expect("a non-empty record");
     m.peak_shear_stress_mpa = peak;
-    m.peak_shear_stress_raw_mpa = c.iter().map(|p| p.tau_mpa).fold(f64::NEG_INFINITY, f64::max);
+    m.peak_shear_stress_raw_mpa = c
+        .iter()
+        .map(|p| p.tau_mpa)
+        .fold(f64::NEG_INFINITY, f64::max);
     m.peak_index = k;
     let up = c[k].shear_mm;
     m.shear_disp_at_peak_mm = up;
@@ -303,8 +309,16 @@ mod tests {
             (tau, slope * (u - 0.2).max(0.0))
         });
         let m = measure(&c);
-        assert!((m.shear_disp_at_peak_mm - 1.0569).abs() < 0.011, "{}", m.shear_disp_at_peak_mm);
-        assert!((m.peak_dilation_deg - 30.0).abs() < 1e-9, "{}", m.peak_dilation_deg);
+        assert!(
+            (m.shear_disp_at_peak_mm - 1.0569).abs() < 0.011,
+            "{}",
+            m.shear_disp_at_peak_mm
+        );
+        assert!(
+            (m.peak_dilation_deg - 30.0).abs() < 1e-9,
+            "{}",
+            m.peak_dilation_deg
+        );
         let up = m.shear_disp_at_peak_mm;
         let mean = (slope * (up - 0.2) / up).atan().to_degrees();
         assert!((m.mean_dilation_to_peak_deg - mean).abs() < 1e-9);
@@ -320,7 +334,11 @@ mod tests {
             let tau = 1.5 * (1.0 - (-u / 0.4).exp()) - 0.2 * (u - 1.0).max(0.0).min(1.0);
             (tau, 0.05 * (u * 3.0).sin() + 0.1 * u)
         });
-        let short: Vec<CurvePoint> = full.iter().copied().filter(|p| p.shear_mm <= 3.0 + 1e-9).collect();
+        let short: Vec<CurvePoint> = full
+            .iter()
+            .copied()
+            .filter(|p| p.shear_mm <= 3.0 + 1e-9)
+            .collect();
         let (a, b) = (measure(&full), measure(&short));
         assert_eq!(a.peak_shear_stress_mpa, b.peak_shear_stress_mpa);
         assert_eq!(a.shear_disp_at_peak_mm, b.shear_disp_at_peak_mm);
@@ -342,13 +360,25 @@ mod tests {
         // whose least-squares slope is set by the climb.
         let climb = 2f64.to_radians().tan();
         let c = curve(151, 0.01, |u| {
-            let tau = if u <= 0.2 { 5.0 * u } else { 1.0 - 0.1 * (u - 0.2) };
-            let v = if u <= 0.1 { -0.1 * u } else { -0.01 + climb * (u - 0.1) };
+            let tau = if u <= 0.2 {
+                5.0 * u
+            } else {
+                1.0 - 0.1 * (u - 0.2)
+            };
+            let v = if u <= 0.1 {
+                -0.1 * u
+            } else {
+                -0.01 + climb * (u - 0.1)
+            };
             (tau, v)
         });
         let m = measure(&c);
         let from_zero = dilation_slope(&c, 0.0, 1.0).unwrap().atan().to_degrees();
         assert_eq!(m.peak_dilation_deg, from_zero);
-        assert!((m.peak_dilation_deg - 2.0).abs() < 1.0, "{}", m.peak_dilation_deg);
+        assert!(
+            (m.peak_dilation_deg - 2.0).abs() < 1.0,
+            "{}",
+            m.peak_dilation_deg
+        );
     }
 }

@@ -324,6 +324,10 @@ mod tests {
             history: vec![point(0.4, 1.4)],
             ..Default::default()
         });
-        assert_eq!(view.peak, Some((1.15, 0.22)), "a later raw sample does not override it");
+        assert_eq!(
+            view.peak,
+            Some((1.15, 0.22)),
+            "a later raw sample does not override it"
+        );
     }
 }
