@@ -178,8 +178,7 @@ fn check_shear_curves(h: &[ShearRecord]) {
     assert!(tau.y_axes[0].label.contains("(MPa)"));
     // The peak marker sits on the peak the summary reports (the filtered curve's maximum,
     // docs/measurements.md), drawn red.
-    let m =
-        shearbox::measure::shear_curve::measure(&shearbox::labs::direct_shear::curve_points(&h));
+    let m = shearbox::labs::direct_shear::curve_metrics(&h);
     let peak = m.peak_shear_stress_mpa;
     assert_eq!(marker_x(&tau), m.shear_disp_at_peak_mm);
     let marker = tau

@@ -116,12 +116,8 @@ pub(super) fn peak(h: &[ShearRecord]) -> Option<[f64; 2]> {
     if finite.is_empty() {
         return None;
     }
-    let m = curve_metrics(&finite);
+    let m = crate::labs::direct_shear::curve_metrics(&finite);
     Some([m.shear_disp_at_peak_mm, m.peak_shear_stress_mpa])
-}
-
-fn curve_metrics(h: &[ShearRecord]) -> crate::measure::shear_curve::CurveMetrics {
-    crate::measure::shear_curve::measure(&crate::labs::direct_shear::curve_points(h))
 }
 
 /// "Title: rest", or "Rest" without a title.

@@ -65,6 +65,13 @@ pub struct SpecimenSpec {
     pub seed: u64,
 }
 
+impl SpecimenSpec {
+    /// The mean particle diameter of the uniform size distribution.
+    pub fn mean_diameter_mm(&self) -> f64 {
+        0.5 * (self.dmin_mm + self.dmax_mm)
+    }
+}
+
 /// A jointed specimen, still in its genesis vessel(s).
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Specimen {

@@ -13,7 +13,7 @@ use super::servo::Servo;
 use crate::Simulation;
 use crate::genesis::GenesisReport;
 use crate::joints::assembly::{self, SpecimenSpec};
-use crate::measure::shear_curve::{self, CurvePoint};
+use crate::measure::shear_curve::{self, CurveMetrics, CurvePoint};
 use crate::state::Wall;
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -246,19 +246,16 @@ impl ShearSpec {
     /// (the layer of particles on each face: a planar joint with no gap still shears a
     /// layer of particles).
     pub fn shear_band_mm(&self) -> f64 {
-        let ys = self.specimen.profile.points.iter().map(|p| p.1);
-        let amplitude =
-            ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
-        let d = 0.5 * (self.specimen.dmin_mm + self.specimen.dmax_mm);
-        self.box_gap_mm + amplitude.max(0.0) + d
+        let p = &self.specimen.profile;
+        let amplitude = p.max_height_mm() - p.min_height_mm();
+        self.box_gap_mm + amplitude.max(0.0) + self.specimen.mean_diameter_mm()
     }
 
     pub fn inertial_number(&self) -> f64 {
-        let d = 0.5 * (self.specimen.dmin_mm + self.specimen.dmax_mm) * 1e-3;
         inertial_number(
             self.shear_velocity_m_s,
             self.shear_band_mm() * 1e-3,
-            d,
+            self.specimen.mean_diameter_mm() * 1e-3,
             self.normal_stress_mpa * 1e6,
             self.specimen.material.density_kg_m3,
         )
@@ -528,6 +525,12 @@ impl DirectShear {
     }
 }
 
+/// The curve's numbers of a history by the summary's definitions (`measure::shear_curve`):
+/// what the summary, the figures, the workbench and the calibration all read.
+pub fn curve_metrics(h: &[ShearRecord]) -> CurveMetrics {
+    shear_curve::measure(&curve_points(h))
+}
+
 /// The points of a history as the curve measurements take them.
 pub fn curve_points(h: &[ShearRecord]) -> Vec<CurvePoint> {
     h.iter()
@@ -575,7 +578,7 @@ pub fn summarise(
             .push("the run stopped before the maximum shear displacement: partial results".into());
     }
     let Some(last) = h.last() else { return s };
-    let m = shear_curve::measure(&curve_points(h));
+    let m = curve_metrics(h);
     s.peak_shear_stress_mpa = m.peak_shear_stress_mpa;
     s.peak_shear_stress_raw_mpa = m.peak_shear_stress_raw_mpa;
     s.shear_disp_at_peak_mm = m.shear_disp_at_peak_mm;

@@ -55,11 +55,7 @@ pub struct JointIteration {
 /// System shear stiffness: the secant of τ against shear displacement to half the peak,
 /// by the run summary's own definition (`measure::shear_curve`).
 pub fn shear_stiffness(h: &[ShearRecord]) -> f64 {
-    curve(h).shear_stiffness_mpa_per_mm
-}
-
-fn curve(h: &[ShearRecord]) -> crate::measure::shear_curve::CurveMetrics {
-    crate::measure::shear_curve::measure(&super::direct_shear::curve_points(h))
+    super::direct_shear::curve_metrics(h).shear_stiffness_mpa_per_mm
 }
 
 /// Friction angle of a cohesionless envelope τ = σn tan φ through the origin (least
@@ -106,7 +102,7 @@ pub fn measure(
     let mut ks_sys = 0.0;
     for &sn in normal_stresses {
         let h = shear_test(base, specimen, props, sn)?;
-        let peak = curve(&h).peak_shear_stress_mpa;
+        let peak = super::direct_shear::curve_metrics(&h).peak_shear_stress_mpa;
         if (sn - 1.0).abs() < 1e-9 || ks_sys == 0.0 {
             // The study reads the shear stiffness at 1 MPa (or the first stress given).
             ks_sys = shear_stiffness(&h);

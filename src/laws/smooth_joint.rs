@@ -525,7 +525,7 @@ mod tests {
         let r = 1.5e-4;
         let area = props.area(r, r);
         let mass = 2650.0 * std::f64::consts::PI * r * r * THICKNESS_M;
-        let mut s = rule_state(true);
+        let mut s = rule_state();
         let dt = 1e-8;
         let period = 2.0 * std::f64::consts::PI * (0.5 * mass / (props.kn_per_area * area)).sqrt();
         let steps = (FORMATION_PERIODS * period / dt).ceil() as usize;
@@ -563,7 +563,7 @@ mod tests {
 
     #[test]
     fn a_new_geometric_joint_starts_unloaded_and_a_cut_joint_at_full_stiffness() {
-        let s = rule_state(true);
+        let s = rule_state();
         assert_eq!(s.formation, 0.0);
         let props = SmoothJointProps::from_mpa_per_mm(200.0, 50.0, 0.78);
         let mut s2 = s;
@@ -583,7 +583,7 @@ mod tests {
     }
 
     /// The state a block-interface rule gives j (group 1, above) against i (group 0).
-    fn rule_state(_geometric: bool) -> SmoothJointState {
+    fn rule_state() -> SmoothJointState {
         let rule = JointRule::BlockInterface {
             upper: 1,
             lower: 0,

@@ -22,8 +22,7 @@ impl RunResult {
     }
 
     pub fn mean_diameter_mm(&self) -> f64 {
-        let s = &self.run.spec.specimen;
-        0.5 * (s.dmin_mm + s.dmax_mm)
+        self.run.spec.specimen.mean_diameter_mm()
     }
 }
 

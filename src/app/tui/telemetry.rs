@@ -329,7 +329,7 @@ pub fn shear_peak(h: &[ShearRecord]) -> Option<(f64, f64)> {
     if h.is_empty() {
         return None;
     }
-    let m = shearbox::measure::shear_curve::measure(&shearbox::labs::direct_shear::curve_points(h));
+    let m = shearbox::labs::direct_shear::curve_metrics(h);
     Some((m.peak_shear_stress_mpa, m.shear_disp_at_peak_mm))
 }
 
