@@ -1,9 +1,9 @@
-//! The study's figures of a run (paper.md §9), written as PNG (and one GIF) into an output
-//! folder: shear stress and normal displacement against shear displacement (Figs. 14/18),
-//! Fig. 22's stress, dilation and cumulative cracks on one shear-displacement axis with
-//! model snapshots, single frames, an animation; and for a study of several runs, the
-//! curves per normal stress, the peak-strength envelope against the criteria (Figs.
-//! 16/20) and the peak dilation against Barton–Choubey's (Fig. 21).
+//! The study's figures of a run (docs/model.md, "Study findings and figures"), written as
+//! PNG (and one GIF) into an output folder: shear stress and normal displacement against
+//! shear displacement (Figs. 14/18), Fig. 22's stress, dilation and cumulative cracks on
+//! one shear-displacement axis with model snapshots, single frames, an animation; and for a
+//! study of several runs, the curves per normal stress, the peak-strength envelope against
+//! the criteria (Figs. 16/20) and the peak dilation against Barton–Choubey's (Fig. 21).
 //!
 //! Builders return `render` values (a `Plot` or a `Figure`), so the binary and the TUI can
 //! show or compose them; the `write_*` functions render them and return the path written.

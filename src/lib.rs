@@ -1,8 +1,11 @@
 //! Shearbox: a 2D bonded-particle DEM engine for numerical direct shear tests on rock joints.
 //!
 //! Layers, each importing only those above it in this list: `state` (plain data) →
-//! `laws` (contact and bond laws) → `step` (the pipeline). `criteria` and `joints`
-//! (profiles, roughness) are pure functions that import nothing of the engine.
+//! `laws` (contact and bond laws) → `step` (the pipeline). `criteria` is pure functions
+//! that import nothing else of the crate. The profile side of `joints` (profiles, file
+//! format, roughness, generators, the JRC classes, the shipped profiles) imports nothing of
+//! the engine either (`joints::generate` uses only `rng`), but `joints::assembly`, which
+//! builds the jointed specimen, uses `genesis`, `laws`, `material`, `state` and `step`.
 
 pub mod assets;
 pub mod bench;

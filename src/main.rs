@@ -1,5 +1,7 @@
 //! The `shearbox` binary: command-line front end, batch runs and the terminal workbench.
-//! It is the only place that knows the engine, the `render` crate and the `ui` crate.
+//! It joins the engine library, the `render` crate and the `ui` crate, and is the only
+//! user of `ui`. The library uses `render` too (`figures`, `snapshot`, `study::figures`,
+//! behind the `figures` feature); neither `render` nor `ui` depends on the engine.
 
 mod app;
 

@@ -1,7 +1,8 @@
-//! Engine state → `render`'s draw list (paper.md §9, Figs. 5, 10 and 22): particles by
-//! block, force chains between centres with width ∝ force, intact parallel bonds, cracks
-//! (red tensile, blue shear), smooth-joint contacts as short green segments along the
-//! joint, and the rig's walls. World units become millimetres, y up.
+//! Engine state → `render`'s draw list (docs/model.md, "Study findings and figures"; Figs.
+//! 5, 10 and 22): particles by block, force chains between centres with width ∝ force,
+//! intact parallel bonds, cracks (red tensile, blue shear), smooth-joint contacts as short
+//! green segments along the joint, and the rig's walls. World units become millimetres,
+//! y up.
 //!
 //! One pass per list and no allocation per particle, so a 150 000-particle sample makes a
 //! frame in milliseconds; a zoomed view keeps only what reaches into its window, which
@@ -330,7 +331,8 @@ fn contact_point(p: &ParticleSet, i: usize, j: usize) -> ([f64; 2], [f64; 2]) {
 }
 
 /// Smooth-joint contacts, each a segment along its joint plane (perpendicular to the
-/// stored joint normal) as wide as the joint's cross-section 2R̄ (paper.md §2).
+/// stored joint normal) as wide as the joint's cross-section 2R̄ (docs/model.md, "Smooth
+/// joint").
 fn smooth_joints(sim: &Simulation, keep: Keep) -> Vec<Segment> {
     let p = &sim.particles;
     let cs = &sim.contacts;

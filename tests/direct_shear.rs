@@ -47,7 +47,8 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     // μ_j = SJ_FRICTION (0.75). Once sliding, every smooth joint sits on its Coulomb limit
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
     // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
-    // unloaded, so it ripples by a few per cent (measured 1.00 μ_j here).
+    // unloaded, so it ripples by a few per cent: asserted within 7% of μ_j (measured
+    // 1.00 μ_j here).
     assert!(
         (plateau / SJ_FRICTION - 1.0).abs() < 0.07,
         "plateau τ/σn = {plateau}"
@@ -137,9 +138,10 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
 fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     let (h, s) = run("sawtooth15-genesis", 1.0, 1.5, |_| {});
     // Patton: τ = σn tan(φμ + i) with the joint's own basic friction. The planar test above
-    // mobilises about 0.93 μ_j; take φμ = atan(0.93 × 0.7504) = 34.91°, i = 15°:
-    // τ = tan(49.91°) = 1.187 MPa. Coarse teeth of three disks' height and the ripple allow
-    // 15%.
+    // asserts a plateau within 7% of μ_j (measured 1.00 μ_j); this one takes the low end of
+    // that band, 0.93 μ_j: φμ = atan(0.93 × 0.7504) = 34.91°, i = 15°:
+    // τ = tan(49.91°) = 1.188 MPa (with 1.00 μ_j, tan(51.88°) = 1.275 MPa, inside the band
+    // below). Coarse teeth of three disks' height and the ripple allow 15%.
     let patton = (0.93 * SJ_FRICTION).atan().to_degrees() + 15.0;
     let patton = patton.to_radians().tan();
     let plateau = mean(&h, 0.5, 1.5, |r| r.shear_stress_mpa);
@@ -179,7 +181,7 @@ fn sawtooth15_shears_asperities_off_at_high_normal_stress() {
 fn constant_normal_stiffness_raises_the_normal_stress_with_dilation() {
     let k = 5.0;
     let (h, _) = run("sawtooth15-genesis", 1.0, 1.2, |s| {
-        s.test.loading = "cns".into();
+        s.test.loading = shearbox::scene::Loading::Cns;
         s.test.cns_stiffness_mpa_per_mm = k;
     });
     let last = h.last().unwrap();

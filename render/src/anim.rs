@@ -1,6 +1,6 @@
-//! Animated GIFs of model frames (crack growth during shear, paper.md §9), written
-//! atomically. Frames are rendered and encoded one at a time, so a long animation costs the
-//! memory of one frame, not of all of them.
+//! Animated GIFs of model frames (crack growth during shear; docs/model.md, "Study findings
+//! and figures"), written atomically. Frames are rendered and encoded one at a time, so a
+//! long animation costs the memory of one frame, not of all of them.
 
 use std::io::Write;
 use std::path::Path;

@@ -1,9 +1,9 @@
 //! A synthetic whole-sample frame and a timing harness for it, public so that the main
 //! binary's `shearbox bench` can report rendering cost next to the engine's step cost.
 //!
-//! The scene is shaped like the study's direct-shear sample (paper.md §5): a dense random
-//! packing in 100 mm × 40 mm with a saw-tooth joint at mid-height, two force chains per
-//! particle, a few thousand cracks near the joint and the shear-box walls.
+//! The scene is shaped like the study's direct-shear sample (docs/model.md, "Direct shear
+//! rig"): a dense random packing in 100 mm × 40 mm with a saw-tooth joint at mid-height, two
+//! force chains per particle, a few thousand cracks near the joint and the shear-box walls.
 
 use std::f64::consts::PI;
 use std::time::Instant;

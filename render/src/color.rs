@@ -1,6 +1,6 @@
 //! Colours: straight (not premultiplied) sRGB with alpha, written "#rrggbb" or "#rrggbbaa" in
-//! scene files. The named colours follow the study's figures (paper.md §9): tensile cracks red,
-//! shear cracks blue, smooth joints green.
+//! scene files. The named colours follow the study's figures (docs/model.md, "Study findings
+//! and figures"): tensile cracks red, shear cracks blue, smooth joints green.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -21,11 +21,11 @@ impl Color {
     pub const GREY: Color = Color::rgb(128, 128, 128);
     /// Grid lines: visible in print, quiet next to data.
     pub const LIGHT_GREY: Color = Color::rgb(225, 225, 225);
-    /// Tensile cracks (paper.md §9: red).
+    /// Tensile cracks (docs/model.md, "Study findings and figures": red).
     pub const TENSILE_RED: Color = Color::rgb(220, 20, 20);
-    /// Shear cracks (paper.md §9: blue).
+    /// Shear cracks (docs/model.md, "Study findings and figures": blue).
     pub const SHEAR_BLUE: Color = Color::rgb(20, 60, 230);
-    /// Smooth joint contacts (paper.md §9: green).
+    /// Smooth joint contacts (docs/model.md, "Study findings and figures": green).
     pub const SMOOTH_JOINT_GREEN: Color = Color::rgb(0, 150, 40);
     /// Compressive contact forces: black chains as in PFC2D plots.
     pub const COMPRESSION: Color = Color::rgb(20, 20, 20);

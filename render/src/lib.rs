@@ -1,6 +1,7 @@
 //! Turns plain draw lists (disks, segments, plot series, text) into PNG images and GIF
 //! animations. It knows nothing of the DEM engine: the engine's snapshot layer builds a
-//! [`ModelFrame`] or a [`Plot`], this crate draws it (paper.md §9 lists the figures).
+//! [`ModelFrame`] or a [`Plot`], this crate draws it (docs/model.md, "Study findings and
+//! figures", lists the figures).
 //!
 //! Everything is deterministic (same input, same bytes), non-finite primitives are skipped
 //! rather than fatal, and sizes are checked with errors that name the field.

@@ -8,15 +8,17 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use shearbox::labs::direct_shear::{DirectShear, Phase};
+use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSpec};
+use shearbox::labs::limits;
 use shearbox::output;
 use shearbox::scene::{Overrides, Quality, Scene};
 
 use super::cli::{ResumeArgs, RunArgs};
 use super::run_outputs::{Outputs, write_results};
 
-/// A scene with the command line's overrides applied and checked.
-pub fn load_scene(args: &RunArgs) -> Result<Scene> {
+/// A scene with the command line's overrides applied, and the lab spec it resolves to (the
+/// one check of the scene, `Scene::resolve`).
+pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
     let mut scene = Scene::load(&args.scene)?;
     let quality = match &args.quality {
         None => None,
@@ -25,15 +27,26 @@ pub fn load_scene(args: &RunArgs) -> Result<Scene> {
                 .with_context(|| format!("--quality {q}: must be draft, standard or paper"))?,
         ),
     };
-    if let Some(s) = args.normal_stress
-        && !(s.is_finite() && s > 0.0)
-    {
-        bail!("--normal-stress {s}: must be a positive stress in MPa");
-    }
-    if let Some(m) = args.max_shear_mm
-        && !(m.is_finite() && m > 0.0)
-    {
-        bail!("--max-shear-mm {m}: must be a positive displacement in mm");
+    // The flags are checked against the schema's ranges here only so the message names
+    // the flag; the scene's own check follows.
+    for (flag, v, range) in [
+        (
+            "--normal-stress",
+            args.normal_stress,
+            limits::NORMAL_STRESS_MPA,
+        ),
+        ("--max-shear-mm", args.max_shear_mm, limits::MAX_SHEAR_MM),
+        (
+            "--checkpoint-every",
+            args.checkpoint_every,
+            limits::CHECKPOINT_EVERY_MM,
+        ),
+    ] {
+        if let Some(v) = v
+            && let Err(why) = range.check(v)
+        {
+            bail!("{flag} {v}: {why}");
+        }
     }
     scene.apply(&Overrides {
         normal_stress_mpa: args.normal_stress,
@@ -43,8 +56,8 @@ pub fn load_scene(args: &RunArgs) -> Result<Scene> {
         figures: args.figures.then_some(true),
         checkpoint_every_mm: args.checkpoint_every,
     });
-    scene.resolve(&args.scene)?;
-    Ok(scene)
+    let spec = scene.resolve(&args.scene)?;
+    Ok((scene, spec))
 }
 
 pub fn out_dir(args: &RunArgs, scene: &Scene) -> PathBuf {
@@ -63,9 +76,8 @@ fn interrupt_flag() -> Result<Arc<AtomicBool>> {
 }
 
 pub fn batch(args: RunArgs) -> Result<()> {
-    let scene = load_scene(&args)?;
+    let (scene, spec) = load_scene(&args)?;
     let dir = out_dir(&args, &scene);
-    let spec = scene.resolve(&args.scene)?;
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     output::atomic_write(&dir.join("scene.toml"), toml::to_string(&scene)?.as_bytes())?;
     let stop = interrupt_flag()?;

@@ -48,7 +48,7 @@ pub fn home() -> Result<()> {
 /// `shearbox run SCENE`: the run screen, straight away. The scene and the overrides are
 /// checked before the terminal is touched, so a mistake prints as a plain error.
 pub fn run(args: RunArgs) -> Result<()> {
-    let scene = load_scene(&args)?;
+    let (scene, _) = load_scene(&args)?;
     let dir = out_dir(&args, &scene);
     open(Some(Launch::new(scene, args.scene.clone(), dir)))
 }

@@ -1,4 +1,5 @@
-//! Barton & Choubey (1977) peak strength and peak dilation (paper.md §8):
+//! Barton & Choubey (1977) peak strength and peak dilation (docs/model.md, "Shear
+//! strength criteria"):
 //!
 //! τ = σn·tan(φr + JRC·log10(JCS/σn)),
 //! d_n = (1/M)·JRC·log10(JCS/σn), M = JRC/(12·log10(JCS/σn)) + 0.70.

@@ -1,4 +1,5 @@
-//! Ladanyi & Archambault (1969) with Fairhurst's parabolic intact strength (paper.md §8):
+//! Ladanyi & Archambault (1969) with Fairhurst's parabolic intact strength (docs/model.md,
+//! "Shear strength criteria"):
 //!
 //! τ = [σn(1 − a_s)(v̇ + tan φμ) + a_s·S_R] / [1 − (1 − a_s)·v̇·tan φμ],
 //! a_s = 1 − (1 − σn/σT)^k1 (sheared area ratio), v̇ = (1 − σn/σT)^k2·tan i (dilation rate),

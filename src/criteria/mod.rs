@@ -1,5 +1,6 @@
-//! Shear strength criteria for rock joints (paper.md §8) and the envelope fits the study
-//! needs. Pure functions in MPa and degrees; nothing of the engine is imported.
+//! Shear strength criteria for rock joints (docs/model.md, "Shear strength criteria") and
+//! the envelope fits the study needs. Pure functions in MPa and degrees; nothing of the
+//! engine is imported.
 //!
 //! Conventions for the limits, shared by all criteria:
 //! - σn < 0 (tension across the joint) is an error: none of the criteria covers it.

@@ -1,4 +1,4 @@
-//! Patton's (1966) bilinear criterion (paper.md §8):
+//! Patton's (1966) bilinear criterion (docs/model.md, "Shear strength criteria"):
 //! τ = σn·tan(φμ + i) for σn < σT (sliding over the asperities),
 //! τ = c_j + σn·tan φr for σn ≥ σT (shearing through them).
 

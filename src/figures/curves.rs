@@ -1,6 +1,6 @@
-//! Shear stress and normal displacement against shear displacement (paper.md §9, Figs. 14
-//! and 18): two panels side by side, so each curve gets the full height and neither axis
-//! needs to line up with the other's tick labels.
+//! Shear stress and normal displacement against shear displacement (docs/model.md, "Study
+//! findings and figures"; Figs. 14 and 18): two panels side by side, so each curve gets the
+//! full height and neither axis needs to line up with the other's tick labels.
 
 use shearbox_render::{
     Color, Dash, Figure, FigureRow, LegendPlacement, MarkerShape, Panel, Plot, Series, series_color,

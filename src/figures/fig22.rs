@@ -1,7 +1,8 @@
-//! The study's Fig. 22 (paper.md §9): shear stress, normal displacement and the cumulative
-//! tensile and shear crack counts on one shear-displacement axis (three y axes), with
-//! snapshots of the model below, their shear displacements marked on the stress curve —
-//! so a reader sees where asperity damage starts and how fast it grows after the peak.
+//! The study's Fig. 22 (docs/model.md, "Study findings and figures"): shear stress, normal
+//! displacement and the cumulative tensile and shear crack counts on one shear-displacement
+//! axis (three y axes), with snapshots of the model below, their shear displacements marked
+//! on the stress curve — so a reader sees where asperity damage starts and how fast it
+//! grows after the peak.
 
 use shearbox_render::{
     Axis, Color, Dash, Figure, FigureRow, LegendPlacement, MarkerShape, ModelFrame, Panel,

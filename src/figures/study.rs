@@ -1,6 +1,7 @@
 //! Plots of a study of several runs: the peak strength envelope against the criteria
-//! (paper.md §9, Figs. 16/20) and the peak dilation angle measured against Barton and
-//! Choubey's prediction (Fig. 21), both against the normal stress from the origin.
+//! (docs/model.md, "Study findings and figures"; Figs. 16/20) and the peak dilation angle
+//! measured against Barton and Choubey's prediction (Fig. 21), both against the normal
+//! stress from the origin.
 
 use shearbox_render::{Color, Dash, MarkerShape, Plot, Series, series_color};
 
@@ -77,7 +78,8 @@ pub fn peak_envelope(
 }
 
 /// Peak dilation angle against normal stress: the model's (from the slope of normal
-/// against shear displacement at the peak) and Barton–Choubey's d_n (paper.md §8).
+/// against shear displacement at the peak) and Barton–Choubey's d_n (docs/model.md, "Shear
+/// strength criteria").
 pub fn peak_dilation(
     measured: &[(f64, f64)],
     predicted: &[(f64, f64)],

@@ -1,7 +1,7 @@
-//! Sample genesis after Potyondy & Cundall (2004), as the study applies it (paper.md §4):
-//! fill a vessel of frictionless walls with disks at a target porosity, let them
-//! rearrange, scale radii to a small isotropic stress measured in measurement circles,
-//! eliminate floaters, then install bonds where disks touch.
+//! Sample genesis after Potyondy & Cundall (2004), as the study applies it (docs/model.md,
+//! "Specimen genesis"): fill a vessel of frictionless walls with disks at a target
+//! porosity, let them rearrange, scale radii to a small isotropic stress measured in
+//! measurement circles, eliminate floaters, then install bonds where disks touch.
 
 pub mod bonding;
 pub mod floaters;

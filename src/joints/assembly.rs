@@ -1,5 +1,5 @@
 //! The jointed specimen of a direct shear test, built by one of the study's three
-//! methods (paper.md §1):
+//! methods (docs/model.md, "Joint methods"):
 //! 1. bond removal: one bonded assembly, no bonds within a band along the joint trace,
 //!    the band's particles nearly frictionless;
 //! 2. smooth joint in one assembly: contacts whose centres straddle the trace when they

@@ -59,7 +59,7 @@ pub fn planar(length_mm: f64, spacing_mm: f64) -> Result<Profile, ProfileError> 
     })
 }
 
-/// A symmetric triangular saw-tooth (paper.md §7).
+/// A symmetric triangular saw-tooth (docs/model.md, "Joint profiles").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SawTooth {
     /// Base angle θ = asperity inclination i, degrees in (0, 90).

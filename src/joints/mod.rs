@@ -1,5 +1,6 @@
 //! Joint profiles: the file format, the geometry the engine asks of a profile, roughness
-//! (Z2 and JRC), generators, and the profiles shipped in `profiles/` (paper.md §7).
+//! (Z2 and JRC), generators, and the profiles shipped in `profiles/` (docs/model.md,
+//! "Joint profiles").
 
 pub mod assembly;
 pub mod builtin;

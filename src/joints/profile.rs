@@ -220,8 +220,8 @@ impl Profile {
     }
 
     /// Upward unit normal (n_x, n_y) = (−s, 1)/√(1 + s²) of the local segment, s its slope.
-    /// In the smooth-joint convention n̂_j = (sin θ_p, cos θ_p) (paper.md §2) this is the
-    /// dip θ_p = −atan(s).
+    /// In the smooth-joint convention n̂_j = (sin θ_p, cos θ_p) (docs/model.md, "Smooth
+    /// joint") this is the dip θ_p = −atan(s).
     pub fn unit_normal_at(&self, x_mm: f64) -> (f64, f64) {
         let a = self.slope_at(x_mm).atan();
         (-a.sin(), a.cos())

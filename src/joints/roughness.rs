@@ -1,4 +1,5 @@
-//! Roughness of a profile: Z2 and the JRC correlations (paper.md §7, jrc-targets.md).
+//! Roughness of a profile: Z2 and the JRC correlations (docs/model.md, "Joint profiles";
+//! jrc-targets.md).
 //!
 //! Z2 = √(mean((dy/dx)²)) over the segments of the profile resampled at 0.5 mm, the
 //! spacing at which Barton & Choubey's profiles were digitised and both correlations fitted.

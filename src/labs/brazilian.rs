@@ -1,6 +1,6 @@
 //! The Brazilian disc test: a bonded disc squeezed between two flat platens;
 //! σ_t = 2 F_peak / (π D t). Its ratio σc/σt is the n the Ladanyi–Archambault criterion
-//! needs (paper.md §8).
+//! needs (docs/model.md, "Shear strength criteria").
 
 use std::time::Instant;
 

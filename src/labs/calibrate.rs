@@ -1,9 +1,9 @@
 //! Automatic inverse calibration of the bonded-particle micro-properties against a rock's
-//! UCS, E and ν, in the order the study follows (paper.md §3, after Potyondy & Cundall):
-//! moduli for E, stiffness ratios for ν, bond strengths for UCS. Each iteration runs the
-//! uniaxial test on several seeds and updates all three groups from the seed means;
-//! E scales linearly with the moduli, UCS nearly linearly with the strengths, and ν is
-//! found by a secant search on the logarithm of the stiffness ratio.
+//! UCS, E and ν, in the order the study follows (docs/model.md, "Rock calibration"; after
+//! Potyondy & Cundall): moduli for E, stiffness ratios for ν, bond strengths for UCS. Each
+//! iteration runs the uniaxial test on several seeds and updates all three groups from the
+//! seed means; E scales linearly with the moduli, UCS nearly linearly with the strengths,
+//! and ν is found by a secant search on the logarithm of the stiffness ratio.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,14 +1,16 @@
-//! The direct shear rig of the study (paper.md §5, Fig. 2): a fixed lower box, an upper
-//! box pushed sideways at a set velocity, the top platen under servo control holding the
-//! normal stress (constant normal load) or letting it rise with dilation at a set
-//! stiffness (constant normal stiffness). A test is a resumable state machine: `advance`
-//! steps it, and the whole struct is serde, so a run can be checkpointed and resumed.
+//! The direct shear rig of the study (docs/model.md, "Direct shear rig"; Fig. 2): a fixed
+//! lower box, an upper box pushed sideways at a set velocity, the top platen under servo
+//! control holding the normal stress (constant normal load) or letting it rise with
+//! dilation at a set stiffness (constant normal stiffness). A test is a resumable state
+//! machine: `advance` steps it, and the whole struct is serde, so a run can be checkpointed
+//! and resumed.
 
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
 use super::common::{LabError, invalid};
+use super::limits;
 use super::servo::Servo;
 use crate::Simulation;
 use crate::genesis::GenesisReport;
@@ -49,51 +51,49 @@ fn auto_timestep() -> crate::TimeStep {
 
 impl ShearSpec {
     pub fn validate(&self) -> Result<(), LabError> {
-        let s = self.normal_stress_mpa;
-        if !(s.is_finite() && s > 0.0 && s <= 200.0) {
-            return Err(invalid("normal_stress_mpa", s, "must lie in (0, 200] MPa"));
-        }
-        let v = self.shear_velocity_m_s;
-        if !(v.is_finite() && v > 0.0 && v <= 100.0) {
-            return Err(invalid("shear_velocity_m_s", v, "must lie in (0, 100] m/s"));
-        }
-        let m = self.max_shear_mm;
-        if !(m.is_finite() && m > 0.0 && m <= 0.5 * self.specimen.length_mm) {
-            return Err(invalid(
-                "max_shear_mm",
-                m,
-                "must be positive and at most half the specimen length",
-            ));
-        }
-        let r = self.record_every_mm;
-        if !(r.is_finite() && r > 0.0 && r <= m) {
-            return Err(invalid(
-                "record_every_mm",
-                r,
-                "must be positive and at most max_shear_mm",
-            ));
-        }
-        let g = self.box_gap_mm;
-        if !(g.is_finite() && g >= 0.0 && g < 0.25 * self.specimen.height_mm) {
-            return Err(invalid(
-                "box_gap_mm",
-                g,
-                "must be ≥ 0 and below a quarter of the specimen height",
-            ));
-        }
-        if !(self.damping >= 0.0 && self.damping < 1.0) {
-            return Err(invalid("damping", self.damping, "must lie in [0, 1)"));
-        }
+        let check = |field: &'static str, v: f64, range: limits::Range| {
+            range
+                .check(v)
+                .map(|_| ())
+                .map_err(|why| invalid(field, v, &why))
+        };
+        check(
+            "normal_stress_mpa",
+            self.normal_stress_mpa,
+            limits::NORMAL_STRESS_MPA,
+        )?;
+        check(
+            "shear_velocity_m_s",
+            self.shear_velocity_m_s,
+            limits::SHEAR_VELOCITY_M_S,
+        )?;
+        let half = 0.5 * self.specimen.length_mm;
+        check(
+            "max_shear_mm",
+            self.max_shear_mm,
+            limits::MAX_SHEAR_MM.up_to(half),
+        )?;
+        check(
+            "record_every_mm",
+            self.record_every_mm,
+            limits::RECORD_EVERY_MM.up_to(self.max_shear_mm),
+        )?;
+        let quarter = 0.25 * self.specimen.height_mm;
+        check(
+            "box_gap_mm",
+            self.box_gap_mm,
+            limits::BOX_GAP_MM.up_to(quarter),
+        )?;
+        check("damping", self.damping, limits::DAMPING)?;
         if let NormalLoading::Cns {
             stiffness_mpa_per_mm: k,
         } = self.loading
-            && !(k.is_finite() && (0.0..=1e4).contains(&k))
         {
-            return Err(invalid(
+            check(
                 "cns_stiffness_mpa_per_mm",
                 k,
-                "must lie in [0, 10000] MPa/mm",
-            ));
+                limits::CNS_STIFFNESS_MPA_PER_MM,
+            )?;
         }
         Ok(())
     }

@@ -1,8 +1,9 @@
-//! Smooth-joint calibration against a sawn planar joint (paper.md §6, Table 3): the SJ
-//! normal stiffness from the system normal stiffness of the normal deformability test,
-//! the SJ shear stiffness from the system shear stiffness of a planar direct shear test,
-//! and the SJ friction from the friction angle of planar tests at several normal stresses.
-//! Each group is updated from its own measurement; the loop ends when all three match.
+//! Smooth-joint calibration against a sawn planar joint (docs/model.md, "Smooth-joint
+//! calibration"; Table 3): the SJ normal stiffness from the system normal stiffness of the
+//! normal deformability test, the SJ shear stiffness from the system shear stiffness of a
+//! planar direct shear test, and the SJ friction from the friction angle of planar tests at
+//! several normal stresses. Each group is updated from its own measurement; the loop ends
+//! when all three match.
 
 use serde::{Deserialize, Serialize};
 
@@ -94,18 +95,30 @@ pub fn measure(
     props: SmoothJointProps,
     normal_stresses: &[f64],
 ) -> Result<JointMeasurement, LabError> {
+    use rayon::prelude::*;
     let mut nd = normal.clone();
     nd.specimen.smooth_joint = props;
-    let k_sys =
-        normal_deformability::run_on(&nd, specimen.clone())?.system_normal_stiffness_mpa_per_mm;
+    // The five tests share nothing but the specimen they copy, and one DEM run scales
+    // poorly over cores at these sizes, so the tests themselves run side by side; each
+    // is deterministic on its own, so the result does not depend on the thread count.
+    let (normal_test, histories) = rayon::join(
+        || normal_deformability::run_on(&nd, specimen.clone()),
+        || {
+            normal_stresses
+                .par_iter()
+                .map(|&sn| shear_test(base, specimen, props, sn))
+                .collect::<Result<Vec<_>, LabError>>()
+        },
+    );
+    let k_sys = normal_test?.system_normal_stiffness_mpa_per_mm;
+    let histories = histories?;
     let mut peaks = Vec::new();
     let mut ks_sys = 0.0;
-    for &sn in normal_stresses {
-        let h = shear_test(base, specimen, props, sn)?;
-        let peak = super::direct_shear::curve_metrics(&h).peak_shear_stress_mpa;
+    for (&sn, h) in normal_stresses.iter().zip(&histories) {
+        let peak = super::direct_shear::curve_metrics(h).peak_shear_stress_mpa;
         if (sn - 1.0).abs() < 1e-9 || ks_sys == 0.0 {
             // The study reads the shear stiffness at 1 MPa (or the first stress given).
-            ks_sys = shear_stiffness(&h);
+            ks_sys = shear_stiffness(h);
         }
         peaks.push((sn, peak));
     }

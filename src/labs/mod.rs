@@ -8,6 +8,7 @@ pub mod calibrate;
 pub mod common;
 pub mod direct_shear;
 pub mod joint_calibration;
+pub mod limits;
 pub mod normal_deformability;
 pub mod servo;
 pub mod uniaxial;

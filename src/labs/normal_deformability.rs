@@ -1,7 +1,8 @@
-//! The joint normal deformability test (paper.md §5, §6; Bandis et al.): a jointed block
-//! squeezed between two frictionless platens at a set rate up to half the UCS. The system
-//! normal stiffness is the secant slope of normal stress against normal displacement
-//! between 0.5 and 5 MPa (the study: 28.77 MPa/mm in the laboratory).
+//! The joint normal deformability test (docs/model.md, "Normal deformability test" and
+//! "Smooth-joint calibration"; Bandis et al.): a jointed block squeezed between two
+//! frictionless platens at a set rate up to half the UCS. The system normal stiffness is
+//! the secant slope of normal stress against normal displacement between 0.5 and 5 MPa
+//! (the study: 28.77 MPa/mm in the laboratory).
 
 use std::time::Instant;
 

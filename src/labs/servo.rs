@@ -1,6 +1,7 @@
-//! PFC's wall servo (paper.md §2): the wall velocity is u = G(σ_measured − σ_target),
-//! G = α A / (k_n N_c Δt), α ≈ 0.5, so that one step's correction would remove about half
-//! of the stress error through the N_c contacts of stiffness k_n the wall is pushing.
+//! PFC's wall servo (docs/model.md, "Servo walls"): the wall velocity is
+//! u = G(σ_measured − σ_target), G = α A / (k_n N_c Δt), α ≈ 0.5, so that one step's
+//! correction would remove about half of the stress error through the N_c contacts of
+//! stiffness k_n the wall is pushing.
 //!
 //! A purely proportional servo lags a wall that must keep moving: following a joint that
 //! dilates at v needs a standing error v/G, 5% of 1 MPa for a draft saw-tooth test. An

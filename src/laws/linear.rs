@@ -1,5 +1,6 @@
-//! The linear contact model with Coulomb friction (paper.md §2; PFC2D): normal force
-//! k_n·overlap, no tension; shear force incremental, −k_s Δu_s, capped at μ F_n.
+//! The linear contact model with Coulomb friction (docs/model.md, "Linear contact";
+//! PFC2D): normal force k_n·overlap, no tension; shear force incremental, −k_s Δu_s,
+//! capped at μ F_n.
 
 use super::{PairForce, PairKinematics, coulomb_slip};
 

@@ -1,6 +1,11 @@
-//! Contact and bond laws. Each law is a pure function of the pair kinematics and its own
-//! state; the step pipeline dispatches on `LawState` and never changes when a law is
-//! added. Sign conventions for every law in this module:
+//! Contact and bond laws. Each law is a pure function of the pair kinematics, its
+//! parameters and its own state. The step pipeline (`step::forces`) dispatches on each
+//! contact's `state::Law` tag: `Linear` contacts in the parallel hot loop
+//! (`forces::contacts`), smooth joints and contact bonds from their side tables in
+//! `ContactSet` (`forces::side_laws`); parallel bonds come from their own list
+//! (`forces::bonds`) and ball–wall contacts use the linear law (`forces::walls`). A new
+//! law therefore needs a `Law` variant (or a list of its own) and a branch in
+//! `step::forces`. Sign conventions for every law in this module:
 //! - `n` is the unit normal from particle i's centre to j's, `t = (-n_y, n_x)`;
 //! - `du` is the displacement of j relative to i at the contact point during the step;
 //! - a law returns the force on j (the force on i is its negative) and the moments on

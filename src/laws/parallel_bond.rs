@@ -1,9 +1,9 @@
-//! The parallel bond (Potyondy & Cundall 2004; paper.md §2): a cement patch of half-width
-//! R̄, area A = 2R̄t and second moment I = (2/3)R̄³t, in parallel with the contact law.
-//! Increments: ΔF̄_n = k̄_n A ΔU_n, ΔF̄_s = −k̄_s A ΔU_s, ΔM̄ = −k̄_n I Δθ. Peak stresses
-//! σ̄_max = −F̄_n/A + |M̄|R̄/I (tension positive) and τ̄_max = |F̄_s|/A; reaching the tensile
-//! strength breaks it as a tensile crack, otherwise reaching the shear strength as a shear
-//! crack. A broken bond carries nothing from that step on.
+//! The parallel bond (Potyondy & Cundall 2004; docs/model.md, "Parallel bond"): a cement
+//! patch of half-width R̄, area A = 2R̄t and second moment I = (2/3)R̄³t, in parallel with
+//! the contact law. Increments: ΔF̄_n = k̄_n A ΔU_n, ΔF̄_s = −k̄_s A ΔU_s, ΔM̄ = −k̄_n I Δθ.
+//! Peak stresses σ̄_max = −F̄_n/A + |M̄|R̄/I (tension positive) and τ̄_max = |F̄_s|/A;
+//! reaching the tensile strength breaks it as a tensile crack, otherwise reaching the shear
+//! strength as a shear crack. A broken bond carries nothing from that step on.
 
 use super::{Breakage, PairForce, PairKinematics};
 use crate::state::ParallelBond;

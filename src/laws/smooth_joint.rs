@@ -1,8 +1,8 @@
-//! The smooth-joint model (paper.md §2; Bahaaddini et al. 2013 eqs. 10–16): a slip
-//! surface of fixed orientation at a contact. Relative displacement is split along the
-//! joint normal and tangent; F_n = k̄_nj A U_n, F_s' = F_s − k̄_sj A ΔU_s, capped at μ_j F_n.
-//! The contact lives while the two circles overlap, so disks slide through each other
-//! along the joint instead of riding over one another.
+//! The smooth-joint model (docs/model.md, "Smooth joint"; Bahaaddini et al. 2013 eqs.
+//! 10–16): a slip surface of fixed orientation at a contact. Relative displacement is split
+//! along the joint normal and tangent; F_n = k̄_nj A U_n, F_s' = F_s − k̄_sj A ΔU_s, capped
+//! at μ_j F_n. The contact lives while the two circles overlap, so disks slide through
+//! each other along the joint instead of riding over one another.
 //!
 //! U_n is accumulated from the translations of the two disks along n̂_j (disk spin moves
 //! no surface towards the joint). Where it starts depends on how the joint was made:
@@ -178,8 +178,8 @@ pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJoint
 
 /// Which new contacts become smooth joints. Evaluated once, when a pair starts to touch
 /// (PFC checks new contacts as they form): that timing is what makes the joint-plane
-/// method lock up beyond Dmin (paper.md §1, method 2), and what the block-interface rule
-/// of shear box genesis avoids.
+/// method lock up beyond Dmin (docs/model.md, "Joint methods", method 2), and what the
+/// block-interface rule of shear box genesis avoids.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum JointRule {
     /// Contacts whose two centres lie on opposite sides of a plane through `point` with

@@ -4,12 +4,17 @@
 //! what is allowed.
 
 pub mod presets;
+pub mod schema;
+pub mod set;
 
 use serde::{Deserialize, Serialize};
 
 use crate::joints::{self, Profile, assembly::JointMethod, assembly::SpecimenSpec};
 use crate::labs::direct_shear::{NormalLoading, ShearSpec};
+use crate::labs::limits;
+
 use crate::laws::SmoothJointProps;
+pub use schema::{Loading, Method};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -42,11 +47,11 @@ impl Quality {
     }
 
     /// (Dmin, Dmax) in mm for a joint method.
-    pub fn particle_size_mm(self, method: &str) -> (f64, f64) {
+    pub fn particle_size_mm(self, method: Method) -> (f64, f64) {
         match (self, method) {
             (Quality::Draft, _) => (0.8, 1.2),
             (Quality::Standard, _) => (0.28, 0.42),
-            (Quality::Paper, "genesis") => (0.14, 0.21),
+            (Quality::Paper, Method::Genesis) => (0.14, 0.21),
             (Quality::Paper, _) => (0.28, 0.42),
         }
     }
@@ -125,8 +130,7 @@ impl Default for SpecimenSection {
 pub struct JointSection {
     /// Embedded profile name (`shearbox profiles`) or a CSV file of x_mm,y_mm.
     pub profile: String,
-    /// bond-removal, smooth-joint or genesis.
-    pub method: String,
+    pub method: Method,
     /// Bond removal: unbonded band half-width (default Dmax) and its particles' friction.
     #[serde(default)]
     pub band_width_mm: Option<f64>,
@@ -176,8 +180,7 @@ fn default_sj_mu() -> f64 {
 #[serde(deny_unknown_fields, default)]
 pub struct TestSection {
     pub normal_stress_mpa: f64,
-    /// cnl or cns.
-    pub loading: String,
+    pub loading: Loading,
     pub cns_stiffness_mpa_per_mm: f64,
     /// Default: from the quality.
     pub shear_velocity_m_s: Option<f64>,
@@ -198,7 +201,7 @@ impl Default for TestSection {
     fn default() -> Self {
         TestSection {
             normal_stress_mpa: 1.0,
-            loading: "cnl".into(),
+            loading: Loading::Cnl,
             cns_stiffness_mpa_per_mm: 0.0,
             shear_velocity_m_s: None,
             max_shear_mm: 5.0,
@@ -311,215 +314,165 @@ impl Scene {
         }
     }
 
-    /// Checks every field and builds the lab's spec.
+    /// Checks every field (against `schema::NUMBERS` and the bounds that depend on the
+    /// specimen) and builds the lab's spec. The one validation of a scene: the CLI, the
+    /// workbench and the studies all come through here.
     pub fn resolve(&self, file: &str) -> Result<ShearSpec, SceneError> {
-        let field = |f: &str, v: &dyn std::fmt::Display, why: &str| SceneError::Field {
-            file: file.to_string(),
-            field: f.to_string(),
-            value: v.to_string(),
-            why: why.to_string(),
-        };
-        let positive = |f: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(field(f, &v, "must be a positive number"))
-            }
-        };
-        let method_name = self.joint.method.as_str();
-        let (dmin0, dmax0) = self.quality.particle_size_mm(method_name);
+        let ck = Check { file };
+        let (dmin0, dmax0) = self.quality.particle_size_mm(self.joint.method);
         let sp = &self.specimen;
-        let length = positive("specimen.length_mm", sp.length_mm)?;
-        let height = positive("specimen.height_mm", sp.height_mm)?;
-        let dmin = positive("specimen.dmin_mm", sp.dmin_mm.unwrap_or(dmin0))?;
-        let dmax = positive("specimen.dmax_mm", sp.dmax_mm.unwrap_or(dmax0.max(dmin)))?;
-        if dmax < dmin {
-            return Err(field(
+        let length = ck.num("specimen.length_mm", sp.length_mm)?;
+        let height = ck.num("specimen.height_mm", sp.height_mm)?;
+        let dmin = ck.num("specimen.dmin_mm", sp.dmin_mm.unwrap_or(dmin0))?;
+        let dmax = ck.num("specimen.dmax_mm", sp.dmax_mm.unwrap_or(dmax0.max(dmin)))?;
+        if !limits::DMAX_OVER_DMIN.contains(dmax / dmin) {
+            return Err(ck.field(
                 "specimen.dmax_mm",
                 &dmax,
-                &format!("must be at least dmin_mm = {dmin}"),
-            ));
-        }
-        if dmax > 3.0 * dmin {
-            return Err(field(
-                "specimen.dmax_mm",
-                &dmax,
-                &format!("Dmax/Dmin must lie in [1, 3] (dmin_mm = {dmin})"),
+                &format!(
+                    "Dmax/Dmin {} (dmin_mm = {dmin})",
+                    limits::DMAX_OVER_DMIN.check(dmax / dmin).unwrap_err()
+                ),
             ));
         }
         if height < 10.0 * dmax {
-            return Err(field(
+            return Err(ck.field(
                 "specimen.dmax_mm",
                 &dmax,
                 &format!("the {height} mm specimen must be at least ten particles high"),
             ));
         }
+        let porosity = ck.num("specimen.porosity", sp.porosity)?;
         let particles = crate::genesis::particle_count(
             length * height * 1e-6,
-            sp.porosity,
+            porosity,
             dmin * 1e-3,
             dmax * 1e-3,
         );
         if particles > 3_000_000 {
-            return Err(field(
+            return Err(ck.field(
                 "specimen.dmin_mm",
                 &dmin,
                 &format!("{particles} particles is more than the 3 million a run may have"),
             ));
         }
-        if !(sp.porosity > 0.05 && sp.porosity < 0.5) {
-            return Err(field(
-                "specimen.porosity",
-                &sp.porosity,
-                "must lie in (0.05, 0.5)",
-            ));
-        }
         let material = crate::assets::material(&sp.material)
-            .map_err(|e| field("specimen.material", &sp.material, &e.to_string()))?;
-        let iso = positive("specimen.isotropic_stress_mpa", sp.isotropic_stress_mpa)?;
+            .map_err(|e| ck.field("specimen.material", &sp.material, &e.to_string()))?;
+        let iso = ck.num("specimen.isotropic_stress_mpa", sp.isotropic_stress_mpa)?;
         let profile = resolve_profile(&self.joint.profile)
-            .map_err(|e| field("joint.profile", &self.joint.profile, &e))?;
+            .map_err(|e| ck.field("joint.profile", &self.joint.profile, &e))?;
         profile
             .validate_span(length)
-            .map_err(|e| field("joint.profile", &self.joint.profile, &e.to_string()))?;
+            .map_err(|e| ck.field("joint.profile", &self.joint.profile, &e.to_string()))?;
+        let (method, smooth_joint, window) = self.resolve_joint(&ck, length, height, dmax)?;
+        self.check_output(&ck)?;
+        let specimen = SpecimenSpec {
+            length_mm: length,
+            height_mm: height,
+            dmin_mm: dmin,
+            dmax_mm: dmax,
+            porosity,
+            material,
+            profile,
+            method,
+            smooth_joint,
+            sj_orientation_window_mm: window,
+            isotropic_stress_pa: iso * 1e6,
+            seed: self.seed,
+        };
+        self.resolve_test(&ck, specimen)
+    }
+
+    fn resolve_joint(
+        &self,
+        ck: &Check,
+        length: f64,
+        height: f64,
+        dmax: f64,
+    ) -> Result<(JointMethod, SmoothJointProps, f64), SceneError> {
         let j = &self.joint;
-        let method = match method_name {
-            "bond-removal" => {
+        let method = match j.method {
+            Method::BondRemoval => {
                 let band = j.band_width_mm.unwrap_or(dmax);
-                if !(band.is_finite() && band >= 0.0 && band < 0.25 * height) {
-                    return Err(field(
-                        "joint.band_width_mm",
-                        &band,
-                        "must be ≥ 0 and below a quarter of the height",
-                    ));
-                }
-                if !(j.joint_friction.is_finite()
-                    && j.joint_friction >= 0.0
-                    && j.joint_friction <= 10.0)
-                {
-                    return Err(field(
-                        "joint.joint_friction",
-                        &j.joint_friction,
-                        "must lie in [0, 10]",
-                    ));
-                }
+                ck.num_in(
+                    "joint.band_width_mm",
+                    band,
+                    limits::BAND_WIDTH_MM.up_to(0.25 * height),
+                )?;
                 JointMethod::BondRemoval {
                     band_width_mm: band,
-                    joint_friction: j.joint_friction,
+                    joint_friction: ck.num("joint.joint_friction", j.joint_friction)?,
                 }
             }
-            "smooth-joint" => JointMethod::SmoothJoint,
-            "genesis" => JointMethod::Genesis,
-            other => {
-                return Err(field(
-                    "joint.method",
-                    &other,
-                    "must be bond-removal, smooth-joint or genesis",
-                ));
-            }
+            Method::SmoothJoint => JointMethod::SmoothJoint,
+            Method::Genesis => JointMethod::Genesis,
         };
-        let kn = positive(
+        let kn = ck.num(
             "joint.sj_normal_stiffness_mpa_per_mm",
             j.sj_normal_stiffness_mpa_per_mm,
         )?;
-        let ks = positive(
+        let ks = ck.num(
             "joint.sj_shear_stiffness_mpa_per_mm",
             j.sj_shear_stiffness_mpa_per_mm,
         )?;
-        if !(j.sj_friction.is_finite() && j.sj_friction >= 0.0 && j.sj_friction <= 10.0) {
-            return Err(field(
-                "joint.sj_friction",
-                &j.sj_friction,
-                "must lie in [0, 10]",
-            ));
-        }
+        let mu = ck.num("joint.sj_friction", j.sj_friction)?;
         let window = match j.sj_orientation_mm {
-            Some(w) if !(w.is_finite() && (0.0..=0.25 * length).contains(&w)) => {
-                return Err(field(
-                    "joint.sj_orientation_mm",
-                    &w,
-                    &format!(
-                        "must lie in [0, {}] mm (a quarter of the length)",
-                        0.25 * length
-                    ),
-                ));
-            }
-            Some(w) => w,
+            Some(w) => ck.num_in(
+                "joint.sj_orientation_mm",
+                w,
+                limits::SJ_ORIENTATION_MM.up_to(0.25 * length),
+            )?,
             None => 0.0,
         };
-        let t = &self.test;
-        let loading = match t.loading.as_str() {
-            "cnl" => NormalLoading::Cnl,
-            "cns" => {
-                let k = t.cns_stiffness_mpa_per_mm;
-                if !(k.is_finite() && k > 0.0 && k <= 1e4) {
-                    return Err(field(
-                        "test.cns_stiffness_mpa_per_mm",
-                        &k,
-                        "must lie in (0, 10000] MPa/mm for cns loading",
-                    ));
-                }
-                NormalLoading::Cns {
-                    stiffness_mpa_per_mm: k,
-                }
-            }
-            other => return Err(field("test.loading", &other, "must be cnl or cns")),
+        let props = SmoothJointProps {
+            spin: j.sj_spin,
+            ..SmoothJointProps::from_mpa_per_mm(kn, ks, mu)
         };
-        let sn = t.normal_stress_mpa;
-        if !(sn.is_finite() && sn > 0.0 && sn <= 200.0) {
-            return Err(field(
-                "test.normal_stress_mpa",
-                &sn,
-                "must lie in (0, 200] MPa",
-            ));
-        }
-        let v = t
-            .shear_velocity_m_s
-            .unwrap_or(self.quality.shear_velocity_m_s());
-        if !(v.is_finite() && v > 0.0 && v <= 100.0) {
-            return Err(field(
-                "test.shear_velocity_m_s",
-                &v,
-                "must lie in (0, 100] m/s",
-            ));
-        }
-        let max = t.max_shear_mm;
-        if !(max.is_finite() && max > 0.0 && max <= 0.5 * length) {
-            return Err(field(
-                "test.max_shear_mm",
-                &max,
-                &format!("must lie in (0, {}] mm (half the specimen)", 0.5 * length),
-            ));
-        }
-        let rec = t
-            .record_every_mm
-            .unwrap_or(self.quality.record_every_mm())
-            .min(max);
-        if !(rec.is_finite() && rec > 0.0) {
-            return Err(field("test.record_every_mm", &rec, "must be positive"));
-        }
-        if !(t.box_gap_mm.is_finite() && t.box_gap_mm >= 0.0 && t.box_gap_mm < 0.25 * height) {
-            return Err(field(
-                "test.box_gap_mm",
-                &t.box_gap_mm,
-                "must be ≥ 0 and below a quarter of the height",
-            ));
-        }
-        if !(t.damping.is_finite() && t.damping >= 0.0 && t.damping < 1.0) {
-            return Err(field("test.damping", &t.damping, "must lie in [0, 1)"));
-        }
+        Ok((method, props, window))
+    }
+
+    /// The test section around a checked specimen.
+    fn resolve_test(&self, ck: &Check, specimen: SpecimenSpec) -> Result<ShearSpec, SceneError> {
+        let (length, height) = (specimen.length_mm, specimen.height_mm);
+        let t = &self.test;
+        let loading = match t.loading {
+            Loading::Cnl => NormalLoading::Cnl,
+            Loading::Cns => NormalLoading::Cns {
+                stiffness_mpa_per_mm: ck
+                    .num("test.cns_stiffness_mpa_per_mm", t.cns_stiffness_mpa_per_mm)?,
+            },
+        };
+        let sn = ck.num("test.normal_stress_mpa", t.normal_stress_mpa)?;
+        let v = ck.num(
+            "test.shear_velocity_m_s",
+            t.shear_velocity_m_s
+                .unwrap_or(self.quality.shear_velocity_m_s()),
+        )?;
+        let max = ck.num_in(
+            "test.max_shear_mm",
+            t.max_shear_mm,
+            limits::MAX_SHEAR_MM.up_to(0.5 * length),
+        )?;
+        let rec = match t.record_every_mm {
+            Some(r) => ck.num_in(
+                "test.record_every_mm",
+                r,
+                limits::RECORD_EVERY_MM.up_to(max),
+            )?,
+            None => self.quality.record_every_mm().min(max),
+        };
+        let gap = ck.num_in(
+            "test.box_gap_mm",
+            t.box_gap_mm,
+            limits::BOX_GAP_MM.up_to(0.25 * height),
+        )?;
+        let damping = ck.num("test.damping", t.damping)?;
         let timestep = match t.timestep_s {
-            None => {
-                let sf = t.timestep_safety;
-                if !(sf.is_finite() && sf > 0.0 && sf < 1.0) {
-                    return Err(field("test.timestep_safety", &sf, "must lie in (0, 1)"));
-                }
-                crate::TimeStep::Auto { safety: sf }
-            }
+            None => crate::TimeStep::Auto {
+                safety: ck.num("test.timestep_safety", t.timestep_safety)?,
+            },
             Some(dt) => {
-                if !(dt.is_finite() && dt > 0.0 && dt < 1e-3) {
-                    return Err(field("test.timestep_s", &dt, "must lie in (0, 1e-3) s"));
-                }
+                let dt = ck.num("test.timestep_s", dt)?;
                 if t.reduce_timestep {
                     crate::TimeStep::AtMost(dt)
                 } else {
@@ -527,70 +480,65 @@ impl Scene {
                 }
             }
         };
-        if t.consolidation_max_steps == 0 {
-            return Err(field(
-                "test.consolidation_max_steps",
-                &0,
-                "must be at least 1",
-            ));
-        }
-        let o = &self.output;
-        for (f, x) in [
-            ("output.frame_every_mm", o.frame_every_mm),
-            ("output.checkpoint_every_mm", o.checkpoint_every_mm),
-        ] {
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(field(f, &x, "must be ≥ 0 (0 switches it off)"));
-            }
-        }
-        if let Some(x) = o
-            .frames_at_mm
-            .iter()
-            .find(|x| !(x.is_finite() && **x >= 0.0))
-        {
-            return Err(field(
-                "output.frames_at_mm",
-                x,
-                "every displacement must be ≥ 0",
-            ));
-        }
-        for (f, px) in [
-            ("output.frame_width_px", o.frame_width_px),
-            ("output.frame_height_px", o.frame_height_px),
-        ] {
-            if !(64..=16384).contains(&px) {
-                return Err(field(f, &px, "must lie in [64, 16384] pixels"));
-            }
-        }
+        ck.num(
+            "test.consolidation_max_steps",
+            t.consolidation_max_steps as f64,
+        )?;
         Ok(ShearSpec {
-            specimen: SpecimenSpec {
-                length_mm: length,
-                height_mm: height,
-                dmin_mm: dmin,
-                dmax_mm: dmax,
-                porosity: sp.porosity,
-                material,
-                profile,
-                method,
-                smooth_joint: SmoothJointProps {
-                    spin: j.sj_spin,
-                    ..SmoothJointProps::from_mpa_per_mm(kn, ks, j.sj_friction)
-                },
-                sj_orientation_window_mm: window,
-                isotropic_stress_pa: iso * 1e6,
-                seed: self.seed,
-            },
-            box_gap_mm: t.box_gap_mm,
+            specimen,
+            box_gap_mm: gap,
             normal_stress_mpa: sn,
             loading,
             shear_velocity_m_s: v,
             max_shear_mm: max,
             record_every_mm: rec,
-            damping: t.damping,
-            energy: o.energy,
+            damping,
+            energy: self.output.energy,
             consolidation_max_steps: t.consolidation_max_steps,
             timestep,
         })
+    }
+
+    fn check_output(&self, ck: &Check) -> Result<(), SceneError> {
+        let o = &self.output;
+        ck.num("output.frame_every_mm", o.frame_every_mm)?;
+        ck.num("output.checkpoint_every_mm", o.checkpoint_every_mm)?;
+        for &x in &o.frames_at_mm {
+            ck.num_in("output.frames_at_mm", x, limits::FRAME_EVERY_MM)?;
+        }
+        ck.num("output.frame_width_px", o.frame_width_px as f64)?;
+        ck.num("output.frame_height_px", o.frame_height_px as f64)?;
+        Ok(())
+    }
+}
+
+/// Field checks that name the scene file.
+struct Check<'a> {
+    file: &'a str,
+}
+
+impl Check<'_> {
+    fn field(&self, f: &str, v: &dyn std::fmt::Display, why: &str) -> SceneError {
+        SceneError::Field {
+            file: self.file.to_string(),
+            field: f.to_string(),
+            value: v.to_string(),
+            why: why.to_string(),
+        }
+    }
+
+    /// `v` against the schema's range of `path`.
+    fn num(&self, path: &str, v: f64) -> Result<f64, SceneError> {
+        let range = schema::number_field(path)
+            .unwrap_or_else(|| panic!("{path} is not in schema::NUMBERS"))
+            .range;
+        self.num_in(path, v, range)
+    }
+
+    fn num_in(&self, path: &str, v: f64, range: limits::Range) -> Result<f64, SceneError> {
+        range
+            .check(v)
+            .map_err(|why: String| self.field(path, &v, &why))
     }
 }
 
@@ -601,7 +549,10 @@ pub fn toml_error(e: &toml::de::Error, text: &str, file: &str) -> SceneError {
         let line = before.matches('\n').count() + 1;
         let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
         let source = text.lines().nth(line - 1).unwrap_or("").trim();
-        format!("line {line}, column {col} (`{source}`): ")
+        match field_path(text, line) {
+            Some(path) => format!("{path} (line {line}, column {col}, `{source}`): "),
+            None => format!("line {line}, column {col} (`{source}`): "),
+        }
     });
     SceneError::Parse {
         file: file.to_string(),
@@ -611,6 +562,24 @@ pub fn toml_error(e: &toml::de::Error, text: &str, file: &str) -> SceneError {
             e.message().trim().replace('\n', " ")
         ),
     }
+}
+
+/// The dotted path of the key set on `line` (1-based): its table header's name and the
+/// key, `joint.method`; `None` where the line sets no key.
+fn field_path(text: &str, line: usize) -> Option<String> {
+    let lines: Vec<&str> = text.lines().collect();
+    let (key, _) = lines.get(line - 1)?.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    let section = lines[..line - 1].iter().rev().find_map(|l| {
+        let l = l.trim();
+        l.strip_prefix('[')
+            .and_then(|l| l.strip_suffix(']'))
+            .map(|s| s.trim().to_string())
+    });
+    Some(match section {
+        Some(s) => format!("{s}.{key}"),
+        None => key.to_string(),
+    })
 }
 
 /// An embedded profile by name, or a profile file (the shipped format or plain x_mm,y_mm).

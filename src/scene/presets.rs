@@ -1,7 +1,7 @@
 //! The embedded scenes: every case of the study, named `<profile>-<method>` so scripts can
 //! address them, and `default`, the main job of the README.
 
-use super::{JointSection, OutputSection, Quality, Scene, SpecimenSection, TestSection};
+use super::{JointSection, Method, OutputSection, Quality, Scene, SpecimenSection, TestSection};
 
 pub const PROFILES: &[&str] = &[
     "planar",
@@ -71,7 +71,7 @@ pub fn preset(name: &str) -> Option<Scene> {
         specimen: SpecimenSection::default(),
         joint: JointSection {
             profile: profile.to_string(),
-            method: method.to_string(),
+            method: Method::parse(method).expect("METHODS are the Method names"),
             band_width_mm: None,
             joint_friction: 0.005,
             sj_normal_stiffness_mpa_per_mm: super::SJ_NORMAL_STIFFNESS_MPA_PER_MM,
@@ -88,6 +88,12 @@ pub fn preset(name: &str) -> Option<Scene> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_preset_methods_are_the_schema_methods() {
+        let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+        assert_eq!(METHODS, names.as_slice());
+    }
 
     #[test]
     fn every_preset_resolves_and_is_named_profile_method() {

@@ -1,6 +1,6 @@
 //! Parallel bonds: cement patches between particle pairs, kept in their own persistent
 //! list because they act in parallel with (not instead of) the contact law, and must live
-//! on whether or not the two disks touch (paper.md §2).
+//! on whether or not the two disks touch (docs/model.md, "Parallel bond").
 
 use serde::{Deserialize, Serialize};
 

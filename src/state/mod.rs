@@ -13,7 +13,8 @@ pub use cracks::{Crack, CrackKind, CrackLog};
 pub use particles::{BallMaterial, ParticleSet};
 pub use walls::{Wall, WallSet};
 
-/// Out-of-plane thickness of every 2D disk and bond (PFC2D convention, paper.md §Units).
+/// Out-of-plane thickness of every 2D disk and bond (PFC2D convention, docs/model.md,
+/// "Units").
 pub const THICKNESS_M: f64 = 1.0;
 
 /// The key of an unordered particle pair, `i < j`, as one sortable integer.

@@ -5,8 +5,8 @@ use serde::{Deserialize, Serialize};
 
 use super::THICKNESS_M;
 
-/// Per-ball contact properties (paper.md §2): ball normal stiffness k_n = 2 t E_c, shear
-/// stiffness k_s = k_n / (k_n/k_s), friction coefficient, density.
+/// Per-ball contact properties (docs/model.md, "Linear contact"): ball normal stiffness
+/// k_n = 2 t E_c, shear stiffness k_s = k_n / (k_n/k_s), friction coefficient, density.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BallMaterial {
     pub kn: f64,

@@ -1,10 +1,10 @@
-//! Each run against the criteria that apply to its profile (paper.md §8), with the study's
-//! choices: a planar joint against Coulomb with the basic friction, τ = σn·tan φb; a
-//! saw-tooth joint against Patton's sliding branch with i = the base angle (the study had
-//! no c_j for the other branch) and against Ladanyi–Archambault; a JRC-class profile
-//! against Barton–Choubey's strength and peak dilation with the class's back-calculated
-//! JRC, JCS = σc and φr = φb. A relative error is (model − criterion)/criterion: positive
-//! when the model is the stronger (or dilates more).
+//! Each run against the criteria that apply to its profile (docs/model.md, "Shear strength
+//! criteria"), with the study's choices: a planar joint against Coulomb with the basic
+//! friction, τ = σn·tan φb; a saw-tooth joint against Patton's sliding branch with i = the
+//! base angle (the study had no c_j for the other branch) and against Ladanyi–Archambault;
+//! a JRC-class profile against Barton–Choubey's strength and peak dilation with the class's
+//! back-calculated JRC, JCS = σc and φr = φb. A relative error is
+//! (model − criterion)/criterion: positive when the model is the stronger (or dilates more).
 
 use serde::Serialize;
 

@@ -1,9 +1,9 @@
-//! The study's figures (paper.md §9), through `crate::figures` and the render crate, into
-//! `DIR/figures/`: per (profile, method) group the shear stress and normal displacement
-//! curves per normal stress (Figs. 14/18), the peak strength against σn with the
-//! criteria and the fitted envelope (Figs. 16/20) and the peak dilation angle against
-//! Barton–Choubey's (Fig. 21); with several groups, the envelopes and dilations side by
-//! side in one grid each, as the paper sets them.
+//! The study's figures (docs/model.md, "Study findings and figures"), through
+//! `crate::figures` and the render crate, into `DIR/figures/`: per (profile, method) group
+//! the shear stress and normal displacement curves per normal stress (Figs. 14/18), the
+//! peak strength against σn with the criteria and the fitted envelope (Figs. 16/20) and the
+//! peak dilation angle against Barton–Choubey's (Fig. 21); with several groups, the
+//! envelopes and dilations side by side in one grid each, as the paper sets them.
 
 use std::path::Path;
 

@@ -1,7 +1,8 @@
-//! A validation study (issue 5, paper.md §8–§9): a sweep of direct shear runs over
-//! profiles × joint methods × normal stresses × seeds, run over the cores and resumable,
-//! then judged against the criteria and the study's published findings in tables,
-//! figures and a `REPORT.md` to put beside the paper.
+//! A validation study (issue 5; docs/model.md, "Shear strength criteria" and "Study
+//! findings and figures"): a sweep of direct shear runs over profiles × joint methods ×
+//! normal stresses × seeds, run over the cores and resumable, then judged against the
+//! criteria and the study's published findings in tables, figures and a `REPORT.md` to put
+//! beside the paper.
 //!
 //! The pieces, each usable alone: [`StudySpec`] (the TOML file) → [`Plan`] (the runs and
 //! their folders under `DIR/runs/`) → [`runner::run_plan`] (executes what is not finished)

@@ -1,5 +1,5 @@
-//! The shear mode of a run (paper.md §9: sliding, asperity wear, shearing off), judged
-//! from two numbers:
+//! The shear mode of a run (docs/model.md, "Study findings and figures": sliding, asperity
+//! wear, shearing off), judged from two numbers:
 //!
 //! - the crack density ρ: broken bonds per particle diameter of joint length, i.e. cracks
 //!   per mm of joint × the mean particle diameter (mm). Counting per diameter makes the

@@ -1,8 +1,9 @@
 //! The study file (TOML): what to sweep (profiles × joint methods × normal stresses ×
 //! seeds), how every run is set up (quality, shear distance, optional specimen, test and
 //! joint overrides in the scene's own section and field names), and the inputs of the
-//! criteria the runs are judged against (paper.md §8). Every field is checked before a
-//! run starts; an error names the file, the field, the value and what is allowed.
+//! criteria the runs are judged against (docs/model.md, "Shear strength criteria"). Every
+//! field is checked before a run starts; an error names the file, the field, the value and
+//! what is allowed.
 
 use serde::{Deserialize, Serialize};
 
@@ -84,7 +85,7 @@ pub struct SpecimenOverrides {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TestOverrides {
-    pub loading: Option<String>,
+    pub loading: Option<crate::scene::Loading>,
     pub cns_stiffness_mpa_per_mm: Option<f64>,
     pub shear_velocity_m_s: Option<f64>,
     pub record_every_mm: Option<f64>,
@@ -108,7 +109,8 @@ pub struct JointOverrides {
     pub sj_spin: Option<bool>,
 }
 
-/// The material constants the criteria need (paper.md §8), in MPa and degrees.
+/// The material constants the criteria need (docs/model.md, "Shear strength criteria"), in
+/// MPa and degrees.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CriteriaInputs {

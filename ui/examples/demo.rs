@@ -3,6 +3,8 @@
 //!
 //! `cargo run -p shearbox-ui --example demo`
 
+#[path = "../tests/common/shear_form.rs"]
+mod shear_form;
 #[path = "../tests/common/synthetic.rs"]
 #[allow(dead_code)]
 mod synthetic;
@@ -39,7 +41,7 @@ fn config() -> AppConfig {
                     description: "Saw-tooth 25°, smooth joint on a plane: shows interlocking"
                         .into(),
                     values: ParamValues::new()
-                        .with("profile", ParamValue::Choice("sawtooth-25".into()))
+                        .with("profile", ParamValue::Choice("sawtooth25".into()))
                         .with("joint_method", ParamValue::Choice("smooth-joint".into()))
                         .with("normal_stress_mpa", ParamValue::Float(2.0)),
                     ..Default::default()
@@ -51,7 +53,7 @@ fn config() -> AppConfig {
             date: "synthetic".into(),
             result: Some(format!("peak τ {:.2} MPa", synthetic::PEAK_MPA)),
         }],
-        ..AppConfig::default()
+        form: shear_form::default_form_spec(),
     }
 }
 

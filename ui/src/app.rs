@@ -7,7 +7,6 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-use crate::defaults::default_form_spec;
 use crate::field::FormSpec;
 use crate::form::Form;
 use crate::layout::RunLayout;
@@ -62,7 +61,8 @@ pub struct AppConfig {
     /// The home screen's lists of presets, in order; the first is the largest.
     pub presets: Vec<PresetGroup>,
     pub recent_runs: Vec<RecentRun>,
-    /// The form of presets without one of their own.
+    /// The form of presets without one of their own (the binary's; empty by default:
+    /// the interface knows no domain).
     pub form: FormSpec,
 }
 
@@ -71,7 +71,11 @@ impl Default for AppConfig {
         AppConfig {
             presets: Vec::new(),
             recent_runs: Vec::new(),
-            form: default_form_spec(),
+            form: FormSpec {
+                fields: Vec::new(),
+                order_rules: Vec::new(),
+                extent_key: None,
+            },
         }
     }
 }

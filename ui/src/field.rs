@@ -11,8 +11,15 @@ use crate::params::ParamValue;
 /// What a field accepts.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum FieldKind {
-    /// A real number within `[min, max]`.
-    Float { min: f64, max: f64 },
+    /// A real number between `min` and `max`, either end open (excluded) or closed.
+    Float {
+        min: f64,
+        max: f64,
+        #[serde(default)]
+        min_open: bool,
+        #[serde(default)]
+        max_open: bool,
+    },
     /// A whole number within `[min, max]`.
     Integer { min: i64, max: i64 },
     /// One of a fixed list, cycled with ←/→.
@@ -27,6 +34,16 @@ pub struct EnabledWhen {
     pub equals: String,
 }
 
+/// A field whose value follows choices: when any of the choice fields `keys` changes, the
+/// field is reset to the text paired with their current options (the particle size that a
+/// quality and a method imply, say). The user may still edit it afterwards.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Follows {
+    pub keys: Vec<String>,
+    /// (the options of `keys`, in order; the text this field takes).
+    pub values: Vec<(Vec<String>, String)>,
+}
+
 /// One form field.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FieldSpec {
@@ -39,6 +56,11 @@ pub struct FieldSpec {
     pub kind: FieldKind,
     pub default: ParamValue,
     pub enabled_when: Option<EnabledWhen>,
+    #[serde(default)]
+    pub follows: Option<Follows>,
+    /// Shown in the title of the run the form starts.
+    #[serde(default)]
+    pub in_title: bool,
 }
 
 /// Two float fields that must be ordered (Dmin ≤ Dmax).
@@ -53,6 +75,10 @@ pub struct OrderRule {
 pub struct FormSpec {
     pub fields: Vec<FieldSpec>,
     pub order_rules: Vec<OrderRule>,
+    /// The field whose value is the extent of the run's charts (a direct shear test's
+    /// maximum shear displacement); `None`: the run screen's layout says.
+    #[serde(default)]
+    pub extent_key: Option<String>,
 }
 
 /// Why a field's text is not an allowed value. Every message names the field, the value and
@@ -109,9 +135,16 @@ impl FieldSpec {
             key: key.into(),
             label: label.into(),
             unit: unit.into(),
-            kind: FieldKind::Float { min, max },
+            kind: FieldKind::Float {
+                min,
+                max,
+                min_open: false,
+                max_open: false,
+            },
             default: ParamValue::Float(default),
             enabled_when: None,
+            follows: None,
+            in_title: false,
         }
     }
 
@@ -126,6 +159,8 @@ impl FieldSpec {
             },
             default: ParamValue::Choice(default.into()),
             enabled_when: None,
+            follows: None,
+            in_title: false,
         }
     }
 
@@ -141,14 +176,29 @@ impl FieldSpec {
             },
             default: ParamValue::Int(1),
             enabled_when: None,
+            follows: None,
+            in_title: false,
         }
     }
 
-    /// The allowed values as text: `0.05–20 MPa`, or the options joined by `/`.
+    /// The allowed values as text: `[0.05, 20] MPa`, `(0, 200] MPa`, or the options joined
+    /// by `/`.
     pub fn allowed(&self) -> String {
         match &self.kind {
-            FieldKind::Float { min, max } => with_unit(&format!("{min}–{max}"), &self.unit),
-            FieldKind::Integer { min, max } => with_unit(&format!("{min}–{max}"), &self.unit),
+            FieldKind::Float {
+                min,
+                max,
+                min_open,
+                max_open,
+            } => with_unit(
+                &format!(
+                    "{}{min}, {max}{}",
+                    if *min_open { '(' } else { '[' },
+                    if *max_open { ')' } else { ']' }
+                ),
+                &self.unit,
+            ),
+            FieldKind::Integer { min, max } => with_unit(&format!("[{min}, {max}]"), &self.unit),
             FieldKind::Choice { options } => options.join("/"),
         }
     }
@@ -167,7 +217,12 @@ impl FieldSpec {
             allowed: self.allowed(),
         };
         match &self.kind {
-            FieldKind::Float { min, max } => {
+            FieldKind::Float {
+                min,
+                max,
+                min_open,
+                max_open,
+            } => {
                 let v: f64 = trimmed.parse().ok().filter(|v: &f64| v.is_finite()).ok_or(
                     FieldError::NotNumber {
                         label,
@@ -175,7 +230,9 @@ impl FieldSpec {
                         allowed,
                     },
                 )?;
-                if v < *min || v > *max {
+                let below = if *min_open { v <= *min } else { v < *min };
+                let above = if *max_open { v >= *max } else { v > *max };
+                if below || above {
                     return Err(out_of_range());
                 }
                 Ok(ParamValue::Float(v))

@@ -191,6 +191,32 @@ impl Form {
             .unwrap_or(0) as isize;
         let next = (current + delta).rem_euclid(n) as usize;
         self.texts[self.focus] = options[next].clone();
+        self.follow(self.focus);
+    }
+
+    /// Resets the fields that follow the choice at `index` to the texts the choices' new
+    /// options pair them with.
+    fn follow(&mut self, index: usize) {
+        let key = &self.spec.fields[index].key;
+        let updates: Vec<(usize, String)> = self
+            .spec
+            .fields
+            .iter()
+            .enumerate()
+            .filter_map(|(i, f)| {
+                let follows = f.follows.as_ref().filter(|fl| fl.keys.contains(key))?;
+                let chosen: Vec<&str> = follows
+                    .keys
+                    .iter()
+                    .map(|k| self.text_of(k).unwrap_or(""))
+                    .collect();
+                let (_, text) = follows.values.iter().find(|(o, _)| o == &chosen)?;
+                Some((i, text.clone()))
+            })
+            .collect();
+        for (i, text) in updates {
+            self.texts[i] = text;
+        }
     }
 
     /// Focuses the first invalid field, so a refused start shows the user where to look.
@@ -201,10 +227,15 @@ impl Form {
     }
 }
 
+// The fixture is the integration tests' (the crate has no domain form of its own).
+#[cfg(test)]
+#[path = "../tests/common/shear_form.rs"]
+mod shear_form;
+
 #[cfg(test)]
 mod tests {
+    use super::shear_form::default_form_spec;
     use super::*;
-    use crate::defaults::default_form_spec;
 
     fn form() -> Form {
         Form::new(default_form_spec())
@@ -233,7 +264,7 @@ mod tests {
         let msg = f.error(i).unwrap().to_string();
         assert_eq!(
             msg,
-            "normal stress: 25 MPa is outside the allowed range 0.05–20 MPa"
+            "normal stress: 25 MPa is outside the allowed range [0.05, 20] MPa"
         );
         assert!(f.values().is_err());
     }
@@ -245,7 +276,7 @@ mod tests {
         f.texts[i] = "fast".into();
         assert_eq!(
             f.error(i).unwrap().to_string(),
-            "shear velocity: \"fast\" is not a number (allowed 0.001–1 m/s)"
+            "shear velocity: \"fast\" is not a number (allowed [0.001, 1] m/s)"
         );
         f.texts[i].clear();
         assert!(matches!(f.error(i), Some(FieldError::Empty { .. })));
@@ -283,6 +314,38 @@ mod tests {
         assert_eq!(f.texts[b], "CNS");
         assert!(f.is_enabled(k));
         assert!(f.error(k).is_some());
+    }
+
+    #[test]
+    fn fields_that_follow_a_choice_take_its_values_and_stay_editable() {
+        let mut f = form();
+        let (q, d) = (index(&f, "quality"), index(&f, "dmin_mm"));
+        assert_eq!(f.texts[q], "standard");
+        f.focus = q;
+        f.cycle_choice(-1);
+        assert_eq!((f.texts[q].as_str(), f.texts[d].as_str()), ("draft", "0.8"));
+        assert_eq!(f.text_of("dmax_mm"), Some("1.2"));
+        f.texts[d] = "0.9".into();
+        assert!(f.error(d).is_none());
+        f.cycle_choice(2);
+        assert_eq!(
+            (f.texts[q].as_str(), f.texts[d].as_str()),
+            ("paper", "0.14")
+        );
+    }
+
+    #[test]
+    fn open_ends_exclude_their_bound() {
+        let mut spec = FieldSpec::float("s", "stress", "MPa", 0.0, 200.0, 1.0);
+        spec.kind = FieldKind::Float {
+            min: 0.0,
+            max: 200.0,
+            min_open: true,
+            max_open: false,
+        };
+        assert!(spec.validate("0").is_err());
+        assert!(spec.validate("200").is_ok());
+        assert_eq!(spec.allowed(), "(0, 200] MPa");
     }
 
     #[test]

@@ -169,10 +169,18 @@ fn params_key(app: &mut App, key: KeyEvent) -> Option<Command> {
 fn start_run(app: &mut App) -> Option<Command> {
     match app.params.form.values() {
         Ok(values) => {
-            let title = run_title(app.params.preset.as_deref(), &values);
-            let layout = app.params.layout.clone().unwrap_or_else(|| {
-                RunLayout::direct_shear(values.float("max_shear_disp_mm").unwrap_or(0.0))
-            });
+            let form = &app.params.form;
+            let title = run_title(app.params.preset.as_deref(), form);
+            let extent = form
+                .spec
+                .extent_key
+                .as_deref()
+                .and_then(|k| values.float(k));
+            let layout = app
+                .params
+                .layout
+                .clone()
+                .unwrap_or_else(|| RunLayout::direct_shear(extent.unwrap_or(0.0)));
             app.show_run(title, layout);
             // Until the engine says otherwise, a run just asked for is being prepared.
             app.run.status = RunStatus::Preparing { paused: false };
@@ -195,18 +203,14 @@ fn start_run(app: &mut App) -> Option<Command> {
     }
 }
 
-fn run_title(preset: Option<&str>, values: &crate::params::ParamValues) -> String {
-    let mut parts = Vec::new();
-    parts.push(preset.unwrap_or("custom").to_string());
-    if let Some(p) = values.choice("profile") {
-        parts.push(p.to_string());
-    }
-    if let Some(m) = values.choice("joint_method") {
-        parts.push(m.to_string());
-    }
-    if let Some(s) = values.float("normal_stress_mpa") {
-        let boundary = values.choice("boundary").unwrap_or("σn");
-        parts.push(format!("{boundary} {s} MPa"));
+/// `preset · planar · genesis · 1 MPa · CNL`: the preset and the fields the binary marks
+/// `in_title`, in form order.
+fn run_title(preset: Option<&str>, form: &crate::form::Form) -> String {
+    let mut parts = vec![preset.unwrap_or("custom").to_string()];
+    for (i, f) in form.spec.fields.iter().enumerate() {
+        if f.in_title && form.is_enabled(i) {
+            parts.push(crate::field::with_unit(form.texts[i].trim(), &f.unit));
+        }
     }
     parts.join(" · ")
 }

@@ -52,8 +52,9 @@ pub struct RunLayout {
 }
 
 impl RunLayout {
-    /// A direct shear test (paper.md §5): shear stress and normal displacement against
-    /// shear displacement, the x axis spanning the run's maximum shear displacement.
+    /// A direct shear test (docs/model.md, "Direct shear rig"): shear stress and normal
+    /// displacement against shear displacement, the x axis spanning the run's maximum shear
+    /// displacement.
     pub fn direct_shear(max_shear_disp_mm: f64) -> Self {
         RunLayout {
             chart: ChartLabels::new("shear stress (MPa)", "mm"),

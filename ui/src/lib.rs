@@ -17,8 +17,11 @@
 //! ```
 
 pub mod app;
+// The test fixture shared with the integration tests names this crate as they do.
+#[cfg(test)]
+extern crate self as shearbox_ui;
+
 pub mod command;
-pub mod defaults;
 pub mod error;
 pub mod event_loop;
 pub mod field;
@@ -34,12 +37,11 @@ pub mod widgets;
 
 pub use app::{App, AppConfig, HomeFocus, Mode, Overlay, Preset, PresetGroup, RecentRun};
 pub use command::{Command, RunRequest};
-pub use defaults::default_form_spec;
 pub use error::UiError;
 pub use event_loop::{
     CrosstermEvents, DEFAULT_TICK, EventSource, drain_telemetry, run_app, run_app_with,
 };
-pub use field::{EnabledWhen, FieldError, FieldKind, FieldSpec, FormSpec, OrderRule};
+pub use field::{EnabledWhen, FieldError, FieldKind, FieldSpec, Follows, FormSpec, OrderRule};
 pub use form::Form;
 pub use keys::{handle_event, handle_key};
 pub use layout::{ChartLabels, RunLayout};

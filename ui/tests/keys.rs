@@ -158,7 +158,7 @@ fn home_navigation_opens_a_preset_in_the_form() {
     assert_eq!(app.mode, Mode::Params);
     assert_eq!(app.params.preset.as_deref(), Some("sawtooth-15-removal"));
     let form = &app.params.form;
-    assert_eq!(form.text_of("profile"), Some("sawtooth-15"));
+    assert_eq!(form.text_of("profile"), Some("sawtooth15"));
     assert_eq!(form.text_of("joint_method"), Some("bond-removal"));
     assert_eq!(form.text_of("normal_stress_mpa"), Some("2"));
     assert_eq!(
@@ -225,7 +225,7 @@ fn a_valid_form_starts_a_run_with_its_values() {
     assert_eq!(app.mode, Mode::Run);
     assert_eq!(app.run.layout, RunLayout::direct_shear(4.0));
     assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
-    assert!(app.run.title.contains("CNS 1 MPa"), "{}", app.run.title);
+    assert!(app.run.title.contains("1 MPa · CNS"), "{}", app.run.title);
 }
 
 #[test]
@@ -239,7 +239,7 @@ fn letters_in_a_number_field_are_text_not_commands() {
     let error = app.params.form.error(2).unwrap().to_string();
     assert_eq!(
         error,
-        "normal stress: \"1q?\" is not a number (allowed 0.05–20 MPa)"
+        "normal stress: \"1q?\" is not a number (allowed [0.05, 20] MPa)"
     );
     press(&mut app, &[KeyCode::Backspace, KeyCode::Backspace]);
     assert!(app.params.form.error(2).is_none());

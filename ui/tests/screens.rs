@@ -70,7 +70,7 @@ fn params_invalid_value_shows_error_and_refuses_start() {
     type_text(&mut app, "25");
     let screen = text(&render(&app, 100, 30));
     assert!(
-        screen.contains("✗ normal stress: 25 MPa is outside the allowed range 0.05–20 MPa"),
+        screen.contains("✗ normal stress: 25 MPa is outside the allowed range [0.05, 20] MPa"),
         "{screen}"
     );
     assert!(screen.contains("1 field invalid: fix it to start"));
@@ -103,7 +103,7 @@ fn params_fit_in_80x24() {
     let screen = text(&render(&app, 80, 24));
     assert!(screen.contains("Parameters: preset sawtooth-15-removal"));
     assert!(screen.contains("▶ profile"));
-    assert!(screen.contains("◀ sawtooth-15 ▶"));
+    assert!(screen.contains("◀ sawtooth15 ▶"));
     assert!(screen.contains("only when boundary is CNS"));
     assert!(screen.contains("[ Start run ]  enter starts the run"));
     assert_snapshot("params_80x24", &screen);

@@ -1,4 +1,5 @@
-//! Model frames: the draw list of one snapshot of a DEM sample (paper.md §9, Figs. 5 and 10).
+//! Model frames: the draw list of one snapshot of a DEM sample (docs/model.md, "Study
+//! findings and figures"; Figs. 5 and 10).
 //!
 //! Plain serde data in world millimetres with y up, built by the engine's snapshot layer.
 //! Layers are drawn bottom to top: particles, parallel bonds, contact forces, smooth joints,

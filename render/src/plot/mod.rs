@@ -1,7 +1,7 @@
-//! Line and scatter plots for the study's curves (paper.md §9): shear stress and normal
-//! displacement against shear displacement (Figs. 14, 18), peak strength against normal
-//! stress with the criteria (Figs. 16, 20), and Fig. 22's several quantities on one shear
-//! displacement axis through extra y axes on the right.
+//! Line and scatter plots for the study's curves (docs/model.md, "Study findings and
+//! figures"): shear stress and normal displacement against shear displacement (Figs. 14,
+//! 18), peak strength against normal stress with the criteria (Figs. 16, 20), and Fig. 22's
+//! several quantities on one shear displacement axis through extra y axes on the right.
 //!
 //! Sizes are in points of a 10-point body font: 1 pt = `font_px` / 10 pixels, so a plot
 //! rendered twice as large looks the same, only sharper.

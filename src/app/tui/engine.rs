@@ -82,7 +82,7 @@ impl Launch {
             "{} · {} · {} {} MPa",
             self.scene.name,
             self.scene.quality.name(),
-            t.loading.to_uppercase(),
+            t.loading.label(),
             t.normal_stress_mpa
         )
     }
@@ -93,9 +93,9 @@ fn figure_title(scene: &Scene) -> String {
     format!(
         "{}, {}, σ_{{n}} = {} MPa ({})",
         scene.joint.profile,
-        scene.joint.method,
+        scene.joint.method.name(),
         scene.test.normal_stress_mpa,
-        scene.test.loading.to_uppercase()
+        scene.test.loading.label()
     )
 }
 
@@ -1033,8 +1033,12 @@ mod tests {
             values: super::super::scene_form::form_values(&tiny_scene(1.0)),
         };
         // In range for the form, refused by the scene: Dmax/Dmin above 3.
-        values.values.insert("dmin_mm", ParamValue::Float(0.1));
-        values.values.insert("dmax_mm", ParamValue::Float(2.0));
+        values
+            .values
+            .insert("specimen.dmin_mm", ParamValue::Float(0.1));
+        values
+            .values
+            .insert("specimen.dmax_mm", ParamValue::Float(2.0));
         h.send(Command::StartRun(values));
         let t = h.until("the refusal", |_| true);
         match t.status {

@@ -14,8 +14,7 @@ use shearbox::labs::brazilian::BrazilianSpec;
 use shearbox::labs::common::SampleSpec;
 use shearbox::labs::uniaxial::UniaxialSpec;
 use shearbox_ui::{
-    ChartLabels, FieldKind, FieldSpec, FormSpec, OrderRule, ParamValue, ParamValues, Preset,
-    RunLayout, RunRequest,
+    ChartLabels, FieldSpec, FormSpec, OrderRule, ParamValues, Preset, RunLayout, RunRequest,
 };
 
 /// The three laboratory tests.
@@ -147,16 +146,12 @@ pub fn form_spec(kind: LabKind) -> FormSpec {
             1.0,
             velocity,
         ),
-        FieldSpec {
-            key: "material".into(),
-            label: "material".into(),
-            unit: String::new(),
-            kind: FieldKind::Choice {
-                options: MATERIALS.iter().map(|(n, _)| n.to_string()).collect(),
-            },
-            default: ParamValue::Choice(DEFAULT_MATERIAL.into()),
-            enabled_when: None,
-        },
+        FieldSpec::choice(
+            "material",
+            "material",
+            &MATERIALS.iter().map(|(n, _)| *n).collect::<Vec<_>>(),
+            DEFAULT_MATERIAL,
+        ),
         FieldSpec::seed(),
     ]);
     FormSpec {
@@ -165,6 +160,7 @@ pub fn form_spec(kind: LabKind) -> FormSpec {
             lower: "dmin_mm".into(),
             upper: "dmax_mm".into(),
         }],
+        extent_key: None,
     }
 }
 
@@ -344,7 +340,7 @@ fn launch(kind: LabKind, v: &ParamValues, out_root: &Path) -> Result<LabLaunch, 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use shearbox_ui::Form;
+    use shearbox_ui::{Form, ParamValue};
 
     fn request(kind: LabKind, edits: &[(&str, ParamValue)]) -> RunRequest {
         let form = Form::new(form_spec(kind));

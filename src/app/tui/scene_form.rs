@@ -1,74 +1,180 @@
-//! The parameter form as the engine sees it: the ui crate's direct shear form with the
-//! engine's profile names, the presets as form values, and a validated form mapped back
-//! onto a [`Scene`].
+//! The parameter form as the engine sees it: built from the scene schema (its paths are
+//! the form's keys, its ranges the form's), the presets as form values, and a validated
+//! form set back onto a [`Scene`] field by field through `Scene::set`, then checked by
+//! `Scene::resolve` like any scene file.
 //!
-//! The form shows particle size and shear velocity explicitly, so they are used as typed;
-//! the quality field then only sets what the form does not show (the recording interval).
+//! Particle size and shear velocity follow the quality (and, for the paper quality's
+//! particle size, the joint method) when it is changed, and stay editable.
 
 use shearbox::joints::builtin_names;
-use shearbox::scene::{Quality, Scene, presets};
+use shearbox::labs::limits::Range;
+use shearbox::scene::schema::{self, Loading, Method};
+use shearbox::scene::{Quality, Scene, SpecimenSection, presets};
 use shearbox_ui::{
-    FieldKind, FormSpec, ParamValue, ParamValues, Preset, RunRequest, default_form_spec,
+    EnabledWhen, FieldKind, FieldSpec, Follows, FormSpec, OrderRule, ParamValue, ParamValues,
+    Preset, RunRequest,
 };
 
-/// The ui's form with the profile choice listing the profiles the engine ships.
-pub fn form_spec() -> FormSpec {
-    let mut spec = default_form_spec();
-    if let Some(field) = spec.fields.iter_mut().find(|f| f.key == "profile") {
-        field.kind = FieldKind::Choice {
-            options: builtin_names().iter().map(|s| s.to_string()).collect(),
-        };
-        field.default = ParamValue::Choice("planar".into());
+const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
+
+/// A numeric field with the schema's label, unit and range (`hi` replacing an upper end
+/// that depends on the specimen).
+fn number(path: &str, hi: Option<f64>, default: f64) -> FieldSpec {
+    let f = schema::number_field(path).unwrap_or_else(|| panic!("{path} is not in the schema"));
+    let r: Range = hi.map_or(f.range, |h| f.range.up_to(h));
+    FieldSpec {
+        kind: FieldKind::Float {
+            min: r.lo,
+            max: r.hi,
+            min_open: r.lo_open,
+            max_open: r.hi_open,
+        },
+        ..FieldSpec::float(path, f.label, r.unit, r.lo, r.hi, default)
     }
-    spec
+}
+
+fn choice(path: &str, label: &str, options: &[&str], default: &str) -> FieldSpec {
+    FieldSpec::choice(path, label, options, default)
+}
+
+fn titled(f: FieldSpec) -> FieldSpec {
+    FieldSpec {
+        in_title: true,
+        ..f
+    }
+}
+
+/// A field that takes `value(quality, method)` whenever either choice changes.
+fn follows_quality(f: FieldSpec, value: impl Fn(Quality, Method) -> f64) -> FieldSpec {
+    let mut values = Vec::new();
+    for q in QUALITIES {
+        for m in Method::ALL {
+            values.push((
+                vec![q.name().to_string(), m.name().to_string()],
+                value(q, m).to_string(),
+            ));
+        }
+    }
+    FieldSpec {
+        follows: Some(Follows {
+            keys: vec!["quality".into(), "joint.method".into()],
+            values,
+        }),
+        ..f
+    }
+}
+
+/// The direct shear form: every field a scene path, every range the schema's.
+pub fn form_spec() -> FormSpec {
+    let d = presets::preset(presets::DEFAULT).expect("the default preset");
+    let half_length = 0.5 * SpecimenSection::default().length_mm;
+    let profiles = builtin_names();
+    let methods: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+    let loadings: Vec<&str> = Loading::ALL.iter().map(|l| l.name()).collect();
+    let qualities: Vec<&str> = QUALITIES.iter().map(|q| q.name()).collect();
+    let (dmin, dmax) = d.quality.particle_size_mm(d.joint.method);
+    let cns = FieldSpec {
+        enabled_when: Some(EnabledWhen {
+            key: "test.loading".into(),
+            equals: Loading::Cns.name().into(),
+        }),
+        ..number("test.cns_stiffness_mpa_per_mm", None, 1.0)
+    };
+    FormSpec {
+        fields: vec![
+            titled(choice(
+                "joint.profile",
+                "profile",
+                &profiles,
+                &d.joint.profile,
+            )),
+            titled(choice(
+                "joint.method",
+                "joint method",
+                &methods,
+                d.joint.method.name(),
+            )),
+            titled(number(
+                "test.normal_stress_mpa",
+                None,
+                d.test.normal_stress_mpa,
+            )),
+            titled(choice(
+                "test.loading",
+                "loading",
+                &loadings,
+                d.test.loading.name(),
+            )),
+            cns,
+            choice("quality", "quality", &qualities, d.quality.name()),
+            follows_quality(
+                number(
+                    "test.shear_velocity_m_s",
+                    None,
+                    d.quality.shear_velocity_m_s(),
+                ),
+                |q, _| q.shear_velocity_m_s(),
+            ),
+            follows_quality(number("specimen.dmin_mm", None, dmin), |q, m| {
+                q.particle_size_mm(m).0
+            }),
+            follows_quality(number("specimen.dmax_mm", None, dmax), |q, m| {
+                q.particle_size_mm(m).1
+            }),
+            number("test.max_shear_mm", Some(half_length), d.test.max_shear_mm),
+            FieldSpec::seed(),
+        ],
+        order_rules: vec![OrderRule {
+            lower: "specimen.dmin_mm".into(),
+            upper: "specimen.dmax_mm".into(),
+        }],
+        extent_key: Some("test.max_shear_mm".into()),
+    }
 }
 
 /// What the form shows for a scene: every field, defaults resolved through the quality.
 pub fn form_values(scene: &Scene) -> ParamValues {
-    let method = scene.joint.method.as_str();
-    let (dmin0, dmax0) = scene.quality.particle_size_mm(method);
-    let cns = scene.test.loading == "cns";
+    let (dmin0, dmax0) = scene.quality.particle_size_mm(scene.joint.method);
+    let t = &scene.test;
     let mut v = ParamValues::new()
-        .with("profile", ParamValue::Choice(scene.joint.profile.clone()))
-        .with("joint_method", ParamValue::Choice(method.to_string()))
         .with(
-            "normal_stress_mpa",
-            ParamValue::Float(scene.test.normal_stress_mpa),
+            "joint.profile",
+            ParamValue::Choice(scene.joint.profile.clone()),
         )
         .with(
-            "boundary",
-            ParamValue::Choice(if cns { "CNS" } else { "CNL" }.into()),
+            "joint.method",
+            ParamValue::Choice(scene.joint.method.name().into()),
         )
         .with(
-            "shear_velocity_m_s",
+            "test.normal_stress_mpa",
+            ParamValue::Float(t.normal_stress_mpa),
+        )
+        .with("test.loading", ParamValue::Choice(t.loading.name().into()))
+        .with("quality", ParamValue::Choice(scene.quality.name().into()))
+        .with(
+            "test.shear_velocity_m_s",
             ParamValue::Float(
-                scene
-                    .test
-                    .shear_velocity_m_s
+                t.shear_velocity_m_s
                     .unwrap_or(scene.quality.shear_velocity_m_s()),
             ),
         )
         .with(
-            "dmin_mm",
+            "specimen.dmin_mm",
             ParamValue::Float(scene.specimen.dmin_mm.unwrap_or(dmin0)),
         )
         .with(
-            "dmax_mm",
+            "specimen.dmax_mm",
             ParamValue::Float(scene.specimen.dmax_mm.unwrap_or(dmax0)),
         )
-        .with(
-            "max_shear_disp_mm",
-            ParamValue::Float(scene.test.max_shear_mm),
-        )
-        .with("quality", ParamValue::Choice(scene.quality.name().into()))
+        .with("test.max_shear_mm", ParamValue::Float(t.max_shear_mm))
         .with(
             "seed",
             ParamValue::Int(i64::try_from(scene.seed).unwrap_or(i64::MAX)),
         );
-    if cns {
+    if t.loading == Loading::Cns {
         v.insert(
-            "cns_stiffness_mpa_per_mm",
-            ParamValue::Float(scene.test.cns_stiffness_mpa_per_mm),
+            "test.cns_stiffness_mpa_per_mm",
+            ParamValue::Float(t.cns_stiffness_mpa_per_mm),
         );
     }
     v
@@ -90,69 +196,67 @@ pub fn ui_presets() -> Vec<Preset> {
         .collect()
 }
 
-fn float(v: &ParamValues, key: &str) -> Result<f64, String> {
-    v.float(key)
-        .ok_or_else(|| format!("the form sent no number for {key}"))
-}
-
-fn choice<'a>(v: &'a ParamValues, key: &str) -> Result<&'a str, String> {
-    v.choice(key)
-        .ok_or_else(|| format!("the form sent no choice for {key}"))
-}
-
 /// `planar-genesis-cnl1MPa-draft`: the run's name, and so its output folder `out/<name>`.
 /// Two runs differing in anything the name shows get separate folders.
-fn run_name(profile: &str, method: &str, loading: &str, sn: f64, q: Quality, seed: u64) -> String {
-    let mut name = format!("{profile}-{method}-{loading}{sn}MPa-{}", q.name());
-    if seed != 1 {
-        name.push_str(&format!("-seed{seed}"));
+fn run_name(scene: &Scene) -> String {
+    let j = &scene.joint;
+    let t = &scene.test;
+    let mut name = format!(
+        "{}-{}-{}{}MPa-{}",
+        j.profile,
+        j.method.name(),
+        t.loading.name(),
+        t.normal_stress_mpa,
+        scene.quality.name()
+    );
+    if scene.seed != 1 {
+        name.push_str(&format!("-seed{}", scene.seed));
     }
     name
 }
 
-/// Maps a validated form onto a scene: the request's preset (or the `<profile>-<method>`
-/// preset) with every form field applied. The scene is not resolved here: `Scene::resolve`
-/// then checks what only the engine knows (Dmax/Dmin ≤ 3, ten particles in the height).
+/// Sets a validated form onto a scene: the request's preset (or the `<profile>-<method>`
+/// preset) with every form field set at its path. The scene is not resolved here:
+/// `Scene::resolve` then checks what only the engine knows (Dmax/Dmin ≤ 3, ten particles
+/// in the height).
 pub fn scene_from_request(req: &RunRequest) -> Result<Scene, String> {
     let v = &req.values;
-    let profile = choice(v, "profile")?;
-    let method = choice(v, "joint_method")?;
-    let base = match &req.preset {
+    let choice = |key: &str| {
+        v.choice(key)
+            .ok_or_else(|| format!("the form sent no choice for {key}"))
+    };
+    let (profile, method) = (choice("joint.profile")?, choice("joint.method")?);
+    let mut scene = match &req.preset {
         Some(name) => presets::preset(name).ok_or_else(|| format!("no preset named {name}"))?,
         None => presets::preset(&format!("{profile}-{method}"))
             .or_else(|| presets::preset(presets::DEFAULT))
             .ok_or("the embedded presets are missing")?,
     };
-    let mut scene = base;
-    let quality_name = choice(v, "quality")?;
-    let quality = Quality::parse(quality_name)
-        .ok_or_else(|| format!("quality {quality_name}: must be draft, standard or paper"))?;
-    let seed = v
-        .int("seed")
-        .ok_or("the form sent no seed")
-        .and_then(|s| u64::try_from(s).map_err(|_| "the seed must not be negative"))?;
-    let (loading, cns_stiffness) = match choice(v, "boundary")? {
-        "CNL" => ("cnl", scene.test.cns_stiffness_mpa_per_mm),
-        "CNS" => ("cns", float(v, "cns_stiffness_mpa_per_mm")?),
-        other => return Err(format!("boundary {other}: must be CNL or CNS")),
-    };
-    let sn = float(v, "normal_stress_mpa")?;
-
-    scene.joint.profile = profile.to_string();
-    scene.joint.method = method.to_string();
-    scene.test.normal_stress_mpa = sn;
-    scene.test.loading = loading.to_string();
-    scene.test.cns_stiffness_mpa_per_mm = cns_stiffness;
-    scene.test.shear_velocity_m_s = Some(float(v, "shear_velocity_m_s")?);
-    scene.test.max_shear_mm = float(v, "max_shear_disp_mm")?;
-    scene.specimen.dmin_mm = Some(float(v, "dmin_mm")?);
-    scene.specimen.dmax_mm = Some(float(v, "dmax_mm")?);
-    scene.quality = quality;
-    scene.seed = seed;
-    scene.name = run_name(profile, method, loading, sn, quality, seed);
+    for field in &form_spec().fields {
+        let key = field.key.as_str();
+        let text = match v.get(key) {
+            Some(ParamValue::Choice(c)) => toml::Value::String(c.clone()).to_string(),
+            Some(ParamValue::Int(i)) if *i < 0 => {
+                return Err(format!("{key}: {i} must not be negative"));
+            }
+            Some(other) => other.to_string(),
+            // A disabled field (the CNS stiffness under CNL) keeps the scene's value.
+            None if field
+                .enabled_when
+                .as_ref()
+                .is_some_and(|c| v.choice(&c.key) != Some(c.equals.as_str())) =>
+            {
+                continue;
+            }
+            None => return Err(format!("the form sent no value for {key}")),
+        };
+        scene.set(key, &text).map_err(|e| e.to_string())?;
+    }
+    scene.name = run_name(&scene);
     scene.description = format!(
-        "{profile}, {method}, {} {sn} MPa, set in the terminal interface{}",
-        loading.to_uppercase(),
+        "{profile}, {method}, {} {} MPa, set in the terminal interface{}",
+        scene.test.loading.label(),
+        scene.test.normal_stress_mpa,
         req.preset
             .as_ref()
             .map(|p| format!(" from preset {p}"))
@@ -194,7 +298,7 @@ mod tests {
                 .unwrap_or_else(|e| panic!("{}: {:?}", p.name, e));
             // Every field the form has was supplied, none fell back to a ui default.
             for field in &form.spec.fields {
-                if field.key != "cns_stiffness_mpa_per_mm" {
+                if field.key != "test.cns_stiffness_mpa_per_mm" {
                     assert!(p.values.get(&field.key).is_some(), "{}", field.key);
                 }
             }
@@ -228,15 +332,15 @@ mod tests {
         let req = request(
             None,
             &[
-                ("profile", ParamValue::Choice("jrc8-10".into())),
-                ("joint_method", ParamValue::Choice("smooth-joint".into())),
-                ("normal_stress_mpa", ParamValue::Float(2.5)),
-                ("boundary", ParamValue::Choice("CNS".into())),
-                ("cns_stiffness_mpa_per_mm", ParamValue::Float(3.0)),
-                ("shear_velocity_m_s", ParamValue::Float(0.05)),
-                ("dmin_mm", ParamValue::Float(0.6)),
-                ("dmax_mm", ParamValue::Float(0.9)),
-                ("max_shear_disp_mm", ParamValue::Float(1.5)),
+                ("joint.profile", ParamValue::Choice("jrc8-10".into())),
+                ("joint.method", ParamValue::Choice("smooth-joint".into())),
+                ("test.normal_stress_mpa", ParamValue::Float(2.5)),
+                ("test.loading", ParamValue::Choice("cns".into())),
+                ("test.cns_stiffness_mpa_per_mm", ParamValue::Float(3.0)),
+                ("test.shear_velocity_m_s", ParamValue::Float(0.05)),
+                ("specimen.dmin_mm", ParamValue::Float(0.6)),
+                ("specimen.dmax_mm", ParamValue::Float(0.9)),
+                ("test.max_shear_mm", ParamValue::Float(1.5)),
                 ("quality", ParamValue::Choice("paper".into())),
                 ("seed", ParamValue::Int(7)),
             ],
@@ -262,15 +366,87 @@ mod tests {
     }
 
     #[test]
+    fn the_form_offers_exactly_what_the_scene_accepts() {
+        let spec = form_spec();
+        let mut numbers = 0;
+        for f in &spec.fields {
+            let FieldKind::Float {
+                min,
+                max,
+                min_open,
+                max_open,
+            } = f.kind
+            else {
+                continue;
+            };
+            numbers += 1;
+            let s = schema::number_field(&f.key).unwrap_or_else(|| panic!("{}", f.key));
+            assert_eq!(
+                (min, min_open, max_open),
+                (s.range.lo, s.range.lo_open, s.range.hi_open)
+            );
+            assert_eq!(f.unit, s.range.unit, "{}", f.key);
+            if f.key == "test.max_shear_mm" {
+                assert_eq!(max, 0.5 * SpecimenSection::default().length_mm);
+            } else {
+                assert_eq!(max, s.range.hi, "{}", f.key);
+            }
+        }
+        assert_eq!(numbers, 6);
+        let paths = shearbox::scene::set::paths();
+        for f in &spec.fields {
+            assert!(paths.contains(&f.key), "{} is not a scene path", f.key);
+        }
+    }
+
+    #[test]
+    fn changing_the_quality_or_method_sets_the_particle_size_and_velocity() {
+        let mut form = Form::new(form_spec());
+        form.load(&form_values(&presets::preset("planar-genesis").unwrap()));
+        let at = |form: &Form, k: &str| form.text_of(k).unwrap().to_string();
+        assert_eq!(at(&form, "quality"), "standard");
+        form.focus = form
+            .spec
+            .fields
+            .iter()
+            .position(|f| f.key == "quality")
+            .unwrap();
+        form.cycle_choice(-1);
+        assert_eq!(at(&form, "quality"), "draft");
+        assert_eq!(at(&form, "specimen.dmin_mm"), "0.8");
+        assert_eq!(at(&form, "specimen.dmax_mm"), "1.2");
+        assert_eq!(at(&form, "test.shear_velocity_m_s"), "0.5");
+        let req = RunRequest {
+            preset: Some("planar-genesis".into()),
+            values: form.values().unwrap(),
+        };
+        let spec = scene_from_request(&req).unwrap().resolve("form").unwrap();
+        assert_eq!((spec.specimen.dmin_mm, spec.specimen.dmax_mm), (0.8, 1.2));
+        // Paper quality: the finer genesis size, and back to the coarser one for a method
+        // in one assembly.
+        form.cycle_choice(2);
+        assert_eq!(at(&form, "specimen.dmin_mm"), "0.14");
+        form.focus = form
+            .spec
+            .fields
+            .iter()
+            .position(|f| f.key == "joint.method")
+            .unwrap();
+        form.cycle_choice(-1);
+        assert_eq!(at(&form, "joint.method"), "smooth-joint");
+        assert_eq!(at(&form, "specimen.dmin_mm"), "0.28");
+    }
+
+    #[test]
     fn cnl_ignores_a_stale_stiffness_and_cns_needs_one() {
-        let req = request(None, &[("boundary", ParamValue::Choice("CNL".into()))]);
+        let req = request(None, &[("test.loading", ParamValue::Choice("cnl".into()))]);
         let spec = scene_from_request(&req).unwrap().resolve("form").unwrap();
         assert_eq!(spec.loading, NormalLoading::Cnl);
 
-        let mut req = request(None, &[("boundary", ParamValue::Choice("CNS".into()))]);
-        req.values.0.remove("cns_stiffness_mpa_per_mm");
+        let mut req = request(None, &[("test.loading", ParamValue::Choice("cns".into()))]);
+        req.values.0.remove("test.cns_stiffness_mpa_per_mm");
         let err = scene_from_request(&req).unwrap_err();
-        assert!(err.contains("cns_stiffness_mpa_per_mm"), "{err}");
+        assert!(err.contains("test.cns_stiffness_mpa_per_mm"), "{err}");
     }
 
     #[test]
@@ -280,8 +456,8 @@ mod tests {
         let req = request(
             None,
             &[
-                ("dmin_mm", ParamValue::Float(0.1)),
-                ("dmax_mm", ParamValue::Float(2.0)),
+                ("specimen.dmin_mm", ParamValue::Float(0.1)),
+                ("specimen.dmax_mm", ParamValue::Float(2.0)),
             ],
         );
         let scene = scene_from_request(&req).unwrap();
@@ -298,11 +474,11 @@ mod tests {
                 .contains("no-such-preset")
         );
         let mut req = request(None, &[]);
-        req.values.0.remove("normal_stress_mpa");
+        req.values.0.remove("test.normal_stress_mpa");
         assert!(
             scene_from_request(&req)
                 .unwrap_err()
-                .contains("normal_stress_mpa")
+                .contains("test.normal_stress_mpa")
         );
         let req = request(None, &[("seed", ParamValue::Int(-1))]);
         assert!(scene_from_request(&req).unwrap_err().contains("seed"));

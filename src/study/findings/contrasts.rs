@@ -1,6 +1,7 @@
-//! The method contrasts (paper.md §1, §6; Figs. 6, 9–10, 13): a planar joint by shear box
-//! genesis slides on a plateau at its friction, the one-assembly smooth joint locks past
-//! Dmin, bond removal gives a fake cohesion and a bilinear envelope.
+//! The method contrasts (docs/model.md, "Joint methods" and "Study findings and figures";
+//! Figs. 6, 9–10, 13): a planar joint by shear box genesis slides on a plateau at its
+//! friction, the one-assembly smooth joint locks past Dmin, bond removal gives a fake
+//! cohesion and a bilinear envelope.
 
 use super::{Finding, Group, Verdict, finding, num};
 

@@ -1,5 +1,6 @@
-//! The JRC findings (paper.md §9, Figs. 20–22): Barton–Choubey strength and peak dilation
-//! per class, dilation against σn, Fig. 22's crack history, and "most classes within 15%".
+//! The JRC findings (docs/model.md, "Study findings and figures"; Figs. 20–22):
+//! Barton–Choubey strength and peak dilation per class, dilation against σn, Fig. 22's
+//! crack history, and "most classes within 15%".
 
 use super::sawtooth::falls_with_stress;
 use super::{Finding, Group, Verdict, finding, num, pct};

@@ -1,7 +1,8 @@
-//! The study's published findings (paper.md §1, §6, §9) beside what this study measured,
-//! each with a verdict. A finding is only listed for a group the study reported on (by
-//! profile and method) and judged with the tolerance written in its text; where the
-//! paper's words are qualitative ("slight", "very small") the tolerance is ours and says so.
+//! The study's published findings (docs/model.md, "Joint methods" and "Study findings and
+//! figures") beside what this study measured, each with a verdict. A finding is only listed
+//! for a group the study reported on (by profile and method) and judged with the tolerance
+//! written in its text; where the paper's words are qualitative ("slight", "very small")
+//! the tolerance is ours and says so.
 
 mod contrasts;
 mod jrc;

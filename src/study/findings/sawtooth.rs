@@ -1,6 +1,7 @@
-//! The saw-tooth findings (paper.md §9, Figs. 14–17): the mode transition per base angle,
-//! Patton and Ladanyi–Archambault, dilation and peak displacement against σn, the 2 MPa
-//! comparison, tensile cracks first, and the transition falling with the angle.
+//! The saw-tooth findings (docs/model.md, "Study findings and figures"; Figs. 14–17): the
+//! mode transition per base angle, Patton and Ladanyi–Archambault, dilation and peak
+//! displacement against σn, the 2 MPa comparison, tensile cracks first, and the transition
+//! falling with the angle.
 
 use super::{Finding, Group, Verdict, finding, num, pct, trend};
 use crate::study::analysis::{ProfileKind, RunRow, profile_kind};

@@ -10,7 +10,8 @@ use ratatui::widgets::{Block, Paragraph, Widget};
 
 use crate::run_view::ParticleLayers;
 
-/// Colours of the picture (paper.md §9, Fig. 5: red tensile cracks, blue shear cracks).
+/// Colours of the picture (docs/model.md, "Study findings and figures"; Fig. 5: red
+/// tensile cracks, blue shear cracks).
 pub const UPPER_BLOCK: Color = Color::Yellow;
 pub const LOWER_BLOCK: Color = Color::Gray;
 pub const TENSILE_CRACK: Color = Color::Red;

@@ -2,6 +2,7 @@
 //! files under `tests/snapshots/` (regenerate with `SHEARBOX_UPDATE_SNAPSHOTS=1`).
 #![allow(dead_code)]
 
+pub mod shear_form;
 pub mod synthetic;
 
 use std::path::PathBuf;
@@ -29,7 +30,7 @@ pub fn presets() -> Vec<Preset> {
             name: "sawtooth-15-removal".into(),
             description: "Saw-tooth 15°, bond removal: shows fake cohesion (Fig. 6)".into(),
             values: ParamValues::new()
-                .with("profile", ParamValue::Choice("sawtooth-15".into()))
+                .with("profile", ParamValue::Choice("sawtooth15".into()))
                 .with("joint_method", ParamValue::Choice("bond-removal".into()))
                 .with("normal_stress_mpa", ParamValue::Float(2.0)),
             ..Default::default()
@@ -38,7 +39,7 @@ pub fn presets() -> Vec<Preset> {
             name: "jrc-18-20-4mpa".into(),
             description: "JRC 18–20 at 4 MPa: cracks from peak to residual (Fig. 22)".into(),
             values: ParamValues::new()
-                .with("profile", ParamValue::Choice("jrc-18-20".into()))
+                .with("profile", ParamValue::Choice("jrc18-20".into()))
                 .with("normal_stress_mpa", ParamValue::Float(4.0)),
             ..Default::default()
         },
@@ -54,6 +55,7 @@ pub fn compression_form() -> FormSpec {
             FieldSpec::float("height_mm", "height", "mm", 5.0, 400.0, 40.0),
         ],
         order_rules: Vec::new(),
+        extent_key: None,
     }
 }
 
@@ -121,7 +123,7 @@ pub fn sample_app() -> App {
     App::new(AppConfig {
         presets: preset_groups(),
         recent_runs: recent_runs(),
-        ..AppConfig::default()
+        form: shear_form::default_form_spec(),
     })
 }
 

@@ -1,0 +1,162 @@
+//! The allowed range of every number a direct shear test takes, in one place: the scene
+//! schema checks a scene file against these, the lab checks a spec built in code (a study,
+//! a calibration, a checkpoint) against the same ones, and the workbench's form shows them.
+//!
+//! Where a bound is not a physical impossibility it is the edge of what this engine can
+//! finish: e.g. a record every 0.1 µm of shear or a shear of 1 mm/s would take days.
+
+use std::fmt;
+
+/// An interval of allowed values with its unit; either end open or closed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub lo: f64,
+    pub hi: f64,
+    pub lo_open: bool,
+    pub hi_open: bool,
+    pub unit: &'static str,
+}
+
+impl Range {
+    pub const fn closed(lo: f64, hi: f64, unit: &'static str) -> Range {
+        Range {
+            lo,
+            hi,
+            lo_open: false,
+            hi_open: false,
+            unit,
+        }
+    }
+
+    /// (lo, hi]: the usual range of a strictly positive quantity.
+    pub const fn above(lo: f64, hi: f64, unit: &'static str) -> Range {
+        Range {
+            lo,
+            hi,
+            lo_open: true,
+            hi_open: false,
+            unit,
+        }
+    }
+
+    /// [lo, hi).
+    pub const fn below(lo: f64, hi: f64, unit: &'static str) -> Range {
+        Range {
+            lo,
+            hi,
+            lo_open: false,
+            hi_open: true,
+            unit,
+        }
+    }
+
+    /// The same range with another upper end (a bound that depends on the specimen).
+    pub const fn up_to(self, hi: f64) -> Range {
+        Range { hi, ..self }
+    }
+
+    pub fn contains(&self, v: f64) -> bool {
+        v.is_finite()
+            && (if self.lo_open {
+                v > self.lo
+            } else {
+                v >= self.lo
+            })
+            && (if self.hi_open {
+                v < self.hi
+            } else {
+                v <= self.hi
+            })
+    }
+
+    /// `Ok(v)` inside the range, else "must lie in (0, 200] MPa".
+    pub fn check(&self, v: f64) -> Result<f64, String> {
+        if self.contains(v) {
+            Ok(v)
+        } else {
+            Err(format!("must lie in {self}"))
+        }
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}{}, {}{}",
+            if self.lo_open { '(' } else { '[' },
+            self.lo,
+            self.hi,
+            if self.hi_open { ')' } else { ']' }
+        )?;
+        if !self.unit.is_empty() {
+            write!(f, " {}", self.unit)?;
+        }
+        Ok(())
+    }
+}
+
+pub const NORMAL_STRESS_MPA: Range = Range::above(0.0, 200.0, "MPa");
+/// Far beyond either end of what a rock joint test means (the summary flags a test above
+/// about 1 m/s as not quasi-static), kept wide so stability can be tested at the extremes:
+/// at 1 µm/s a micrometre of shear already takes a second of model time.
+pub const SHEAR_VELOCITY_M_S: Range = Range::closed(1e-6, 100.0, "m/s");
+/// The upper end is half the specimen's length (`up_to`).
+pub const MAX_SHEAR_MM: Range = Range::above(0.0, f64::INFINITY, "mm");
+/// 0.1 µm is finer than any particle's motion in a step at any quality; the upper end is
+/// the test's shear (`up_to`).
+pub const RECORD_EVERY_MM: Range = Range::closed(1e-4, f64::INFINITY, "mm");
+/// The upper end is a quarter of the specimen's height (`up_to`), open.
+pub const BOX_GAP_MM: Range = Range::below(0.0, f64::INFINITY, "mm");
+pub const DAMPING: Range = Range::below(0.0, 1.0, "");
+pub const CNS_STIFFNESS_MPA_PER_MM: Range = Range::above(0.0, 1e4, "MPa/mm");
+pub const CONSOLIDATION_MAX_STEPS: Range = Range::closed(1.0, 1e9, "steps");
+/// The critical step of any disk this engine accepts (Dmin ≥ 0.05 mm) is above 1e-10 s.
+pub const TIMESTEP_S: Range = Range::below(1e-10, 1e-3, "s");
+pub const TIMESTEP_SAFETY: Range = Range::below(0.01, 1.0, "");
+
+pub const SPECIMEN_LENGTH_MM: Range = Range::closed(5.0, 2000.0, "mm");
+pub const SPECIMEN_HEIGHT_MM: Range = Range::closed(2.0, 2000.0, "mm");
+pub const DMIN_MM: Range = Range::closed(0.05, 20.0, "mm");
+pub const DMAX_MM: Range = Range::closed(0.05, 60.0, "mm");
+/// The Potyondy–Cundall packing needs a polydisperse assembly that is not too wide.
+pub const DMAX_OVER_DMIN: Range = Range::closed(1.0, 3.0, "");
+pub const POROSITY: Range = Range {
+    lo: 0.05,
+    hi: 0.5,
+    lo_open: true,
+    hi_open: true,
+    unit: "",
+};
+pub const ISOTROPIC_STRESS_MPA: Range = Range::above(0.0, 100.0, "MPa");
+
+/// Bond removal's unbonded band; the upper end is a quarter of the height, open.
+pub const BAND_WIDTH_MM: Range = Range::below(0.0, f64::INFINITY, "mm");
+pub const FRICTION: Range = Range::closed(0.0, 10.0, "");
+pub const SJ_STIFFNESS_MPA_PER_MM: Range = Range::above(0.0, 1e5, "MPa/mm");
+/// The upper end is a quarter of the length (`up_to`).
+pub const SJ_ORIENTATION_MM: Range = Range::closed(0.0, f64::INFINITY, "mm");
+
+pub const FRAME_EVERY_MM: Range = Range::closed(0.0, f64::INFINITY, "mm");
+pub const CHECKPOINT_EVERY_MM: Range = Range::closed(0.0, f64::INFINITY, "mm");
+pub const FRAME_PX: Range = Range::closed(64.0, 16384.0, "pixels");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ends_open_and_closed_as_written() {
+        assert!(!NORMAL_STRESS_MPA.contains(0.0));
+        assert!(NORMAL_STRESS_MPA.contains(200.0));
+        assert!(!NORMAL_STRESS_MPA.contains(f64::NAN));
+        assert!(!NORMAL_STRESS_MPA.contains(f64::INFINITY));
+        assert!(DAMPING.contains(0.0) && !DAMPING.contains(1.0));
+        assert_eq!(NORMAL_STRESS_MPA.to_string(), "(0, 200] MPa");
+        assert_eq!(DAMPING.to_string(), "[0, 1)");
+        assert_eq!(
+            MAX_SHEAR_MM.up_to(50.0).check(60.0).unwrap_err(),
+            "must lie in (0, 50] mm"
+        );
+    }
+}
