@@ -17,6 +17,7 @@ use crate::genesis::GenesisReport;
 use crate::joints::assembly::{self, SpecimenSpec};
 use crate::measure::shear_curve::{self, CurveMetrics, CurvePoint};
 use crate::state::Wall;
+use crate::step::DampingFrame;
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
@@ -406,33 +407,63 @@ impl DirectShear {
         Ok(self.phase)
     }
 
+    /// The rig's control for the coming step, in one place: the shear velocity along its
+    /// ramp (`SHEAR_RAMP_S`), the CNS target, the servo's normal speed, and each moving
+    /// wall's velocity written once.
+    ///
     /// While shearing, the upper box is one rigid frame, as in a laboratory shear box: its
     /// side walls rise and settle with the servo-controlled platen, from the box gap set
-    /// under the consolidated normal load. Side walls that only moved sideways
-    /// would stay at their starting height while the upper block dilates, and a rising
-    /// asperity of the lower block would meet the upper-left wall's lower end after
-    /// (gap/2)/tan i of shear (2.2 mm for a 15° saw-tooth): the rig, not the joint, would
-    /// carry the shear from there. Local damping is measured from the same motion (see
-    /// `StepConfig`).
-    fn follow_upper_block(&mut self) {
-        let top = self.sim.walls.walls[self.walls.top].velocity;
-        if self.phase == Phase::Shearing {
-            for w in [self.walls.upper_left, self.walls.upper_right] {
-                self.sim.walls.walls[w].velocity[1] = top[1];
-            }
+    /// under the consolidated normal load. Side walls that only moved sideways would stay
+    /// at their starting height while the upper block dilates, and a rising asperity of
+    /// the lower block would meet the upper-left wall's lower end after (gap/2)/tan i of
+    /// shear (2.2 mm for a 15° saw-tooth): the rig, not the joint, would carry the shear
+    /// from there.
+    fn drive(&mut self) {
+        let shearing = self.phase == Phase::Shearing;
+        let v0 = self.spec.shear_velocity_m_s;
+        let v = if shearing {
+            v0 * ramp(self.sim.time - self.shear_start_time, v0)
+        } else {
+            0.0
+        };
+        if shearing
+            && let NormalLoading::Cns {
+                stiffness_mpa_per_mm,
+            } = self.spec.loading
+        {
+            self.servo.target_pa =
+                (self.spec.normal_stress_mpa + stiffness_mpa_per_mm * self.normal_disp_mm()) * 1e6;
         }
-        let frames = &mut self.sim.config.damping_frames;
-        frames.resize(2, [0.0; 2]);
-        frames[assembly::UPPER as usize] = [
-            self.sim.walls.walls[self.walls.upper_left].velocity[0],
-            top[1],
-        ];
-        frames[assembly::LOWER as usize] = [0.0; 2];
+        let vn = self.servo.normal_speed(&self.sim);
+        let n = self.servo.into_material;
+        let top = [v + vn * n[0], vn * n[1]];
+        let side = if shearing { [v, top[1]] } else { [0.0; 2] };
+        let w = &mut self.sim.walls.walls;
+        w[self.walls.top].velocity = top;
+        w[self.walls.upper_left].velocity = side;
+        w[self.walls.upper_right].velocity = side;
+        self.use_block_damping_frames();
+    }
+
+    /// Local damping measured from each block's rigid motion (see `StepConfig`): the
+    /// upper block moves with the upper box's shear and the platen's normal motion, the
+    /// lower block is at rest. Set once; also on a run resumed from a checkpoint written
+    /// before the frames referred to walls.
+    fn use_block_damping_frames(&mut self) {
+        let frames = &mut self.sim.config.damping_frame_walls;
+        if frames.len() == 2 {
+            return;
+        }
+        frames.resize(2, DampingFrame::default());
+        frames[assembly::UPPER as usize] = DampingFrame {
+            x_from_wall: Some(self.walls.upper_left),
+            y_from_wall: Some(self.walls.top),
+        };
+        frames[assembly::LOWER as usize] = DampingFrame::default();
     }
 
     fn consolidate_step(&mut self) -> Result<(), LabError> {
-        self.servo.update(&mut self.sim);
-        self.follow_upper_block();
+        self.drive();
         self.sim.step()?;
         self.consolidation_steps += 1;
         if self.consolidation_steps.is_multiple_of(100) {
@@ -447,7 +478,6 @@ impl DirectShear {
 
     fn start_shearing(&mut self) {
         self.shear_start_time = self.sim.time;
-        self.set_shear_velocity();
         let w = &mut self.sim.walls.walls;
         self.shear_start_x = w[self.walls.upper_left].displacement[0];
         self.normal_start_y = w[self.walls.top].displacement[1];
@@ -458,27 +488,8 @@ impl DirectShear {
         self.next_record_mm = self.spec.record_every_mm;
     }
 
-    /// The upper box's velocity along the ramp (see `SHEAR_RAMP_S`).
-    fn set_shear_velocity(&mut self) {
-        let v0 = self.spec.shear_velocity_m_s;
-        let v = v0 * ramp(self.sim.time - self.shear_start_time, v0);
-        let w = &mut self.sim.walls.walls;
-        w[self.walls.upper_left].velocity[0] = v;
-        w[self.walls.upper_right].velocity[0] = v;
-        self.servo.carry = [v, 0.0];
-    }
-
     fn shear_step(&mut self) -> Result<(), LabError> {
-        self.set_shear_velocity();
-        if let NormalLoading::Cns {
-            stiffness_mpa_per_mm,
-        } = self.spec.loading
-        {
-            self.servo.target_pa =
-                (self.spec.normal_stress_mpa + stiffness_mpa_per_mm * self.normal_disp_mm()) * 1e6;
-        }
-        self.servo.update(&mut self.sim);
-        self.follow_upper_block();
+        self.drive();
         self.sim.step()?;
         let s = self.shear_disp_mm();
         self.sim.load_state = s;

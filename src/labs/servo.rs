@@ -40,8 +40,19 @@ impl Servo {
         -(f[0] * self.into_material[0] + f[1] * self.into_material[1]) / self.area_m2
     }
 
-    /// Sets the wall's velocity for the next step.
+    /// Sets the wall's velocity for the next step: `carry` plus the servo's speed.
     pub fn update(&mut self, sim: &mut Simulation) {
+        let speed = self.normal_speed(sim);
+        let w = &mut sim.walls.walls[self.wall];
+        w.velocity = [
+            self.carry[0] + speed * self.into_material[0],
+            self.carry[1] + speed * self.into_material[1],
+        ];
+    }
+
+    /// The servo's speed into the material for the next step (m/s; negative: retreat),
+    /// advancing its integral term; the caller writes the wall's velocity.
+    pub fn normal_speed(&mut self, sim: &Simulation) -> f64 {
         let w = &sim.walls.walls[self.wall];
         let ball_kn = sim
             .particles
@@ -63,11 +74,6 @@ impl Servo {
             drive += self.integral_pa_s / ti;
         }
         // Too much stress: retreat against the normal; too little: advance.
-        let speed = (-gain * drive).clamp(-self.max_speed, self.max_speed);
-        let w = &mut sim.walls.walls[self.wall];
-        w.velocity = [
-            self.carry[0] + speed * self.into_material[0],
-            self.carry[1] + speed * self.into_material[1],
-        ];
+        (-gain * drive).clamp(-self.max_speed, self.max_speed)
     }
 }

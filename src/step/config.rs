@@ -33,12 +33,22 @@ pub struct StepConfig {
     pub density_scaling: Option<f64>,
     pub joints: Vec<SmoothJointProps>,
     pub joint_rules: Vec<JointRule>,
-    /// Reference velocity of local damping per particle group (missing groups: at rest).
-    /// Local damping opposes a particle's velocity; measured from its block's rigid
-    /// motion it removes vibration without dragging a block that is being moved (PFC
-    /// measures from rest, which makes a sheared block pay a drag of α|F| per particle).
+    /// Reference velocity of local damping per particle group (missing groups: at rest),
+    /// each component taken from a wall's velocity at every step. Local damping opposes
+    /// a particle's velocity; measured from its block's rigid motion it removes vibration
+    /// without dragging a block that is being moved (PFC measures from rest, which makes
+    /// a sheared block pay a drag of α|F| per particle). Older checkpoints stored a
+    /// per-step `damping_frames` velocity instead; it is ignored and the lab sets these.
     #[serde(default)]
-    pub damping_frames: Vec<[f64; 2]>,
+    pub damping_frame_walls: Vec<DampingFrame>,
+}
+
+/// Where a particle group's damping frame takes its velocity from: each component from
+/// a wall's velocity (by index in the wall set), or zero.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct DampingFrame {
+    pub x_from_wall: Option<usize>,
+    pub y_from_wall: Option<usize>,
 }
 
 impl Default for StepConfig {
@@ -54,7 +64,7 @@ impl Default for StepConfig {
             density_scaling: None,
             joints: Vec::new(),
             joint_rules: Vec::new(),
-            damping_frames: Vec::new(),
+            damping_frame_walls: Vec::new(),
         }
     }
 }

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-pub use config::{StepConfig, TimeStep};
+pub use config::{DampingFrame, StepConfig, TimeStep};
 pub use energy::EnergyLedger;
 
 use crate::laws::Breakage;
@@ -105,6 +105,8 @@ struct Pipeline {
     ext_f: Vec<[f64; 2]>,
     ext_m: Vec<f64>,
     wall_out: Vec<[f64; 2]>,
+    /// This step's damping frame velocities, from `StepConfig::damping_frame_walls`.
+    frames: Vec<[f64; 2]>,
     indexed: bool,
     times: StageTimes,
 }
@@ -435,6 +437,17 @@ impl Simulation {
         );
         self.pipe.times.walls += t.elapsed();
 
+        let walls = &self.walls.walls;
+        let from = |w: Option<usize>, c: usize| {
+            w.and_then(|w| walls.get(w)).map_or(0.0, |w| w.velocity[c])
+        };
+        self.pipe.frames.clear();
+        self.pipe.frames.extend(
+            self.config
+                .damping_frame_walls
+                .iter()
+                .map(|f| [from(f.x_from_wall, 0), from(f.y_from_wall, 1)]),
+        );
         let t = Instant::now();
         let isum = integrate::run(
             &mut self.particles,
@@ -451,7 +464,7 @@ impl Simulation {
                 gravity: self.config.gravity,
                 rotation: self.config.rotation,
                 energy,
-                damping_frames: &self.config.damping_frames,
+                damping_frames: &self.pipe.frames,
             },
         );
         for wc in &self.wall_contacts {
