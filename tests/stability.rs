@@ -3,7 +3,7 @@
 //! the physics must fail (a shear far too fast to be quasi-static) the run says so.
 
 use shearbox::genesis::{self, GenesisSpec, polygon};
-use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSummary};
+use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord, ShearSummary};
 use shearbox::material::{BondModel, RockMaterial};
 use shearbox::scene::{Quality, Scene, presets};
 use shearbox::state::{BallMaterial, ParticleSet, WallSet};
@@ -148,7 +148,20 @@ fn size_ratios_one_and_three() {
         ))
         .unwrap();
         assert!(finite(&sim));
-        assert_eq!(rep.floaters_left, 0, "Dmax/Dmin {}", dmax / dmin);
+        let what = format!("Dmax/Dmin {}", dmax / dmin);
+        assert_eq!(rep.floaters_left, 0, "{what}");
+        // The packing the Potyondy–Cundall genesis promises at either end of the size
+        // ratio: dense (PFC2D's 0.16 target, measured 0.155), every disk held by at least
+        // three neighbours on average, floaters grown by at most the 30% the floater pass
+        // allows. The isotropic stress ends above its 0.274 MPa target in the
+        // monodisperse case (0.37 MPa: growing the last floaters re-stresses the packing),
+        // so it is held to a factor of 1.5, not the genesis's tolerance.
+        let rmax = sim.particles.radius.iter().fold(0.0f64, |a, &r| a.max(r));
+        assert!(rmax <= 1.3 * 0.5 * dmax, "{what}: largest radius {rmax}");
+        let ratio = rep.isotropic_stress_mpa / rep.isotropic_target_mpa;
+        assert!((1.0 / 1.5..1.5).contains(&ratio), "{what}: {rep:?}");
+        assert!(rep.porosity > 0.1 && rep.porosity < 0.2, "{what}: {rep:?}");
+        assert!(rep.coordination_number > 3.0, "{what}: {rep:?}");
     }
 }
 
@@ -195,7 +208,7 @@ fn a_single_particle_an_empty_vessel_and_a_deep_overlap() {
     }
 }
 
-fn shear(normal_stress: f64, velocity: f64, max_shear: f64) -> ShearSummary {
+fn shear(normal_stress: f64, velocity: f64, max_shear: f64) -> (ShearSummary, Vec<ShearRecord>) {
     let mut s: Scene = presets::preset("sawtooth15-genesis").unwrap();
     s.quality = Quality::Draft;
     s.specimen.length_mm = 40.0;
@@ -215,17 +228,47 @@ fn shear(normal_stress: f64, velocity: f64, max_shear: f64) -> ShearSummary {
                 && r.normal_disp_mm.is_finite()
         );
     }
-    summary
+    (summary, t.history)
 }
 
 #[test]
 fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
-    for sn in [0.01, 0.9 * 27.4] {
-        let s = shear(sn, 0.5, 0.3);
+    // A hundredth of a megapascal, sheared slowly enough to be quasi-static (I ≈ 5e-3):
+    // nothing breaks and the joint slides up its 15° teeth, so the friction angle is the
+    // basic one plus the teeth's (Patton: about 37° + 15°, measured 54°, still rising at
+    // the end of the record); ±8° covers a 674-disk specimen's scatter at this stress.
+    let (low, h) = shear(0.01, 0.05, 0.3);
+    assert!(low.quasi_static, "{low:?}");
+    assert_eq!(low.cracks_tensile + low.cracks_shear, 0, "{low:?}");
+    assert!(
+        (low.peak_friction_deg - (37.0 + 15.0)).abs() < 8.0,
+        "{low:?}"
+    );
+    assert!(
+        low.mean_dilation_to_peak_deg > 7.5,
+        "climbing the teeth: {low:?}"
+    );
+    // The servo holds 10 kPa to within a third (measured −6% to +28%: a few contacts
+    // carry the whole load at this stress).
+    for r in &h[1..] {
         assert!(
-            s.peak_shear_stress_mpa.is_finite() && s.peak_shear_stress_mpa > 0.0,
-            "σn {sn}: {s:?}"
+            (r.normal_stress_mpa / 0.01 - 1.0).abs() < 0.35,
+            "σn {} MPa at {} mm",
+            r.normal_stress_mpa,
+            r.shear_disp_mm
         );
+    }
+
+    // Nine tenths of the UCS: the servo holds it to 2% (measured ±1.2%) and the joint is
+    // still loading at 0.3 mm, its shear stress rising at every record.
+    let sn = 0.9 * 27.4;
+    let (high, h) = shear(sn, 0.5, 0.3);
+    assert!(high.quasi_static, "{high:?}");
+    for r in &h {
+        assert!((r.normal_stress_mpa / sn - 1.0).abs() < 0.02, "{r:?}");
+    }
+    for w in h.windows(2) {
+        assert!(w[1].shear_stress_mpa > w[0].shear_stress_mpa, "{w:?}");
     }
 }
 
@@ -233,12 +276,12 @@ fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
 fn shear_velocity_from_a_tenth_of_a_millimetre_per_second_to_ten_metres_per_second() {
     // 10⁻⁴ m/s for 2 µm (tens of thousands of steps): quasi-static, no warning but the
     // one that 2 µm cannot reach the peak (it lies at the end of the record).
-    let slow = shear(1.0, 1e-4, 0.002);
+    let (slow, _) = shear(1.0, 1e-4, 0.002);
     assert!(slow.quasi_static, "{slow:?}");
     assert_eq!(slow.warnings.len(), 1, "{slow:?}");
     assert!(slow.warnings[0].contains("end of the record"), "{slow:?}");
     // 10 m/s is not a quasi-static test: it runs, stays finite, and says so.
-    let fast = shear(1.0, 10.0, 1.0);
+    let (fast, _) = shear(1.0, 10.0, 1.0);
     assert!(!fast.quasi_static);
     assert!(
         fast.warnings.iter().any(|w| w.contains("not quasi-static")),

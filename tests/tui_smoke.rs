@@ -13,12 +13,19 @@ const BIN: &str = env!("CARGO_BIN_EXE_shearbox");
 /// Genesis and every wait are bounded by this, so a hang fails instead of stalling CI.
 const WAIT: Duration = Duration::from_secs(45);
 
+/// Skips (with a message) where tmux is missing, except in CI (`CI` set, as .ci/run and
+/// the usual CI services do), where a missing tmux fails the test instead of passing it
+/// unchecked.
 fn tmux_missing() -> bool {
     let found = Command::new("tmux")
         .arg("-V")
         .output()
         .is_ok_and(|o| o.status.success());
     if !found {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "tmux is not installed: the terminal smoke tests cannot run, and CI must not pass them unchecked (install tmux)"
+        );
         eprintln!("skipping the terminal smoke test: tmux is not installed");
     }
     !found
