@@ -18,6 +18,7 @@ use std::path::{Path, PathBuf};
 use shearbox_render::{Figure, GifOptions, ModelFrame, Plot, RenderError};
 
 use crate::labs::direct_shear::ShearRecord;
+use crate::output;
 
 pub use curves::{shear_curves, shear_curves_by_normal_stress};
 pub use fig22::{Snapshot, fig22};
@@ -40,6 +41,8 @@ pub enum FigureError {
     },
     #[error(transparent)]
     Render(#[from] RenderError),
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
 }
 
 pub type Result<T> = std::result::Result<T, FigureError>;
@@ -117,14 +120,14 @@ fn target(dir: &Path, name: &str) -> Result<PathBuf> {
 /// Renders a composed figure into `dir/name`.
 pub fn write_figure(dir: &Path, name: &str, figure: &Figure) -> Result<PathBuf> {
     let path = target(dir, name)?;
-    figure.write_png(&path)?;
+    output::atomic_write(&path, &figure.render_png()?)?;
     Ok(path)
 }
 
 /// Renders a plot at the options' plot size into `dir/name`.
 pub fn write_plot(dir: &Path, name: &str, plot: &Plot, opts: &FigureOptions) -> Result<PathBuf> {
     let path = target(dir, name)?;
-    plot.write_png(&path, opts.width_px, opts.plot_height_px)?;
+    output::atomic_write(&path, &plot.render_png(opts.width_px, opts.plot_height_px)?)?;
     Ok(path)
 }
 
@@ -174,7 +177,7 @@ pub fn write_frame(
 ) -> Result<PathBuf> {
     let path = target(dir, &frame_file_name(label)?)?;
     let h = fitted_height(frame, opts.frame_width_px, opts.frame_height_px)?;
-    frame.write_png(&path, opts.frame_width_px, h)?;
+    output::atomic_write(&path, &frame.render_png(opts.frame_width_px, h)?)?;
     Ok(path)
 }
 
@@ -191,7 +194,9 @@ pub fn write_animation(dir: &Path, frames: &[ModelFrame], opts: &FigureOptions) 
         h = h.max(fitted_height(f, opts.frame_width_px, opts.frame_height_px)?);
     }
     let path = target(dir, ANIMATION_GIF)?;
-    shearbox_render::write_gif(&path, frames, opts.frame_width_px, h, &opts.gif)?;
+    let mut file = output::AtomicFile::create(&path)?;
+    shearbox_render::write_gif(&mut file, frames, opts.frame_width_px, h, &opts.gif)?;
+    file.commit()?;
     Ok(path)
 }
 

@@ -2,10 +2,11 @@
 //!
 //! Layers, each importing only those above it in this list: `state` (plain data) →
 //! `laws` (contact and bond laws) → `step` (the pipeline). `criteria` is pure functions
-//! that import nothing else of the crate. The profile side of `joints` (profiles, file
-//! format, roughness, generators, the JRC classes, the shipped profiles) imports nothing of
-//! the engine either (`joints::generate` uses only `rng`), but `joints::assembly`, which
-//! builds the jointed specimen, uses `genesis`, `laws`, `material`, `state` and `step`.
+//! that import nothing else of the crate. `joints` (profiles, file format, roughness,
+//! generators, the JRC classes, the shipped profiles) imports nothing of the engine either
+//! (`joints::generate` uses only `rng`); `specimens`, which builds the jointed specimen by
+//! each of the three joint methods, uses `genesis`, `joints`, `laws`, `material`, `state`
+//! and `step`, and the labs build on it.
 
 pub mod assets;
 pub mod bench;
@@ -24,6 +25,7 @@ pub mod run_folder;
 pub mod scene;
 #[cfg(feature = "figures")]
 pub mod snapshot;
+pub mod specimens;
 pub mod state;
 pub mod step;
 pub mod study;

@@ -4,6 +4,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use serde::Serialize;
 
@@ -18,29 +19,91 @@ pub enum OutputError {
     Encode { path: PathBuf, why: String },
 }
 
+/// Writes `bytes` to `path` atomically, creating its folder.
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    let io = |source| OutputError::Io {
+    let mut f = AtomicFile::create(path)?;
+    f.write_all(bytes).map_err(|source| OutputError::Io {
         path: path.to_path_buf(),
         source,
-    };
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(io)?;
+    })?;
+    f.commit()
+}
+
+/// A file being written under a temporary name beside its target (creating the folder);
+/// `commit` flushes it to disk and renames it into place, dropping it uncommitted removes
+/// it. The one atomic writer of the program: results, checkpoints, figures and the
+/// streamed animation all go through it.
+pub struct AtomicFile {
+    target: PathBuf,
+    temp: PathBuf,
+    file: Option<std::fs::File>,
+}
+
+/// Distinguishes the temporary names of writers within one process (the study's runs
+/// write on several threads).
+static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+
+impl AtomicFile {
+    pub fn create(target: &Path) -> Result<AtomicFile, OutputError> {
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| OutputError::Io { path, source }
+        };
+        if let Some(dir) = target.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(io(dir))?;
+        }
+        let name = target.file_name().ok_or_else(|| OutputError::Io {
+            path: target.to_path_buf(),
+            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, "no file name"),
+        })?;
+        let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
+        let temp = target.with_file_name(format!(
+            ".{}.{}.{n}.tmp",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
+        let file = std::fs::File::create(&temp).map_err(io(&temp))?;
+        Ok(AtomicFile {
+            target: target.to_path_buf(),
+            temp,
+            file: Some(file),
+        })
     }
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+
+    pub fn commit(mut self) -> Result<(), OutputError> {
+        if let Some(file) = self.file.take() {
+            file.sync_all().map_err(|source| OutputError::Io {
+                path: self.temp.clone(),
+                source,
+            })?;
+        }
+        std::fs::rename(&self.temp, &self.target).map_err(|source| OutputError::Io {
+            path: self.target.clone(),
+            source,
+        })
     }
-    result.map_err(io)
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match self.file.as_mut() {
+            Some(f) => f.write(buf),
+            None => Err(std::io::Error::other("file already committed")),
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.as_mut().map_or(Ok(()), |f| f.flush())
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        // Still open: `commit` never ran, so leave no temporary file behind (a rename that
+        // failed leaves it too, and it is removed here as well).
+        self.file.take();
+        let _ = std::fs::remove_file(&self.temp);
+    }
 }
 
 pub fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<(), OutputError> {
@@ -71,6 +134,19 @@ pub fn write_csv<T: Serialize>(path: &Path, rows: &[T]) -> Result<(), OutputErro
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_file_dropped_before_commit_leaves_nothing_and_the_old_file_stands() {
+        let dir = std::env::temp_dir().join(format!("shearbox-out-drop-{}", std::process::id()));
+        let p = dir.join("a.gif");
+        atomic_write(&p, b"old").unwrap();
+        let mut f = AtomicFile::create(&p).unwrap();
+        f.write_all(b"half of a new one").unwrap();
+        drop(f);
+        assert_eq!(std::fs::read(&p).unwrap(), b"old");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn atomic_write_replaces_and_leaves_no_temporary() {

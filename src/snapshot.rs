@@ -14,8 +14,8 @@ use shearbox_render::{
 };
 
 use crate::Simulation;
-use crate::joints::assembly::{LOWER, UPPER};
 use crate::labs::direct_shear::DirectShear;
+use crate::specimens::{LOWER, UPPER};
 use crate::state::{CrackKind, Law, ParticleSet, pair_key};
 use crate::step::{ForceKind, ForceView};
 

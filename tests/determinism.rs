@@ -99,7 +99,7 @@ fn one_genesis_serves_several_tests_exactly_as_fresh_ones() {
     s.specimen.height_mm = 12.0;
     s.test.max_shear_mm = 0.2;
     let spec = s.resolve("reuse").unwrap();
-    let specimen = shearbox::joints::assembly::build(&spec.specimen).unwrap();
+    let specimen = shearbox::specimens::build(&spec.specimen).unwrap();
     let finish = |mut t: DirectShear| {
         while t.advance(100_000).unwrap() != Phase::Finished {}
         t.history

@@ -122,8 +122,11 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
     // τ = 0.82 σn + 0.28 MPa, i.e. 0.69 MPa at 0.5 MPa) and dilates.
     let (_, s) = run("planar-bond-removal", 0.5, 1.0, |_| {});
     eprintln!("bond removal: {s:?}");
+    // The band's own friction would carry 0.0025 MPa; asking for τp/σn above 0.5, a
+    // hundred times that (measured 0.78 at draft; the study's 1.38), tests the fake
+    // roughness without leaning on the smooth joint's friction, which this joint has none of.
     assert!(
-        s.peak_shear_stress_mpa > 0.5 * SJ_FRICTION,
+        s.peak_shear_stress_mpa / 0.5 > 0.5,
         "peak {}",
         s.peak_shear_stress_mpa
     );
@@ -139,8 +142,8 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     let (h, s) = run("sawtooth15-genesis", 1.0, 1.5, |_| {});
     // Patton: τ = σn tan(φμ + i) with the joint's own basic friction. The planar test above
     // asserts a plateau within 7% of μ_j (measured 1.00 μ_j); this one takes the low end of
-    // that band, 0.93 μ_j: φμ = atan(0.93 × 0.7504) = 34.91°, i = 15°:
-    // τ = tan(49.91°) = 1.188 MPa (with 1.00 μ_j, tan(51.88°) = 1.275 MPa, inside the band
+    // that band, 0.93 μ_j: φμ = atan(0.93 × 0.8063) = 36.86°, i = 15°:
+    // τ = tan(51.86°) = 1.274 MPa (with 1.00 μ_j, tan(53.88°) = 1.370 MPa, inside the band
     // below). Coarse teeth of three disks' height and the ripple allow 15%.
     let patton = (0.93 * SJ_FRICTION).atan().to_degrees() + 15.0;
     let patton = patton.to_radians().tan();

@@ -183,7 +183,7 @@ fn check_cracks(test: &DirectShear) {
     let layout = frame.layout(w, h).unwrap();
     let dir = out_dir("figures-snapshot");
     std::fs::create_dir_all(&dir).unwrap();
-    img.write_png(dir.join("whole.png")).unwrap();
+    std::fs::write(dir.join("whole.png"), img.to_png().unwrap()).unwrap();
     for drawn in &frame.cracks {
         let [x, y] = layout.transform.to_px(crack_centre(drawn));
         assert!(layout.model_area.contains(x as f32, y as f32));
@@ -270,7 +270,7 @@ fn check_joint_band(test: &DirectShear) {
     }
     let dir = out_dir("figures-band");
     std::fs::create_dir_all(&dir).unwrap();
-    band.write_png(dir.join("band.png"), 1400, 400).unwrap();
+    std::fs::write(dir.join("band.png"), band.render_png(1400, 400).unwrap()).unwrap();
 }
 
 fn check_deterministic(test: &DirectShear) {

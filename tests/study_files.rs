@@ -4,8 +4,8 @@
 
 use std::path::Path;
 
-use shearbox::joints::assembly::JointMethod;
 use shearbox::labs::direct_shear::NormalLoading;
+use shearbox::specimens::JointMethod;
 use shearbox::study::{Plan, presets};
 
 fn plan_of(path: &Path) -> Result<Plan, shearbox::study::StudyError> {

@@ -84,7 +84,7 @@ fn a_stored_specimen_loads_back_exactly_and_a_damaged_file_is_rebuilt() {
     let restarted = SpecimenStore::new(&dir);
     let loaded = restarted.get(&spec.specimen).unwrap();
     assert_eq!(restarted.counts(), (0, 1));
-    let json = |s: &shearbox::joints::assembly::Specimen| serde_json::to_string(s).unwrap();
+    let json = |s: &shearbox::specimens::Specimen| serde_json::to_string(s).unwrap();
     let original = json(&built);
     assert!(original == json(&loaded), "the stored specimen differs");
 

@@ -37,7 +37,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/output");
     std::fs::create_dir_all(&out)?;
     let path = out.join("bench_frame.png");
-    synthetic_frame(particles, 2013).write_png(&path, width, height)?;
+    std::fs::write(
+        &path,
+        synthetic_frame(particles, 2013).render_png(width, height)?,
+    )?;
     println!("wrote {}", path.display());
     Ok(())
 }

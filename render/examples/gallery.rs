@@ -132,11 +132,26 @@ fn zoomed_frame() -> ModelFrame {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/output");
     std::fs::create_dir_all(&out)?;
-    zoomed_frame().write_png(out.join("gallery_frame_zoom.png"), 1600, 900)?;
-    synthetic_frame(20_000, 1).write_png(out.join("gallery_frame_whole.png"), 1600, 700)?;
-    fig14().write_png(out.join("gallery_fig14.png"), 1200, 800)?;
-    fig16().write_png(out.join("gallery_fig16.png"), 1000, 750)?;
-    fig22().write_png(out.join("gallery_fig22.png"), 1400, 800)?;
+    std::fs::write(
+        out.join("gallery_frame_zoom.png"),
+        zoomed_frame().render_png(1600, 900)?,
+    )?;
+    std::fs::write(
+        out.join("gallery_frame_whole.png"),
+        synthetic_frame(20_000, 1).render_png(1600, 700)?,
+    )?;
+    std::fs::write(
+        out.join("gallery_fig14.png"),
+        fig14().render_png(1200, 800)?,
+    )?;
+    std::fs::write(
+        out.join("gallery_fig16.png"),
+        fig16().render_png(1000, 750)?,
+    )?;
+    std::fs::write(
+        out.join("gallery_fig22.png"),
+        fig22().render_png(1400, 800)?,
+    )?;
 
     let snapshots = [0.5, 1.6, 4.0].map(|u| {
         let mut f = zoomed_frame();
@@ -147,7 +162,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .row(FigureRow::new(900, vec![Panel::plot(fig22())]))
         .row(FigureRow::new(420, snapshots.into()))
         .caption("Fig. 22. Shear stress, normal displacement and cumulative cracks of the JRC 18–20 profile at σ_{n} = 4 MPa, with snapshots of the joint band at three shear displacements (red: tensile cracks, blue: shear cracks, green: smooth joints).");
-    figure.write_png(out.join("gallery_figure.png"))?;
+    std::fs::write(out.join("gallery_figure.png"), figure.render_png()?)?;
 
     let frames: Vec<ModelFrame> = (0..6)
         .map(|k| {
@@ -158,7 +173,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     write_gif(
-        out.join("gallery_anim.gif"),
+        std::fs::File::create(out.join("gallery_anim.gif"))?,
         &frames,
         640,
         360,

@@ -3,7 +3,6 @@
 //! long animation costs the memory of one frame, not of all of them.
 
 use std::io::Write;
-use std::path::Path;
 
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
@@ -12,7 +11,6 @@ use serde::{Deserialize, Serialize};
 use crate::error::{RenderError, Result};
 use crate::frame::ModelFrame;
 use crate::image::Image;
-use crate::png::AtomicFile;
 
 /// Timing and quality of a GIF.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -50,20 +48,11 @@ pub fn encode_gif(images: &[Image], options: &GifOptions) -> Result<Vec<u8>> {
     Ok(out)
 }
 
-/// Writes already rendered images as an animated GIF, atomically.
-pub fn write_gif_images(
-    path: impl AsRef<Path>,
-    images: &[Image],
-    options: &GifOptions,
-) -> Result<()> {
-    write_stream(path.as_ref(), images.iter().cloned().map(Ok), options)
-}
-
-/// Renders model frames at `width` × `height` and writes them as an animated GIF,
-/// atomically. Frames without an explicit force scale share the largest force of the whole
-/// series, so chain widths compare from frame to frame.
-pub fn write_gif(
-    path: impl AsRef<Path>,
+/// Renders model frames at `width` × `height` and streams them as an animated GIF into
+/// `out` (one frame in memory at a time). Frames without an explicit force scale share the
+/// largest force of the whole series, so chain widths compare from frame to frame.
+pub fn write_gif<W: Write>(
+    out: W,
     frames: &[ModelFrame],
     width: u32,
     height: u32,
@@ -84,23 +73,12 @@ pub fn write_gif(
             f.render(width, height)
         }
     });
-    write_stream(path.as_ref(), images, options)
-}
-
-fn write_stream(
-    path: &Path,
-    images: impl Iterator<Item = Result<Image>>,
-    options: &GifOptions,
-) -> Result<()> {
-    let mut file = AtomicFile::create(path)?;
-    let mut buffered = std::io::BufWriter::new(&mut file);
+    let mut buffered = std::io::BufWriter::new(out);
     encode_stream(&mut buffered, images, options)?;
-    buffered.flush().map_err(|source| RenderError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    drop(buffered);
-    file.commit()
+    buffered.flush().map_err(|e| RenderError::Encode {
+        format: "GIF",
+        message: e.to_string(),
+    })
 }
 
 fn encode_stream<W: Write>(

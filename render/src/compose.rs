@@ -2,8 +2,6 @@
 //! relative widths, panel letters and a wrapped caption, as the study's Fig. 22 puts a plot
 //! above snapshots of the joint band.
 
-use std::path::Path;
-
 use serde::{Deserialize, Serialize};
 
 use crate::color::Color;
@@ -229,11 +227,6 @@ impl Figure {
 
     pub fn render_png(&self) -> Result<Vec<u8>> {
         self.render()?.to_png()
-    }
-
-    /// Renders and writes a PNG atomically.
-    pub fn write_png(&self, path: impl AsRef<Path>) -> Result<()> {
-        self.render()?.write_png(path)
     }
 }
 

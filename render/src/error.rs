@@ -1,8 +1,6 @@
 //! One error type for the crate: bad sizes and parameters are reported with the offending
 //! field and value, so a caller building draw lists from a scene file can say what to fix.
 
-use std::path::PathBuf;
-
 /// Largest accepted side of an image, in pixels.
 pub const MAX_SIDE_PX: u32 = 16_384;
 /// Largest accepted pixel count (64 Mpx, 256 MB of RGBA): bigger is almost surely a unit slip.
@@ -44,13 +42,6 @@ pub enum RenderError {
     Encode {
         format: &'static str,
         message: String,
-    },
-    /// Writing the output file failed.
-    #[error("cannot write {path}: {source}")]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
     },
 }
 

@@ -1,8 +1,6 @@
 //! The rendered picture handed back to callers: straight RGBA8, row-major, top row first.
 //! It is plain data so that figures can be composed from it and tests can read pixels.
 
-use std::path::Path;
-
 use serde::{Deserialize, Serialize};
 
 use crate::color::Color;
@@ -43,13 +41,6 @@ impl Image {
     /// Encodes as PNG (deterministic: same pixels give the same bytes).
     pub fn to_png(&self) -> Result<Vec<u8>> {
         png::encode_png(self)
-    }
-
-    /// Writes a PNG atomically: a temporary file in the same directory, then a rename, so a
-    /// reader never sees half an image.
-    pub fn write_png(&self, path: impl AsRef<Path>) -> Result<()> {
-        let bytes = self.to_png()?;
-        png::write_atomic(path.as_ref(), &bytes)
     }
 
     /// Converts a tiny-skia pixmap (premultiplied) to straight alpha.

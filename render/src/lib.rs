@@ -40,7 +40,7 @@ mod png;
 mod raster;
 mod text;
 
-pub use anim::{GifOptions, encode_gif, write_gif, write_gif_images};
+pub use anim::{GifOptions, encode_gif, write_gif};
 pub use bench::{BenchReport, bench_frame, synthetic_frame};
 pub use color::{Color, GROUP_PALETTE, SERIES_PALETTE, group_color, series_color};
 pub use compose::{Figure, FigureRow, Panel, PanelContent};
@@ -53,4 +53,3 @@ pub use image::Image;
 pub use plot::{
     Axis, AxisMap, Dash, LegendPlacement, LineStyle, Marker, MarkerShape, Plot, PlotLayout, Series,
 };
-pub use png::write_atomic;

@@ -25,12 +25,9 @@ fn gif_of_frames_has_every_frame_and_a_shared_force_scale() {
         .into_iter()
         .map(frame_with_force)
         .collect();
-    write_gif(&path, &frames, 160, 120, &GifOptions::default()).unwrap();
-    let names: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
-    assert_eq!(names.len(), 1, "no temporary file left: {names:?}");
+    let mut bytes = Vec::new();
+    write_gif(&mut bytes, &frames, 160, 120, &GifOptions::default()).unwrap();
+    std::fs::write(&path, &bytes).unwrap();
 
     let file = std::io::BufReader::new(std::fs::File::open(&path).unwrap());
     let decoded = image::codecs::gif::GifDecoder::new(file).unwrap();
@@ -50,12 +47,8 @@ fn gif_of_frames_has_every_frame_and_a_shared_force_scale() {
 }
 
 #[test]
-fn empty_animation_is_an_error_and_writes_nothing() {
-    let dir =
-        std::env::temp_dir().join(format!("shearbox-render-anim-empty-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let err = write_gif(dir.join("none.gif"), &[], 100, 100, &GifOptions::default()).unwrap_err();
+fn empty_animation_is_an_error() {
+    // (That no file is left behind is the writer's job: `shearbox::output::AtomicFile`.)
+    let err = write_gif(std::io::sink(), &[], 100, 100, &GifOptions::default()).unwrap_err();
     assert!(matches!(err, RenderError::EmptyAnimation), "{err}");
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
-    std::fs::remove_dir_all(&dir).unwrap();
 }

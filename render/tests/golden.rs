@@ -31,7 +31,7 @@ fn check_golden(name: &str, actual: &Image) {
     let golden_path = dir("golden").join(format!("{name}.png"));
     if std::env::var("SHEARBOX_REGEN_GOLDEN").as_deref() == Ok("1") {
         std::fs::create_dir_all(dir("golden")).unwrap();
-        actual.write_png(&golden_path).unwrap();
+        std::fs::write(&golden_path, actual.to_png().unwrap()).unwrap();
         eprintln!("regenerated {}", golden_path.display());
         return;
     }
@@ -46,7 +46,7 @@ fn check_golden(name: &str, actual: &Image) {
     std::fs::create_dir_all(&out).unwrap();
     let actual_path = out.join(format!("{name}-actual.png"));
     if (golden.width(), golden.height()) != (actual.width, actual.height) {
-        actual.write_png(&actual_path).unwrap();
+        std::fs::write(&actual_path, actual.to_png().unwrap()).unwrap();
         panic!(
             "{name}: size {}x{} differs from the golden {}x{}; actual image at {}",
             actual.width,
@@ -84,8 +84,8 @@ fn check_golden(name: &str, actual: &Image) {
     let fraction = differing as f64 / (actual.width as f64 * actual.height as f64);
     if fraction > MAX_DIFFERING_FRACTION {
         let diff_path = out.join(format!("{name}-diff.png"));
-        actual.write_png(&actual_path).unwrap();
-        diff.write_png(&diff_path).unwrap();
+        std::fs::write(&actual_path, actual.to_png().unwrap()).unwrap();
+        std::fs::write(&diff_path, diff.to_png().unwrap()).unwrap();
         panic!(
             "{name}: {differing} pixels ({:.3}%) differ from {} by more than {CHANNEL_TOLERANCE}; \
              actual image at {}, diff at {}",

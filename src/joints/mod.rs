@@ -2,7 +2,6 @@
 //! (Z2 and JRC), generators, and the profiles shipped in `profiles/` (docs/model.md,
 //! "Joint profiles").
 
-pub mod assembly;
 pub mod builtin;
 pub mod error;
 pub mod format;

@@ -236,7 +236,7 @@ pub fn at_fraction_of_peak(xs: &[f64], ys: &[f64], frac: f64) -> Option<(usize, 
 /// ball, so a platen is never the softest spring of the contact it makes.
 pub fn loaded_specimen(
     mut sim: Simulation,
-    spec: &crate::joints::assembly::SpecimenSpec,
+    spec: &crate::specimens::SpecimenSpec,
 ) -> (Simulation, f64, f64) {
     if !sim.config.joints.is_empty() {
         sim.config.joints = vec![spec.smooth_joint];

@@ -14,8 +14,8 @@ use super::limits;
 use super::servo::Servo;
 use crate::Simulation;
 use crate::genesis::GenesisReport;
-use crate::joints::assembly::{self, SpecimenSpec};
 use crate::measure::shear_curve::{self, CurveMetrics, CurvePoint};
+use crate::specimens::{self, SpecimenSpec};
 use crate::state::Wall;
 use crate::step::DampingFrame;
 
@@ -268,8 +268,8 @@ impl DirectShear {
     pub fn prepare(spec: ShearSpec) -> Result<Self, LabError> {
         spec.validate()?;
         let t0 = Instant::now();
-        let specimen =
-            assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
+        let specimen = specimens::build(&spec.specimen)
+            .map_err(|e| invalid("specimen", "", &e.to_string()))?;
         let mut test = Self::mount(spec, specimen)?;
         test.wall_seconds = t0.elapsed().as_secs_f64();
         Ok(test)
@@ -278,10 +278,10 @@ impl DirectShear {
     /// Mounts an already built specimen in the rig: one genesis can serve tests at several
     /// normal stresses or with other smooth-joint properties (the spec's win over the
     /// specimen's own).
-    pub fn mount(spec: ShearSpec, specimen: assembly::Specimen) -> Result<Self, LabError> {
+    pub fn mount(spec: ShearSpec, specimen: specimens::Specimen) -> Result<Self, LabError> {
         spec.validate()?;
         let t0 = Instant::now();
-        let assembly::Specimen {
+        let specimens::Specimen {
             sim,
             trace,
             genesis,
@@ -455,11 +455,11 @@ impl DirectShear {
             return;
         }
         frames.resize(2, DampingFrame::default());
-        frames[assembly::UPPER as usize] = DampingFrame {
+        frames[specimens::UPPER as usize] = DampingFrame {
             x_from_wall: Some(self.walls.upper_left),
             y_from_wall: Some(self.walls.top),
         };
-        frames[assembly::LOWER as usize] = DampingFrame::default();
+        frames[specimens::LOWER as usize] = DampingFrame::default();
     }
 
     fn consolidate_step(&mut self) -> Result<(), LabError> {

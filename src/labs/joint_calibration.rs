@@ -10,8 +10,8 @@ use serde::{Deserialize, Serialize};
 use super::common::LabError;
 use super::direct_shear::{DirectShear, Phase, ShearRecord, ShearSpec};
 use super::normal_deformability::{self, NormalDeformabilitySpec};
-use crate::joints::assembly::{self, Specimen};
 use crate::laws::SmoothJointProps;
+use crate::specimens::{self, Specimen};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct JointTargets {
@@ -179,7 +179,7 @@ pub fn calibrate(
     max_iterations: usize,
     report: &mut dyn FnMut(&JointIteration),
 ) -> Result<(SmoothJointProps, Vec<JointIteration>), LabError> {
-    let specimen = assembly::build(&base.specimen)
+    let specimen = specimens::build(&base.specimen)
         .map_err(|e| super::common::invalid("specimen", "", &e.to_string()))?;
     let mut p = start;
     let mut its = Vec::new();

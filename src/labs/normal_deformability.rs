@@ -9,7 +9,7 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use super::common::{LabError, invalid};
-use crate::joints::assembly::{self, SpecimenSpec};
+use crate::specimens::{self, SpecimenSpec};
 use crate::state::Wall;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -74,14 +74,14 @@ pub fn run(spec: &NormalDeformabilitySpec) -> Result<NormalDeformabilityResult, 
         ));
     }
     let specimen =
-        assembly::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
+        specimens::build(&spec.specimen).map_err(|e| invalid("specimen", "", &e.to_string()))?;
     run_on(spec, specimen)
 }
 
 /// The test on an already built specimen (its smooth joints get the spec's properties).
 pub fn run_on(
     spec: &NormalDeformabilitySpec,
-    specimen: assembly::Specimen,
+    specimen: specimens::Specimen,
 ) -> Result<NormalDeformabilityResult, LabError> {
     let v = spec.velocity_m_s;
     let t0 = Instant::now();

@@ -9,9 +9,10 @@ pub mod set;
 
 use serde::{Deserialize, Serialize};
 
-use crate::joints::{self, Profile, assembly::JointMethod, assembly::SpecimenSpec};
+use crate::joints::{self, Profile};
 use crate::labs::direct_shear::{NormalLoading, ShearSpec};
 use crate::labs::limits;
+use crate::specimens::{JointMethod, SpecimenSpec};
 
 use crate::laws::SmoothJointProps;
 pub use schema::{Loading, Method};
@@ -158,13 +159,15 @@ pub struct JointSection {
 fn default_joint_friction() -> f64 {
     0.005
 }
-/// Smooth-joint micro-properties from `shearbox calibrate-joint --quality draft` against
-/// Table 3 of the study (Kn 28.77 MPa/mm, Ks 6.42 MPa/mm, φ 37.62°); the run and its
-/// iterations are kept in `assets/calibration/smooth-joint-draft.toml`. The study's own
-/// micro-values (200, 50, 0.78) give Kn 38.2 MPa/mm and φ 38.3° in this engine.
-pub const SJ_NORMAL_STIFFNESS_MPA_PER_MM: f64 = 94.05;
-pub const SJ_SHEAR_STIFFNESS_MPA_PER_MM: f64 = 55.98;
-pub const SJ_FRICTION: f64 = 0.7504;
+/// Smooth-joint micro-properties from `shearbox calibrate-joint --quality draft` on the
+/// declared-stiffness law (docs/model.md, "Smooth joint") against Table 3 of the study
+/// (Kn 28.77 MPa/mm, Ks 6.42 MPa/mm, φ 37.62°): converged in four iterations at Kn 29.42,
+/// Ks 6.57 MPa/mm, φ 37.68°. The run and its iterations are kept in
+/// `assets/calibration/smooth-joint-draft-declared-stiffness.toml`, where the study's own
+/// micro-values (200, 50, 0.78) are the first iteration: Kn 41.66 MPa/mm, φ 36.0° here.
+pub const SJ_NORMAL_STIFFNESS_MPA_PER_MM: f64 = 79.157;
+pub const SJ_SHEAR_STIFFNESS_MPA_PER_MM: f64 = 40.6277;
+pub const SJ_FRICTION: f64 = 0.8063;
 
 fn default_sj_kn() -> f64 {
     SJ_NORMAL_STIFFNESS_MPA_PER_MM

@@ -7,9 +7,9 @@
 //! shear stress jumps. The report flags a run whose peak lies past that point, and gives
 //! the peak before it.
 
-use crate::joints::assembly;
 use crate::labs::direct_shear::{ShearRecord, ShearSpec};
 use crate::laws::smooth_joint::profile_height;
+use crate::specimens;
 
 /// The first recorded shear displacement (mm) at which a box wall reaches into the other
 /// block, `None` if it never does: the upper-left wall's lower end (lifted by the normal
@@ -17,7 +17,7 @@ use crate::laws::smooth_joint::profile_height;
 /// upper end against the upper block's surface (shifted by the shear, lifted likewise).
 pub fn box_clash_mm(spec: &ShearSpec, history: &[ShearRecord]) -> Option<f64> {
     let s = &spec.specimen;
-    let tr = assembly::trace(&s.profile, s.length_mm, s.height_mm).ok()?;
+    let tr = specimens::trace(&s.profile, s.length_mm, s.height_mm).ok()?;
     let (l, gap) = (s.length_mm * 1e-3, spec.box_gap_mm * 1e-3);
     let (e0, e1) = (tr[0][1], tr[tr.len() - 1][1]);
     let upper_bottom = e0.max(e1) + 0.5 * gap;

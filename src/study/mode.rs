@@ -5,8 +5,8 @@
 //!   per mm of joint × the mean particle diameter (mm). Counting per diameter makes the
 //!   thresholds independent of the quality: cutting a line of intact rock along the whole
 //!   joint breaks about one bond per diameter, ρ ≈ 1, whatever the particle size.
-//! - the post-peak drop δ = (τ_peak − τ_residual)/τ_peak, τ_residual the mean over the last
-//!   tenth of the shear displacement.
+//! - the post-peak drop δ = (τ_peak − τ_residual)/τ_peak, both by the run summary's
+//!   definitions (docs/measurements.md: τ_residual the mean over the final 1 mm).
 //!
 //! Thresholds: ρ < 0.1 is **sliding** (fewer broken bonds than half the base of one tooth
 //! of a 100 mm, five-tooth saw-tooth joint: the asperities ride over each other); ρ ≥ 0.1

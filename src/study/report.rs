@@ -306,7 +306,7 @@ fn markdown(
     let _ = writeln!(m, "## How to read it\n");
     let _ = writeln!(
         m,
-        "- **Criteria** (paper.md §8), with σc = {} MPa, σt = {} MPa (n = σc/σt = {:.2}), φb = {}°, σT = {} MPa, JCS = {} MPa: planar joints against Coulomb τ = σn tan φb; saw-tooth joints against Patton's sliding branch τ = σn tan(φb + i), i = the base angle (the study had no c_j for the other branch), and Ladanyi–Archambault (Fairhurst's S_R, k1 = 1.5, k2 = 4); JRC profiles against Barton–Choubey's strength and peak dilation with the class's back-calculated JRC and φr = φb.",
+        "- **Criteria** (docs/model.md, \"Shear strength criteria\"), with σc = {} MPa, σt = {} MPa (n = σc/σt = {:.2}), φb = {}°, σT = {} MPa, JCS = {} MPa: planar joints against Coulomb τ = σn tan φb; saw-tooth joints against Patton's sliding branch τ = σn tan(φb + i), i = the base angle (the study had no c_j for the other branch), and Ladanyi–Archambault (Fairhurst's S_R, k1 = 1.5, k2 = 4); JRC profiles against Barton–Choubey's strength and peak dilation with the class's back-calculated JRC and φr = φb.",
         c.ucs_mpa,
         c.tensile_strength_mpa,
         c.n(),
@@ -324,7 +324,7 @@ fn markdown(
     );
     let _ = writeln!(
         m,
-        "- **Mode**: from the cracks per particle diameter of joint length ρ (cracks per mm × mean diameter) and the post-peak drop δ = (τp − τr)/τp, τr the mean over the last tenth of the shear: ρ < {} sliding; otherwise δ ≥ {} shearing off, else asperity wear. A run that peaks at the end of its shear has δ ≈ 0 and cannot show shearing off.",
+        "- **Mode**: from the cracks per particle diameter of joint length ρ (cracks per mm × mean diameter) and the post-peak drop δ = (τp − τr)/τp, τr the mean over the final 1 mm of shear (docs/measurements.md): ρ < {} sliding; otherwise δ ≥ {} shearing off, else asperity wear. A run that peaks at the end of its shear has δ ≈ 0 and cannot show shearing off.",
         mode::DAMAGE_CRACKS_PER_DIAMETER,
         mode::SHEAR_OFF_DROP
     );
@@ -334,7 +334,7 @@ fn markdown(
     );
     let _ = writeln!(
         m,
-        "- **Peak dilation** is the slope of normal against shear displacement fitted over ±2% of the test's shear range around the peak (paper.md §5)."
+        "- **Peak dilation** is the least-squares slope of normal against shear displacement over 1 mm of shear centred on the peak of the 0.3 mm-filtered shear stress; residual, stiffness and friction angles as defined in docs/measurements.md."
     );
     let _ = writeln!(
         m,

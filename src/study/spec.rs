@@ -155,9 +155,16 @@ impl CriteriaInputs {
 
 impl StudySpec {
     pub fn parse(text: &str, file: &str) -> Result<StudySpec, StudyError> {
-        let spec: StudySpec = toml::from_str(text).map_err(|e| StudyError::Parse {
-            file: file.to_string(),
-            why: e.to_string().trim().replace('\n', " "),
+        // One line naming the field, as a scene file's error does.
+        let spec: StudySpec = toml::from_str(text).map_err(|e| {
+            let why = match crate::scene::toml_error(&e, text, file) {
+                crate::scene::SceneError::Parse { why, .. } => why,
+                other => other.to_string(),
+            };
+            StudyError::Parse {
+                file: file.to_string(),
+                why,
+            }
         })?;
         spec.validate(file)?;
         Ok(spec)

@@ -15,8 +15,8 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::{Deserialize, Serialize};
 
-use crate::joints::assembly::{self, Specimen, SpecimenSpec};
 use crate::output;
+use crate::specimens::{self, Specimen, SpecimenSpec};
 
 pub const DIR: &str = "specimens";
 
@@ -109,7 +109,7 @@ impl SpecimenStore {
             return Ok(stored.specimen);
         }
         self.built.fetch_add(1, Ordering::Relaxed);
-        let specimen = assembly::build(spec).map_err(|e| format!("specimen: {e}"))?;
+        let specimen = specimens::build(spec).map_err(|e| format!("specimen: {e}"))?;
         std::fs::create_dir_all(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
         let stored = Stored {
             engine: engine(),

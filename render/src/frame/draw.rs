@@ -1,8 +1,6 @@
 //! Rasterising a model frame's layers. Non-finite primitives are skipped one by one, so a
 //! single NaN from a diverging run does not cost the whole picture.
 
-use std::path::Path;
-
 use super::{CrackKind, DiskFill, FrameLayout, ModelFrame, Segment, decor};
 use crate::color::{Color, group_color};
 use crate::error::Result;
@@ -24,11 +22,6 @@ impl ModelFrame {
     /// Renders and encodes as PNG.
     pub fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>> {
         self.render(width, height)?.to_png()
-    }
-
-    /// Renders and writes a PNG atomically.
-    pub fn write_png(&self, path: impl AsRef<Path>, width: u32, height: u32) -> Result<()> {
-        self.render(width, height)?.write_png(path)
     }
 
     fn draw_model(&self, layout: &FrameLayout, canvas: &mut Canvas) {

@@ -1,8 +1,6 @@
 //! Rasterising a plot with tiny-skia: a few long anti-aliased paths with joins and dashes,
 //! clipped to the data area by a mask; text through `text`.
 
-use std::path::Path;
-
 use tiny_skia::{FillRule, LineCap, Mask, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 use super::layout::PlotLayout;
@@ -26,11 +24,6 @@ impl Plot {
 
     pub fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>> {
         self.render(width, height)?.to_png()
-    }
-
-    /// Renders and writes a PNG atomically.
-    pub fn write_png(&self, path: impl AsRef<Path>, width: u32, height: u32) -> Result<()> {
-        self.render(width, height)?.write_png(path)
     }
 
     /// The y axis a series is drawn against (axis 0 if its index names no axis).

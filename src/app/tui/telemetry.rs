@@ -7,8 +7,8 @@
 
 use std::time::{Duration, Instant};
 
-use shearbox::joints::assembly::UPPER;
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
+use shearbox::specimens::UPPER;
 use shearbox::state::{Crack, CrackKind};
 use shearbox::step::EnergyLedger;
 use shearbox_ui::{
