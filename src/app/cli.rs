@@ -160,6 +160,7 @@ pub struct RunArgs {
     /// Maximum shear displacement, mm.
     #[arg(long)]
     pub max_shear_mm: Option<f64>,
+    /// Random seed of the specimen's genesis (the same seed, the same specimen).
     #[arg(long)]
     pub seed: Option<u64>,
     /// Particle size and loading rate together: draft, standard or paper.
@@ -171,6 +172,11 @@ pub struct RunArgs {
     /// Write a checkpoint every this many mm of shear.
     #[arg(long)]
     pub checkpoint_every: Option<f64>,
+    /// Set any scene field by its TOML path, e.g. `--set test.shear_velocity_m_s=0.1
+    /// --set joint.profile=jrc8-10` (repeatable; applied before the flags above and checked
+    /// like the file).
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<String>,
 }
 
 #[derive(Args, Debug)]

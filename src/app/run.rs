@@ -20,6 +20,12 @@ use super::run_outputs::{Outputs, write_results};
 /// one check of the scene, `Scene::resolve`).
 pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
     let mut scene = Scene::load(&args.scene)?;
+    for s in &args.set {
+        let (path, value) = s.split_once('=').with_context(|| {
+            format!("--set {s}: must be PATH=VALUE, e.g. test.normal_stress_mpa=2")
+        })?;
+        scene.set(path.trim(), value)?;
+    }
     let quality = match &args.quality {
         None => None,
         Some(q) => Some(
@@ -250,4 +256,60 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) ->
         dir.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(set: &[&str]) -> RunArgs {
+        RunArgs {
+            scene: "planar-genesis".into(),
+            batch: true,
+            out: None,
+            normal_stress: None,
+            max_shear_mm: None,
+            seed: None,
+            quality: None,
+            figures: false,
+            checkpoint_every: None,
+            set: set.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn set_reaches_the_scene_and_the_flags_win_over_it() {
+        let mut a = args(&[
+            "test.shear_velocity_m_s=0.05",
+            "joint.profile=jrc8-10",
+            "seed=9",
+        ]);
+        a.seed = Some(4);
+        let (scene, spec) = load_scene(&a).unwrap();
+        assert_eq!(spec.shear_velocity_m_s, 0.05);
+        assert_eq!(scene.joint.profile, "jrc8-10");
+        assert_eq!(scene.seed, 4, "--seed is applied after --set");
+    }
+
+    #[test]
+    fn a_bad_set_names_the_field_and_what_is_allowed() {
+        let e = load_scene(&args(&["test.normal_stress_mpa=-2"]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("test.normal_stress_mpa") && e.contains("(0, 200] MPa"),
+            "{e}"
+        );
+        let e = load_scene(&args(&["test.normal_stres=2"]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("no such field") && e.contains("test.normal_stress_mpa"),
+            "{e}"
+        );
+        let e = load_scene(&args(&["test.normal_stress_mpa"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("PATH=VALUE"), "{e}");
+    }
 }
