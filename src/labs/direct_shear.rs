@@ -349,6 +349,7 @@ impl DirectShear {
             spec,
             sim,
         };
+        ds.use_block_damping_frames();
         ds.sim.step()?;
         Ok(ds)
     }
@@ -397,6 +398,7 @@ impl DirectShear {
     }
 
     fn advance_inner(&mut self, max_steps: u64) -> Result<Phase, LabError> {
+        self.use_block_damping_frames();
         for _ in 0..max_steps {
             match self.phase {
                 Phase::Finished => break,
@@ -442,7 +444,6 @@ impl DirectShear {
         w[self.walls.top].velocity = top;
         w[self.walls.upper_left].velocity = side;
         w[self.walls.upper_right].velocity = side;
-        self.use_block_damping_frames();
     }
 
     /// Local damping measured from each block's rigid motion (see `StepConfig`): the

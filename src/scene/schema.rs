@@ -7,33 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::labs::limits::{self, Range};
 
-/// How the joint is made (the study's three methods).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// One bonded assembly; the bonds in a band along the profile removed.
-    BondRemoval,
-    /// One bonded assembly; the contacts across the profile made smooth joints.
-    SmoothJoint,
-    /// Two blocks generated apart, each on its own side of the profile (shear box genesis).
-    Genesis,
-}
-
-impl Method {
-    pub const ALL: [Method; 3] = [Method::BondRemoval, Method::SmoothJoint, Method::Genesis];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::BondRemoval => "bond-removal",
-            Method::SmoothJoint => "smooth-joint",
-            Method::Genesis => "genesis",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<Method> {
-        Method::ALL.into_iter().find(|m| m.name() == s)
-    }
-}
+pub use crate::specimens::Method;
 
 /// The normal boundary condition of the shear test.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
