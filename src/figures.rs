@@ -76,9 +76,9 @@ impl Default for FigureOptions {
     }
 }
 
-pub const SHEAR_CURVES_PNG: &str = "shear_curves.png";
-pub const FIG22_PNG: &str = "fig22.png";
-pub const ANIMATION_GIF: &str = "animation.gif";
+pub const SHEAR_CURVES_PNG: &str = crate::run_folder::SHEAR_CURVES_PNG;
+pub const FIG22_PNG: &str = crate::run_folder::FIG22_PNG;
+pub const ANIMATION_GIF: &str = crate::run_folder::ANIMATION_GIF;
 
 /// `frame_<label>.png`, e.g. `frame_u0.50mm.png`.
 pub fn frame_file_name(label: &str) -> Result<String> {

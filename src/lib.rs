@@ -10,6 +10,7 @@
 
 pub mod assets;
 pub mod bench;
+pub mod checkpoint;
 pub mod criteria;
 #[cfg(feature = "figures")]
 pub mod figures;
@@ -28,6 +29,7 @@ pub mod snapshot;
 pub mod specimens;
 pub mod state;
 pub mod step;
+pub mod stop;
 pub mod study;
 
 pub use step::{Simulation, StepConfig, StepError, TimeStep};

@@ -12,8 +12,13 @@ fn main() -> std::process::ExitCode {
             // One clear line (the chain of causes joined) and a non-zero exit.
             let mut msg = e.to_string();
             for cause in e.chain().skip(1) {
-                msg.push_str(": ");
-                msg.push_str(&cause.to_string());
+                // An error that prints its source already (thiserror's `{0}`) would
+                // otherwise show the same words twice.
+                let cause = cause.to_string();
+                if !msg.contains(&cause) {
+                    msg.push_str(": ");
+                    msg.push_str(&cause);
+                }
             }
             eprintln!("error: {msg}");
             std::process::ExitCode::from(2)

@@ -14,6 +14,11 @@ pub struct RockMaterial {
     pub ball_modulus_gpa: f64,
     pub ball_kn_over_ks: f64,
     pub ball_friction: f64,
+    /// The UCS this material gave in its calibration's check (MPa), when it was checked:
+    /// the direct shear test warns when σn approaches it. (Before `bond`: TOML writes
+    /// plain values ahead of tables.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ucs_mpa: Option<f64>,
     pub bond: BondModel,
 }
 
@@ -60,6 +65,9 @@ impl RockMaterial {
             ball_modulus_gpa: 2.8,
             ball_kn_over_ks: 1.45,
             ball_friction: 0.6,
+            // Three 21 × 42 mm samples in the first iteration of its calibration
+            // (README, "Calibration").
+            ucs_mpa: Some(28.19),
             bond: BondModel::Parallel {
                 modulus_gpa: 2.8,
                 kn_over_ks: 1.45,

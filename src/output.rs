@@ -115,7 +115,9 @@ pub fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<(), OutputErro
 }
 
 /// Rows of a serde struct as CSV with a header named after the fields.
-pub fn write_csv<T: Serialize>(path: &Path, rows: &[T]) -> Result<(), OutputError> {
+/// Rows under their header; with no rows, the header alone (taken from a default row),
+/// so a script reading `cracks.csv` of a run without cracks finds its columns.
+pub fn write_csv<T: Serialize + Default>(path: &Path, rows: &[T]) -> Result<(), OutputError> {
     let enc = |e: csv::Error| OutputError::Encode {
         path: path.to_path_buf(),
         why: e.to_string(),
@@ -124,10 +126,17 @@ pub fn write_csv<T: Serialize>(path: &Path, rows: &[T]) -> Result<(), OutputErro
     for r in rows {
         w.serialize(r).map_err(enc)?;
     }
-    let bytes = w.into_inner().map_err(|e| OutputError::Encode {
+    if rows.is_empty() {
+        w.serialize(T::default()).map_err(enc)?;
+    }
+    let mut bytes = w.into_inner().map_err(|e| OutputError::Encode {
         path: path.to_path_buf(),
         why: e.to_string(),
     })?;
+    if rows.is_empty() {
+        let header = bytes.iter().position(|&b| b == b'\n').map_or(0, |i| i + 1);
+        bytes.truncate(header);
+    }
     atomic_write(path, &bytes)
 }
 

@@ -121,6 +121,40 @@ fn bad_input_exits_nonzero_with_one_line_naming_the_field() {
     }
 }
 
+/// Ctrl-C during the genesis is acted on within a block of steps, not when the genesis
+/// ends: nothing to checkpoint yet, exit 130, only the scene in the folder.
+#[test]
+fn ctrl_c_during_the_genesis_stops_it() {
+    let d = temp_dir("genesis-int");
+    let out = d.join("out");
+    let mut child = Command::new(BIN)
+        .args(["run", "default", "--batch", "--quality", "draft", "--out"])
+        .arg(&out)
+        .stderr(Stdio::piped())
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let pid = child.id().to_string();
+    let mut err = BufReader::new(child.stderr.take().unwrap());
+    let mut first = String::new();
+    err.read_line(&mut first).unwrap(); // the header: the genesis has begun
+    Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    let rest: Vec<String> = err.lines().map(|l| l.unwrap()).collect();
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "{first}{rest:?}");
+    assert!(
+        rest.iter()
+            .any(|l| l.contains("interrupted during the genesis")),
+        "{rest:?}"
+    );
+    assert!(
+        !rest.iter().any(|l| l.contains("specimen ready")),
+        "the genesis ran to its end: {rest:?}"
+    );
+    let files: Vec<_> = std::fs::read_dir(&out).unwrap().collect();
+    assert_eq!(files.len(), 1, "only scene.toml");
+}
+
 #[test]
 fn ctrl_c_checkpoints_and_resume_matches_an_uninterrupted_run() {
     let d = temp_dir("resume");
@@ -166,8 +200,8 @@ fn ctrl_c_checkpoints_and_resume_matches_an_uninterrupted_run() {
     for line in err.lines() {
         let line = line.unwrap();
         if !interrupted && line.contains("Shearing") {
-            // Ctrl-C arrives as SIGINT.
-            Command::new("kill").args(["-INT", &pid]).status().unwrap();
+            // A scheduler's kill or a shutdown: SIGTERM is handled as Ctrl-C's SIGINT is.
+            Command::new("kill").args(["-TERM", &pid]).status().unwrap();
             interrupted = true;
         }
         log.push(line);

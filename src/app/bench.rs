@@ -4,16 +4,17 @@
 use anyhow::Result;
 use shearbox::bench::{self, EngineBench};
 
-use super::cli::BenchArgs;
+use super::cli::{BenchArgs, BenchPart};
 
 pub fn run(args: BenchArgs) -> Result<()> {
-    if args.what.iter().any(|w| w == "engine") {
+    args.validate()?;
+    if args.what.contains(&BenchPart::Engine) {
         engine(&args)?;
     }
-    if args.what.iter().any(|w| w == "render") {
+    if args.what.contains(&BenchPart::Render) {
         render()?;
     }
-    if args.what.iter().any(|w| w == "labs") {
+    if args.what.contains(&BenchPart::Labs) {
         labs()?;
     }
     Ok(())

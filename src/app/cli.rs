@@ -55,7 +55,19 @@ pub enum LabKind {
     Biaxial,
 }
 
+/// What `shearbox bench` measures.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BenchPart {
+    /// Dense packings, 1 and 2 threads.
+    Engine,
+    /// Model frames and plots.
+    Render,
+    /// Uniaxial tests of growing samples.
+    Labs,
+}
+
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct LabArgs {
     pub test: LabKind,
     /// Embedded material name or a TOML file.
@@ -82,6 +94,7 @@ pub struct LabArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct CalibrateArgs {
     /// Starting micro-properties: embedded material name or TOML file.
     #[arg(long, default_value = shearbox::assets::TABLE1_MATERIAL)]
@@ -132,6 +145,7 @@ pub struct ProfilesArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct BenchArgs {
     /// Particle counts of the dense packings.
     #[arg(long, value_delimiter = ',', default_value = "10000,40000,160000")]
@@ -141,10 +155,11 @@ pub struct BenchArgs {
     pub work: u64,
     /// What to measure.
     #[arg(long, value_delimiter = ',', default_value = "engine,render")]
-    pub what: Vec<String>,
+    pub what: Vec<BenchPart>,
 }
 
 #[derive(Args, Debug, Clone)]
+#[command(allow_negative_numbers = true)]
 pub struct RunArgs {
     /// Preset name (`shearbox presets`) or scene file.
     pub scene: String,
@@ -177,6 +192,10 @@ pub struct RunArgs {
     /// like the file).
     #[arg(long = "set", value_name = "PATH=VALUE")]
     pub set: Vec<String>,
+    /// The output folder holds another run (or this one's results): delete that run's
+    /// files first and run here. Without it such a folder is refused.
+    #[arg(long)]
+    pub replace: bool,
 }
 
 #[derive(Args, Debug)]
@@ -186,6 +205,7 @@ pub struct ResumeArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct CalibrateJointArgs {
     /// Particle size and rate of the planar specimens: draft, standard or paper.
     #[arg(long, default_value = "standard")]

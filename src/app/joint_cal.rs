@@ -51,17 +51,6 @@ pub fn run(args: CalibrateJointArgs) -> Result<()> {
             args.quality
         )
     })?;
-    for (flag, v, max) in [
-        ("--start-normal-stiffness", args.start_normal_stiffness, 1e5),
-        ("--start-shear-stiffness", args.start_shear_stiffness, 1e5),
-        ("--start-friction", args.start_friction, 10.0),
-    ] {
-        if let Some(v) = v
-            && !(v.is_finite() && v > 0.0 && v <= max)
-        {
-            anyhow::bail!("{flag} {v}: must lie in (0, {max}]");
-        }
-    }
     let mut scene = presets::preset("planar-genesis").expect("planar-genesis preset");
     scene.quality = quality;
     if let Some(v) = args.start_normal_stiffness {

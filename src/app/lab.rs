@@ -242,6 +242,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     let (check, results) = calibrate::measure(&check_base, &material, &check_seeds, &mut on_test)?;
     let table = check.table(Some(&targets));
     outln!("{table}");
+    material.ucs_mpa = Some((check.ucs_mpa.mean * 100.0).round() / 100.0);
     let toml_text = format!(
         "{}{}# Check on {} × {} mm samples, seeds {:?}:\n{}\n{}",
         if args.check_only {

@@ -16,6 +16,7 @@ macro_rules! outln {
 
 mod bench;
 mod cli;
+mod flags;
 mod joint_cal;
 mod lab;
 mod measure;
@@ -23,6 +24,7 @@ mod presets;
 mod profiles;
 mod run;
 mod run_outputs;
+mod signals;
 mod study;
 mod tui;
 
@@ -33,10 +35,8 @@ pub use cli::{Cli, Command};
 
 pub fn main() -> Result<()> {
     let cli = Cli::parse();
+    flags::threads(cli.threads)?;
     let threads = cli.threads.unwrap_or(0);
-    if threads > 1024 {
-        anyhow::bail!("--threads {threads}: must be between 1 and 1024");
-    }
     // Everything runs inside the pool, so the engine's parallel stages start from a
     // worker thread: a small model then never hands work across threads.
     let pool = rayon::ThreadPoolBuilder::new()
@@ -49,6 +49,18 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     let Some(command) = command else {
         return tui::home();
     };
+    let batch = match &command {
+        Command::Run(a) => a.batch,
+        Command::Resume(_)
+        | Command::Lab(_)
+        | Command::Calibrate(_)
+        | Command::CalibrateJoint(_)
+        | Command::Study(_) => true,
+        _ => false,
+    };
+    if batch {
+        signals::install()?;
+    }
     match command {
         Command::Presets => presets::run(),
         Command::Run(args) => {
@@ -59,12 +71,33 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             }
         }
         Command::Resume(args) => run::resume(args),
-        Command::Lab(args) => lab::run(args),
-        Command::Calibrate(args) => lab::calibrate(args),
-        Command::CalibrateJoint(args) => joint_cal::run(args),
+        Command::Lab(args) => {
+            args.validate()?;
+            interruptible(lab::run(args), "the laboratory test")
+        }
+        Command::Calibrate(args) => {
+            args.validate()?;
+            interruptible(lab::calibrate(args), "the calibration")
+        }
+        Command::CalibrateJoint(args) => {
+            args.validate()?;
+            interruptible(joint_cal::run(args), "the joint calibration")
+        }
         Command::Profiles(args) => profiles::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Study(args) => study::run(args),
         Command::Measure(args) => measure::run(args),
     }
+}
+
+/// A lab test or calibration that failed because it was asked to stop exits 130 with
+/// what was kept (each calibration iteration is saved as it finishes).
+fn interruptible(r: Result<()>, what: &str) -> Result<()> {
+    if r.is_err() {
+        signals::exit_if_interrupted(
+            what,
+            "finished iterations of a calibration are in its .in-progress.toml; a single test keeps nothing",
+        );
+    }
+    r
 }

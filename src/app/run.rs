@@ -3,14 +3,12 @@
 //! the partial results before it exits.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSpec};
 use shearbox::labs::limits;
-use shearbox::output;
+use shearbox::run_folder;
 use shearbox::scene::{Overrides, Quality, Scene};
 
 use super::cli::{ResumeArgs, RunArgs};
@@ -72,21 +70,10 @@ pub fn out_dir(args: &RunArgs, scene: &Scene) -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("out").join(&scene.name))
 }
 
-/// Set by Ctrl-C; the run loop checks it between steps.
-fn interrupt_flag() -> Result<Arc<AtomicBool>> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let f = flag.clone();
-    ctrlc::set_handler(move || f.store(true, Ordering::SeqCst))
-        .context("cannot install the Ctrl-C handler")?;
-    Ok(flag)
-}
-
 pub fn batch(args: RunArgs) -> Result<()> {
     let (scene, spec) = load_scene(&args)?;
     let dir = out_dir(&args, &scene);
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    output::atomic_write(&dir.join("scene.toml"), toml::to_string(&scene)?.as_bytes())?;
-    let stop = interrupt_flag()?;
+    run_folder::claim(&dir, &toml::to_string(&scene)?, args.replace)?;
     eprintln!(
         "{}: {} — {} quality, σn = {} MPa, up to {} mm of shear → {}",
         scene.name,
@@ -103,7 +90,14 @@ pub fn batch(args: RunArgs) -> Result<()> {
         );
     }
     let t0 = Instant::now();
-    let test = DirectShear::prepare(spec)?;
+    let test = DirectShear::prepare(spec);
+    if test.is_err() {
+        super::signals::exit_if_interrupted(
+            "the genesis",
+            "the specimen was not finished, so there is no state to keep; run the same command again",
+        );
+    }
+    let test = test?;
     for (k, g) in test.genesis.iter().enumerate() {
         eprintln!(
             "  genesis of block {k}: {} particles, porosity {:.3}, {} bonds",
@@ -121,42 +115,43 @@ pub fn batch(args: RunArgs) -> Result<()> {
         test.sim.particles.len(),
         test.sim.dt
     );
-    drive(test, &scene, &dir, &stop)
+    drive(test, &scene, &dir)
 }
 
 pub fn resume(args: ResumeArgs) -> Result<()> {
     let dir = args.dir;
+    // The checkpoint first: it is checked against the scene.toml and the results beside it.
+    let (test, notice) = run_folder::read_checkpoint(&dir)?;
+    if let Some(n) = notice {
+        eprintln!("notice: {n}");
+    }
     let scene_path = dir.join("scene.toml");
     let text = std::fs::read_to_string(&scene_path)
         .with_context(|| format!("cannot read {}", scene_path.display()))?;
     let scene = Scene::parse(&text, &scene_path.display().to_string())?;
-    let test = read_checkpoint(&dir.join("checkpoint.json"))?;
     eprintln!(
         "{}: resuming at {:.3} mm of shear, step {}",
         scene.name,
         test.shear_disp_mm(),
         test.sim.steps
     );
-    let stop = interrupt_flag()?;
-    drive(test, &scene, &dir, &stop)
+    drive(test, &scene, &dir)
 }
 
+/// A checkpoint file read and checked (format, checksum, every array and range), of
+/// whichever run: the workbench reads one for a past run's picture.
 pub fn read_checkpoint(path: &Path) -> Result<DirectShear> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
-    serde_json::from_str(&text)
-        .with_context(|| format!("{} is not a Shearbox checkpoint", path.display()))
+    Ok(run_folder::read_checkpoint_file(path, None)?.0)
 }
 
+/// The checkpoint of the run whose scene.toml is in `dir`.
 pub fn write_checkpoint(test: &DirectShear, dir: &Path) -> Result<PathBuf> {
-    let path = dir.join("checkpoint.json");
-    output::atomic_write(&path, serde_json::to_string(test)?.as_bytes())?;
-    Ok(path)
+    Ok(run_folder::write_checkpoint(dir, test)?)
 }
 
 /// Steps the test to the end, printing progress, writing checkpoints and frames as the
 /// scene asks, then the results.
-fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) -> Result<()> {
+fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
     let mut outputs = Outputs::new(scene, dir);
     let every_ckpt = scene.output.checkpoint_every_mm;
     let mut next_ckpt = if every_ckpt > 0.0 {
@@ -186,7 +181,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, stop: &AtomicBool) ->
         let phase_changed = phase != last_phase;
         last_phase = phase;
         outputs.observe(&test)?;
-        if stop.load(Ordering::SeqCst) {
+        if shearbox::stop::requested() {
             let ck = write_checkpoint(&test, dir)?;
             write_results(&test, &mut outputs, dir)?;
             eprintln!(
@@ -274,6 +269,7 @@ mod tests {
             figures: false,
             checkpoint_every: None,
             set: set.iter().map(|s| s.to_string()).collect(),
+            replace: false,
         }
     }
 

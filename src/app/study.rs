@@ -4,8 +4,7 @@
 //! interrupted study; Ctrl-C checkpoints the runs in flight first.
 
 use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
@@ -65,15 +64,16 @@ pub fn run(args: StudyArgs) -> Result<()> {
         return Ok(());
     }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    let lock = shearbox::study::lock::StudyLock::take(&out)?;
+    if let Some(pid) = lock.took_over {
+        eprintln!("notice: took over the lock of process {pid}, which no longer runs");
+    }
     // The study as it was run, beside its results (the scene of each run is in its folder).
     let text = toml::to_string(&plan.spec).context("cannot encode the study as TOML")?;
     shearbox::output::atomic_write(&out.join("study.toml"), text.as_bytes())?;
     let mut interrupted = false;
     if !args.report_only {
-        let stop = Arc::new(AtomicBool::new(false));
-        let flag = stop.clone();
-        ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
-            .context("cannot install the Ctrl-C handler")?;
+        let stop = shearbox::stop::flag();
         eprintln!(
             "study {} ({}): {} runs, {} quality → {}",
             plan.spec.name,
@@ -85,7 +85,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
         let opts = RunnerOptions {
             threads: rayon::current_num_threads(),
         };
-        let rep = run_plan(&plan, &out, &opts, &stop, &print_event)?;
+        let rep = run_plan(&plan, &out, &opts, stop, &print_event)?;
         eprintln!(
             "ran {} run(s) ({} from a checkpoint) on {} specimen(s) built and {} read back, {} already finished, {} failed, {} stopped, in {}",
             rep.ran,
@@ -100,6 +100,9 @@ pub fn run(args: StudyArgs) -> Result<()> {
         for (run, why) in &rep.failed {
             eprintln!("  failed: {run}: {why}");
         }
+        for (run, why) in &rep.reran {
+            eprintln!("  run again: {run}: {why}");
+        }
         interrupted = stop.load(Ordering::SeqCst);
         if !rep.failed.is_empty() && !interrupted {
             write(&plan, &out)?;
@@ -111,6 +114,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
     }
     write(&plan, &out)?;
     if interrupted {
+        drop(lock); // exit skips destructors
         eprintln!(
             "interrupted: runs in flight were checkpointed; run the same command again to continue"
         );
@@ -195,6 +199,7 @@ fn print_event(ev: &StudyEvent) {
             w = total.to_string().len()
         ),
         StudyEvent::Failed { run, error } => eprintln!("  FAILED {}: {error}", run.name),
+        StudyEvent::Notice { run, message } => eprintln!("  notice: {}: {message}", run.name),
         StudyEvent::Stopped { run, at_mm } => {
             eprintln!(
                 "  stopped {} at {at_mm:.3} mm (checkpoint written)",

@@ -50,6 +50,11 @@ pub fn home() -> Result<()> {
 pub fn run(args: RunArgs) -> Result<()> {
     let (scene, _) = load_scene(&args)?;
     let dir = out_dir(&args, &scene);
+    // A folder named on the command line is claimed as batch claims it, before the
+    // terminal is touched: another run's folder is refused unless --replace.
+    if args.out.is_some() {
+        shearbox::run_folder::claim(&dir, &toml::to_string(&scene)?, args.replace)?;
+    }
     open(Some(Launch::new(scene, args.scene.clone(), dir)))
 }
 

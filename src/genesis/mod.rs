@@ -115,7 +115,7 @@ pub enum GenesisError {
 fn invalid(field: &'static str, value: impl ToString, why: &str) -> GenesisError {
     GenesisError::Invalid {
         field,
-        value: value.to_string(),
+        value: crate::labs::limits::tidy(value.to_string()),
         why: why.to_string(),
     }
 }

@@ -37,8 +37,12 @@ pub enum ProfileError {
         allowed: String,
     },
 
-    #[error("{file}:{line}: {field} = {value:?} is not finite; allowed: a finite number")]
-    NotFinite {
+    #[error(
+        "{file}:{line}: {field} = {value:?} is out of range; allowed: a finite number within \
+         ±{max} mm",
+        max = super::profile::COORDINATE_MAX_MM
+    )]
+    OutOfRange {
         file: String,
         line: usize,
         field: String,

@@ -163,7 +163,7 @@ fn read_header_line(
         file: file.to_string(),
         line,
         field: key.to_string(),
-        value: value.to_string(),
+        value: crate::labs::limits::tidy(value.to_string()),
         allowed: allowed.to_string(),
     };
     let slot_taken = match key {
@@ -200,8 +200,8 @@ fn is_column_header(a: &str, b: &str) -> bool {
 
 fn parse_number(text: &str, field: &str, file: &str, line: usize) -> Result<f64, ProfileError> {
     match text.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(ProfileError::NotFinite {
+        Ok(v) if v.is_finite() && v.abs() <= super::profile::COORDINATE_MAX_MM => Ok(v),
+        Ok(_) => Err(ProfileError::OutOfRange {
             file: file.to_string(),
             line,
             field: field.to_string(),

@@ -15,6 +15,10 @@ pub const MAX_RESAMPLED_POINTS: usize = 10_000_000;
 /// Tolerance of the span check: a profile digitised to 99.9999999 mm still spans 100 mm.
 pub const SPAN_TOLERANCE_MM: f64 = 1e-6;
 
+/// A profile coordinate beyond ±100 m is a unit mix-up, not a joint; the bound also keeps
+/// slopes and their squares (Z2) finite.
+pub const COORDINATE_MAX_MM: f64 = 1e5;
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Profile {
     pub name: String,
@@ -74,12 +78,12 @@ impl Profile {
         }
         for (i, &(x, y)) in self.points.iter().enumerate() {
             for (field, v) in [("x_mm", x), ("y_mm", y)] {
-                if !v.is_finite() {
-                    return Err(ProfileError::NotFinite {
+                if !(v.is_finite() && v.abs() <= COORDINATE_MAX_MM) {
+                    return Err(ProfileError::OutOfRange {
                         file,
                         line: i + 1,
                         field: field.to_string(),
-                        value: v.to_string(),
+                        value: crate::labs::limits::tidy(v.to_string()),
                     });
                 }
             }

@@ -27,7 +27,7 @@ pub enum LabError {
 pub fn invalid(field: &'static str, value: impl ToString, why: &str) -> LabError {
     LabError::Invalid {
         field,
-        value: value.to_string(),
+        value: crate::labs::limits::tidy(value.to_string()),
         why: why.to_string(),
     }
 }

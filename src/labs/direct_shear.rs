@@ -111,8 +111,12 @@ pub struct ShearRecord {
     pub cracks_shear: u64,
     pub step: u64,
     pub time_s: f64,
-    pub kinetic_energy_j: f64,
-    pub boundary_work_j: f64,
+    /// Only with the energy ledger on (`output.energy`); empty in the CSV otherwise, as
+    /// a zero would read as a measured one.
+    #[serde(default)]
+    pub kinetic_energy_j: Option<f64>,
+    #[serde(default)]
+    pub boundary_work_j: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -153,6 +157,10 @@ pub struct DirectShear {
     shear_start_time: f64,
     /// Wall-clock seconds spent stepping, over every session of this run.
     pub wall_seconds: f64,
+    /// How the consolidation ended (none before shearing; none in checkpoints of builds
+    /// before it was kept).
+    #[serde(default)]
+    consolidation_end: Option<super::shear_warnings::ConsolidationEnd>,
 }
 
 /// The upper box reaches its shear velocity over this much simulated time, along a
@@ -346,6 +354,7 @@ impl DirectShear {
             consolidation_steps: 0,
             shear_start_time: 0.0,
             wall_seconds: t0.elapsed().as_secs_f64(),
+            consolidation_end: None,
             spec,
             sim,
         };
@@ -471,6 +480,13 @@ impl DirectShear {
             let err = (self.normal_stress_mpa() / self.spec.normal_stress_mpa - 1.0).abs();
             let settled = err < 0.01 && crate::genesis::relax::unbalanced_ratio(&self.sim) < 1e-3;
             if settled || self.consolidation_steps >= self.spec.consolidation_max_steps {
+                self.consolidation_end = Some(super::shear_warnings::ConsolidationEnd {
+                    steps: self.consolidation_steps,
+                    normal_stress_mpa: self.normal_stress_mpa(),
+                    settled,
+                    bonds_broken: self.sim.cracks.tensile + self.sim.cracks.shear,
+                    bonds: self.sim.bonds.bonds.len() as u64,
+                });
                 self.start_shearing();
             }
         }
@@ -520,20 +536,98 @@ impl DirectShear {
             cracks_shear: self.sim.cracks.shear - self.cracks_at_start.1,
             step: self.sim.steps,
             time_s: self.sim.time,
-            kinetic_energy_j: self.sim.energy.kinetic,
-            boundary_work_j: self.sim.energy.boundary,
+            kinetic_energy_j: self.spec.energy.then_some(self.sim.energy.kinetic),
+            boundary_work_j: self.spec.energy.then_some(self.sim.energy.boundary),
         };
         self.history.push(rec);
     }
 
     pub fn summary(&self) -> ShearSummary {
-        summarise(
+        let mut s = summarise(
             &self.history,
             &self.spec,
             &self.sim,
             self.wall_seconds,
             self.phase == Phase::Finished,
-        )
+        );
+        s.warnings.extend(super::shear_warnings::warnings(
+            &self.history,
+            &self.spec,
+            self.consolidation_end.as_ref(),
+        ));
+        s
+    }
+
+    /// A test read from disk, checked before it is stepped: its spec against the limits,
+    /// its model by `Simulation::validate`, the rig's walls present, its records finite.
+    pub fn check_loaded(&self) -> Result<(), String> {
+        self.spec.validate().map_err(|e| format!("spec: {e}"))?;
+        self.sim.validate()?;
+        let w = &self.walls;
+        let walls = self.sim.walls.walls.len();
+        for i in [
+            w.bottom,
+            w.lower_left,
+            w.lower_right,
+            w.upper_left,
+            w.upper_right,
+            w.top,
+            self.servo.wall,
+        ] {
+            if i >= walls {
+                return Err(format!("the rig refers to wall {i}, but there are {walls}"));
+            }
+        }
+        let servo = [
+            self.servo.area_m2,
+            self.servo.target_pa,
+            self.servo.alpha,
+            self.servo.max_speed,
+        ];
+        if servo.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(format!(
+                "the servo's area, target, gain and speed {servo:?} must be finite and positive"
+            ));
+        }
+        if (self.servo.target_pa / 1e6 - self.spec.normal_stress_mpa).abs()
+            > 1e-9 * self.spec.normal_stress_mpa
+            && self.spec.loading == NormalLoading::Cnl
+        {
+            return Err(format!(
+                "the servo holds {} MPa but the spec says {} MPa",
+                self.servo.target_pa / 1e6,
+                self.spec.normal_stress_mpa
+            ));
+        }
+        for (k, r) in self.history.iter().enumerate() {
+            let v = [
+                r.shear_disp_mm,
+                r.shear_stress_mpa,
+                r.normal_disp_mm,
+                r.normal_stress_mpa,
+                r.time_s,
+            ];
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(format!("history[{k}] = {v:?}: must be finite"));
+            }
+            if r.step > self.sim.steps {
+                return Err(format!(
+                    "history[{k}] is at step {}, after the state's step {}",
+                    r.step, self.sim.steps
+                ));
+            }
+        }
+        for v in [
+            self.shear_start_x,
+            self.normal_start_y,
+            self.next_record_mm,
+            self.wall_seconds,
+        ] {
+            if !v.is_finite() {
+                return Err(format!("the rig's bookkeeping holds {v}"));
+            }
+        }
+        Ok(())
     }
 }
 

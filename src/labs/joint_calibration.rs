@@ -82,7 +82,16 @@ pub fn shear_test(
     spec.specimen.smooth_joint = props;
     spec.normal_stress_mpa = normal_stress_mpa;
     let mut t = DirectShear::mount(spec, specimen.clone())?;
-    while t.advance(100_000)? != Phase::Finished {}
+    while t.advance(2_000)? != Phase::Finished {
+        if crate::stop::requested() {
+            return Err(LabError::Stopped {
+                at: format!(
+                    "{:.3} mm of the planar test at {normal_stress_mpa} MPa",
+                    t.shear_disp_mm()
+                ),
+            });
+        }
+    }
     Ok(t.history)
 }
 

@@ -85,9 +85,13 @@ impl fmt::Display for Range {
             f,
             "{}{}, {}{}",
             if self.lo_open { '(' } else { '[' },
-            self.lo,
-            self.hi,
-            if self.hi_open { ')' } else { ']' }
+            show(self.lo),
+            show(self.hi),
+            if self.hi_open || self.hi.is_infinite() {
+                ')'
+            } else {
+                ']'
+            }
         )?;
         if !self.unit.is_empty() {
             write!(f, " {}", self.unit)?;
@@ -96,13 +100,41 @@ impl fmt::Display for Range {
     }
 }
 
+/// A number as a message shows it: six significant digits, and powers of ten where
+/// plain digits would run long (1e308 is "1e308", not 309 digits; 2.8e-4 not
+/// "0.00028000000000000003").
+pub fn show(v: f64) -> String {
+    if !v.is_finite() || v == 0.0 {
+        return if v.is_infinite() && v > 0.0 {
+            "∞".into()
+        } else {
+            format!("{v}")
+        };
+    }
+    let rounded: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+    if (1e-4..1e7).contains(&rounded.abs()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
+
+/// A value already turned into text by a caller: a long number is shown as `show` would.
+pub fn tidy(value: String) -> String {
+    match value.parse::<f64>() {
+        Ok(v) if value.len() > 10 => show(v),
+        _ => value,
+    }
+}
+
 pub const NORMAL_STRESS_MPA: Range = Range::above(0.0, 200.0, "MPa");
 /// Far beyond either end of what a rock joint test means (the summary flags a test above
 /// about 1 m/s as not quasi-static), kept wide so stability can be tested at the extremes:
 /// at 1 µm/s a micrometre of shear already takes a second of model time.
 pub const SHEAR_VELOCITY_M_S: Range = Range::closed(1e-6, 100.0, "m/s");
-/// The upper end is half the specimen's length (`up_to`).
-pub const MAX_SHEAR_MM: Range = Range::above(0.0, f64::INFINITY, "mm");
+/// The upper end is half the specimen's length (`up_to`); below a micrometre of shear no
+/// record would show anything but the rig's start.
+pub const MAX_SHEAR_MM: Range = Range::closed(1e-3, f64::INFINITY, "mm");
 /// 0.1 µm is finer than any particle's motion in a step at any quality; the upper end is
 /// the test's shear (`up_to`).
 pub const RECORD_EVERY_MM: Range = Range::closed(1e-4, f64::INFINITY, "mm");
@@ -141,6 +173,33 @@ pub const FRAME_EVERY_MM: Range = Range::closed(0.0, f64::INFINITY, "mm");
 pub const CHECKPOINT_EVERY_MM: Range = Range::closed(0.0, f64::INFINITY, "mm");
 pub const FRAME_PX: Range = Range::closed(64.0, 16384.0, "pixels");
 
+// The laboratory tests and calibrations (`shearbox lab`, `calibrate`, `calibrate-joint`).
+
+/// A sample's width or height; the particle count (≤ 5 million) bounds it further.
+pub const SAMPLE_SIDE_MM: Range = Range::closed(2.0, 2000.0, "mm");
+pub const CONFINING_STRESS_MPA: Range = Range::closed(0.0, 200.0, "MPa");
+/// Calibration targets: far beyond any rock at the upper ends.
+pub const UCS_MPA: Range = Range::above(0.0, 1000.0, "MPa");
+pub const YOUNGS_MODULUS_GPA: Range = Range::above(0.0, 1000.0, "GPa");
+/// An isotropic solid's Poisson's ratio lies below 0.5; a bonded disk packing cannot
+/// reach zero or a negative one.
+pub const POISSON_RATIO: Range = Range {
+    lo: 0.0,
+    hi: 0.5,
+    lo_open: true,
+    hi_open: true,
+    unit: "",
+};
+pub const FRICTION_ANGLE_DEG: Range = Range {
+    lo: 0.0,
+    hi: 90.0,
+    lo_open: true,
+    hi_open: true,
+    unit: "°",
+};
+/// The platen of a normal deformability test: as the shear velocity's.
+pub const PLATEN_VELOCITY_M_S: Range = SHEAR_VELOCITY_M_S;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -155,8 +214,22 @@ mod tests {
         assert_eq!(NORMAL_STRESS_MPA.to_string(), "(0, 200] MPa");
         assert_eq!(DAMPING.to_string(), "[0, 1)");
         assert_eq!(
-            MAX_SHEAR_MM.up_to(50.0).check(60.0).unwrap_err(),
-            "must lie in (0, 50] mm"
+            NORMAL_STRESS_MPA.up_to(50.0).check(60.0).unwrap_err(),
+            "must lie in (0, 50] MPa"
         );
+        assert_eq!(TIMESTEP_S.to_string(), "[1e-10, 0.001) s");
+        assert_eq!(MAX_SHEAR_MM.to_string(), "[0.001, ∞) mm");
+    }
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        assert_eq!(show(1e308), "1e308");
+        assert_eq!(show(0.00028000000000000003), "0.00028");
+        assert_eq!(show(1e-300), "1e-300");
+        assert_eq!(show(27.4), "27.4");
+        assert_eq!(show(-5.0), "-5");
+        assert_eq!(show(f64::NAN), "NaN");
+        assert_eq!(tidy("0.000000000000001".into()), "1e-15");
+        assert_eq!(tidy("dmin_m".into()), "dmin_m");
     }
 }

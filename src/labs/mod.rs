@@ -11,6 +11,7 @@ pub mod joint_calibration;
 pub mod limits;
 pub mod normal_deformability;
 pub mod servo;
+pub mod shear_warnings;
 pub mod uniaxial;
 
 pub use common::{LabError, Observer, Progress};

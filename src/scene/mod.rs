@@ -525,7 +525,7 @@ impl Check<'_> {
         SceneError::Field {
             file: self.file.to_string(),
             field: f.to_string(),
-            value: v.to_string(),
+            value: limits::tidy(v.to_string()),
             why: why.to_string(),
         }
     }

@@ -59,7 +59,7 @@ impl Scene {
         let bad = |why: String| SceneError::Field {
             file: "--set".into(),
             field: path.to_string(),
-            value: value.to_string(),
+            value: crate::labs::limits::tidy(value.to_string()),
             why,
         };
         let valid = paths();

@@ -136,7 +136,7 @@ pub enum SpecimenError {
 fn invalid(field: &'static str, value: impl ToString, why: &str) -> SpecimenError {
     SpecimenError::Invalid {
         field,
-        value: value.to_string(),
+        value: crate::labs::limits::tidy(value.to_string()),
         why: why.to_string(),
     }
 }

@@ -11,6 +11,7 @@ pub mod neighbours;
 pub mod pair_index;
 pub mod parallel;
 pub mod timestep;
+mod validate;
 
 use std::time::{Duration, Instant};
 
@@ -53,6 +54,8 @@ pub enum StepError {
     },
     #[error("invalid step configuration: {0}")]
     Config(String),
+    #[error("interrupted (the process was asked to stop)")]
+    Interrupted,
 }
 
 /// One force of the last step as a lab or a picture sees it: who pushes whom, where,
@@ -528,7 +531,11 @@ impl Simulation {
     }
 
     /// Steps `n` times, stopping at the first error.
+    /// `n` steps, unless the process was asked to stop (`crate::stop`).
     pub fn run(&mut self, n: u64) -> Result<(), StepError> {
+        if crate::stop::requested() {
+            return Err(StepError::Interrupted);
+        }
         for _ in 0..n {
             self.step()?;
         }

@@ -14,6 +14,7 @@ pub mod envelopes;
 #[cfg(feature = "figures")]
 pub mod figures;
 pub mod findings;
+pub mod lock;
 pub mod mode;
 pub mod plan;
 pub mod presets;
@@ -51,6 +52,8 @@ pub enum StudyError {
     Io { path: String, why: String },
     #[error(transparent)]
     Output(#[from] OutputError),
+    #[error(transparent)]
+    Folder(#[from] crate::run_folder::FolderError),
     /// A finished run folder that holds a different scene than the plan asks for: the
     /// study file changed since it ran. Reusing it would mix two studies.
     #[error(

@@ -14,17 +14,78 @@ use crate::scene::Scene;
 /// What a run folder holds for the run the plan asks for.
 #[derive(Debug)]
 pub enum RunStatus {
-    /// A finished summary of this very scene: nothing to do.
+    /// A finished summary of this very scene, agreeing with its history: nothing to do.
     Finished(Box<ShearSummary>),
     /// Nothing finished (maybe nothing at all): the run is to be done.
     Pending,
+    /// A summary that cannot be trusted (unreadable, or not what its own history gives),
+    /// and why: the run is done again.
+    Rerun(String),
 }
 
 /// A finished summary in `dir`, if there is one that parses.
 pub fn read_summary(dir: &Path) -> Option<ShearSummary> {
-    let text = std::fs::read_to_string(dir.join(SUMMARY)).ok()?;
-    let s: ShearSummary = serde_json::from_str(&text).ok()?;
-    s.finished.then_some(s)
+    verified_summary(dir).ok()
+}
+
+/// The finished summary in `dir`, cross-checked against `history.csv`: the peak, its
+/// displacement, the peak dilation, the residual and the crack counts recomputed from the
+/// history must be the summary's (both files are written from one state and round-trip
+/// f64 exactly, so anything beyond rounding is an edit or damage). `Err("")` when there
+/// is no summary, else why it is not trusted.
+pub fn verified_summary(dir: &Path) -> Result<ShearSummary, String> {
+    let path = dir.join(SUMMARY);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Err(String::new()),
+        Err(e) => return Err(format!("summary.json cannot be read: {e}")),
+    };
+    let s: ShearSummary = serde_json::from_str(&text)
+        .map_err(|e| format!("summary.json is damaged or cut short ({e})"))?;
+    if !s.finished {
+        return Err(String::new());
+    }
+    let h = read_history(dir).map_err(|e| format!("its history cannot be read: {e}"))?;
+    let Some(last) = h.last() else {
+        return Err("history.csv has no records".into());
+    };
+    let m = crate::labs::direct_shear::curve_metrics(&h);
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-12);
+    for (what, summary, history) in [
+        (
+            "peak shear stress",
+            s.peak_shear_stress_mpa,
+            m.peak_shear_stress_mpa,
+        ),
+        (
+            "shear at the peak",
+            s.shear_disp_at_peak_mm,
+            m.shear_disp_at_peak_mm,
+        ),
+        ("peak dilation", s.peak_dilation_deg, m.peak_dilation_deg),
+        (
+            "residual",
+            s.residual_shear_stress_mpa,
+            m.residual_shear_stress_mpa,
+        ),
+        (
+            "tensile cracks",
+            s.cracks_tensile as f64,
+            last.cracks_tensile as f64,
+        ),
+        (
+            "shear cracks",
+            s.cracks_shear as f64,
+            last.cracks_shear as f64,
+        ),
+    ] {
+        if !same(summary, history) {
+            return Err(format!(
+                "summary.json disagrees with history.csv: {what} {summary} in the summary, {history} from the history"
+            ));
+        }
+    }
+    Ok(s)
 }
 
 pub fn read_history(dir: &Path) -> Result<Vec<ShearRecord>, StudyError> {
@@ -35,11 +96,13 @@ pub fn read_history(dir: &Path) -> Result<Vec<ShearRecord>, StudyError> {
         .map_err(|e| io_error(&path, e))
 }
 
-/// Finished (and of the same scene) or pending. A finished run of another scene is an
-/// error: the study file changed under an existing output folder.
+/// Finished (and of the same scene), pending, or to be rerun. A finished run of another
+/// scene is an error: the study file changed under an existing output folder.
 pub fn status(dir: &Path, scene: &Scene) -> Result<RunStatus, StudyError> {
-    let Some(summary) = read_summary(dir) else {
-        return Ok(RunStatus::Pending);
+    let summary = match verified_summary(dir) {
+        Ok(s) => s,
+        Err(why) if why.is_empty() => return Ok(RunStatus::Pending),
+        Err(why) => return Ok(RunStatus::Rerun(why)),
     };
     let same = std::fs::read_to_string(dir.join(SCENE))
         .ok()
@@ -60,18 +123,28 @@ pub fn write_scene(dir: &Path, scene: &Scene) -> Result<(), StudyError> {
     Ok(())
 }
 
-/// The run's checkpoint if there is one of this very lab spec; an unreadable or foreign
-/// one is ignored (the run starts again from scratch).
-pub fn read_checkpoint(dir: &Path, spec: &ShearSpec) -> Option<DirectShear> {
-    let text = std::fs::read_to_string(dir.join(CHECKPOINT)).ok()?;
-    let test: DirectShear = serde_json::from_str(&text).ok()?;
-    (test.spec == *spec).then_some(test)
+/// The run's checkpoint if there is one of this very run (its scene.toml) and lab spec,
+/// whole and valid (`run_folder::read_checkpoint_file`); otherwise why not, and the run
+/// starts again from scratch.
+pub fn read_checkpoint(dir: &Path, spec: &ShearSpec) -> Result<DirectShear, String> {
+    let path = dir.join(CHECKPOINT);
+    if !path.exists() {
+        return Err(String::new());
+    }
+    let id = crate::run_folder::run_id_of(dir).map_err(|e| e.to_string())?;
+    let (test, _) =
+        crate::run_folder::read_checkpoint_file(&path, Some(&id)).map_err(|e| e.to_string())?;
+    if test.spec != *spec {
+        return Err(format!(
+            "{} holds another test than the plan's; starting again",
+            path.display()
+        ));
+    }
+    Ok(test)
 }
 
 pub fn write_checkpoint(dir: &Path, test: &DirectShear) -> Result<(), StudyError> {
-    let path = dir.join(CHECKPOINT);
-    let text = serde_json::to_string(test).map_err(|e| io_error(&path, e))?;
-    output::atomic_write(&path, text.as_bytes())?;
+    crate::run_folder::write_checkpoint(dir, test)?;
     Ok(())
 }
 

@@ -26,6 +26,8 @@ pub(super) enum Progress {
     Resumed(f64),
     /// Starts from scratch (the genesis comes first).
     Fresh,
+    /// Its checkpoint could not be used, and why: it starts from scratch.
+    Discarded(String),
     /// `DirectShear::progress` after a chunk of steps.
     Fraction(f64),
 }
@@ -42,11 +44,14 @@ pub(super) fn execute(
     std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
     run_files::write_scene(dir, &run.scene)?;
     let mut test = match run_files::read_checkpoint(dir, &run.spec) {
-        Some(t) => {
+        Ok(t) => {
             report(Progress::Resumed(t.shear_disp_mm()));
             t
         }
-        None => {
+        Err(why) => {
+            if !why.is_empty() {
+                report(Progress::Discarded(why));
+            }
             report(Progress::Fresh);
             let failed = |why: String| StudyError::Io {
                 path: dir.display().to_string(),

@@ -58,6 +58,12 @@ pub enum StudyEvent<'a> {
         run: &'a PlannedRun,
         error: String,
     },
+    /// Something the user should know about a run that does not stop it (a checkpoint
+    /// that could not be used, a summary that disagrees with its history).
+    Notice {
+        run: &'a PlannedRun,
+        message: String,
+    },
     /// The stop flag was seen: a checkpoint was written at `at_mm`.
     Stopped {
         run: &'a PlannedRun,
@@ -86,6 +92,8 @@ pub struct RunReport {
     pub stopped: usize,
     /// (run, error) of runs that failed; the others still ran.
     pub failed: Vec<(String, String)>,
+    /// (run, why) of runs whose finished summary was not trusted and that were run again.
+    pub reran: Vec<(String, String)>,
     /// Geneses run in this call, and specimens read back from an earlier call's store;
     /// the other fresh runs mounted a copy of one of these.
     pub specimens_built: usize,
@@ -137,10 +145,19 @@ pub fn run_plan(
     let runs_dir = out.join("runs");
     std::fs::create_dir_all(&runs_dir).map_err(|e| io_error(&runs_dir, e))?;
     let mut pending: Vec<&PlannedRun> = Vec::new();
+    let mut reran = Vec::new();
     for run in &plan.runs {
         match run_files::status(&plan.run_dir(out, run), &run.scene)? {
             RunStatus::Finished(_) => {}
             RunStatus::Pending => pending.push(run),
+            RunStatus::Rerun(why) => {
+                on_event(&StudyEvent::Notice {
+                    run,
+                    message: format!("run again: {why}"),
+                });
+                reran.push((run.name.clone(), why));
+                pending.push(run);
+            }
         }
     }
     let total = plan.runs.len();
@@ -183,6 +200,7 @@ pub fn run_plan(
     let report = Mutex::new(RunReport {
         total,
         already_finished: already,
+        reran,
         ..RunReport::default()
     });
     let next = AtomicUsize::new(0);
@@ -296,6 +314,13 @@ fn progress(
 ) {
     let mut sh = shared.lock().unwrap();
     match ev {
+        Progress::Discarded(why) => {
+            drop(sh);
+            on_event(&StudyEvent::Notice {
+                run,
+                message: format!("its checkpoint is not used: {why}"),
+            });
+        }
         Progress::Resumed(at_mm) => {
             drop(sh);
             on_event(&StudyEvent::Started {

@@ -189,7 +189,7 @@ impl StudySpec {
         let err = |field: &str, value: &dyn std::fmt::Display, why: &str| StudyError::Field {
             file: file.to_string(),
             field: field.to_string(),
-            value: value.to_string(),
+            value: crate::labs::limits::tidy(value.to_string()),
             why: why.to_string(),
         };
         let plain = |s: &str| {
@@ -285,7 +285,7 @@ impl StudySpec {
         let err = |field: &str, value: f64, why: &str| StudyError::Field {
             file: file.to_string(),
             field: format!("criteria.{field}"),
-            value: value.to_string(),
+            value: crate::labs::limits::tidy(value.to_string()),
             why: why.to_string(),
         };
         let in_range = |field: &str, v: f64, lo: f64, hi: f64| {

@@ -20,7 +20,6 @@ use shearbox::figures::{
     FigureOptions, Snapshot, shear_label, write_fig22, write_frame, write_shear_curves,
 };
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
-use shearbox::output;
 use shearbox::scene::Scene;
 use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
 use shearbox_render::ModelFrame;
@@ -422,15 +421,20 @@ impl Engine {
                 return;
             }
         };
-        let scene_file = launch.dir.join("scene.toml");
-        let written = toml::to_string(&launch.scene)
+        // The folder is the run's alone: one that holds another run's files gives way to
+        // a numbered sibling, so a result is never written over or mixed with another.
+        let claimed = toml::to_string(&launch.scene)
             .map_err(|e| e.to_string())
             .and_then(|text| {
-                output::atomic_write(&scene_file, text.as_bytes()).map_err(|e| e.to_string())
+                shearbox::run_folder::claim_fresh(&launch.dir, &text).map_err(|e| e.to_string())
             });
-        if let Err(e) = written {
-            self.state = State::Failed(e);
-            return;
+        let mut launch = launch;
+        match claimed {
+            Ok(dir) => launch.dir = dir,
+            Err(e) => {
+                self.state = State::Failed(e);
+                return;
+            }
         }
         let sp = &spec.specimen;
         let particles = shearbox::genesis::particle_count(

@@ -15,11 +15,12 @@ use super::envelopes::EnvelopeRow;
 use super::results::RunResult;
 use crate::criteria::fit_line;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub enum Verdict {
     Agrees,
     Differs,
     /// The sweep cannot tell (a stress not run, too few points).
+    #[default]
     NotJudged,
 }
 
@@ -41,7 +42,7 @@ impl Verdict {
     }
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Finding {
     /// A group (`sawtooth15-genesis`) or a set of them (`saw-tooth joints, genesis`).
     pub scope: String,
