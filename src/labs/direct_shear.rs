@@ -171,6 +171,10 @@ pub struct DirectShear {
 /// box covers v·T/2 meanwhile (0.25 mm at the draft 0.5 m/s, 0.05 mm at the study's 0.1).
 pub const SHEAR_RAMP_S: f64 = 1e-3;
 
+/// The smallest fixed time step a test takes, as a share of its critical step: as the
+/// smallest automatic safety factor (`limits::TIMESTEP_SAFETY`).
+pub const MIN_FIXED_STEP_SHARE: f64 = 0.01;
+
 /// The ramp never takes more shear than this (m): above 0.5 m/s it is shortened, so a
 /// fast test (already flagged by its inertial number) does not spend millimetres of its
 /// shear getting up to speed.
@@ -360,6 +364,23 @@ impl DirectShear {
         };
         ds.use_block_damping_frames();
         ds.sim.step()?;
+        // A fixed step far below the critical one cannot make the test more accurate
+        // (the automatic step is already 0.8 of it) but makes it endless: refused once
+        // the specimen's critical step is known, its first step.
+        if let crate::TimeStep::Fixed(dt) = ds.spec.timestep
+            && dt < MIN_FIXED_STEP_SHARE * ds.sim.dt_critical
+        {
+            return Err(invalid(
+                "timestep_s",
+                dt,
+                &format!(
+                    "is below {MIN_FIXED_STEP_SHARE} of this specimen's critical step ({:.3e} s): the test would take {:.0}× the steps it needs; use the automatic step or at least {:.3e} s",
+                    ds.sim.dt_critical,
+                    0.8 * ds.sim.dt_critical / dt,
+                    MIN_FIXED_STEP_SHARE * ds.sim.dt_critical
+                ),
+            ));
+        }
         Ok(ds)
     }
 

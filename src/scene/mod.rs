@@ -364,9 +364,16 @@ impl Scene {
         let iso = ck.num("specimen.isotropic_stress_mpa", sp.isotropic_stress_mpa)?;
         let profile = resolve_profile(&self.joint.profile)
             .map_err(|e| ck.field("joint.profile", &self.joint.profile, &e))?;
-        profile
-            .validate_span(length)
-            .map_err(|e| ck.field("joint.profile", &self.joint.profile, &e.to_string()))?;
+        // The trace the specimen will be cut along, so a profile too tall for the
+        // specimen is refused here, before any folder or genesis, naming the file.
+        crate::specimens::trace(&profile, length, height).map_err(|e| {
+            ck.field(
+                "joint.profile",
+                &self.joint.profile,
+                &e.to_string()
+                    .replace(&format!("profile = {} is invalid: ", profile.name), ""),
+            )
+        })?;
         let (method, smooth_joint, window) = self.resolve_joint(&ck, length, height, dmax)?;
         self.check_output(&ck)?;
         let specimen = SpecimenSpec {

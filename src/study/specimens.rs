@@ -15,8 +15,12 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::{Deserialize, Serialize};
 
+use crate::checkpoint;
 use crate::output;
 use crate::specimens::{self, Specimen, SpecimenSpec};
+
+/// The envelope's name for these files (`checkpoint::encode`).
+const KIND: &str = "stored specimen";
 
 pub const DIR: &str = "specimens";
 
@@ -100,13 +104,18 @@ impl SpecimenStore {
 
     fn load_or_build(&self, key: &str, spec: &SpecimenSpec) -> Result<Specimen, String> {
         let path = self.dir.join(format!("{key}.json"));
+        // A stored specimen is used only if whole (format, checksum), of this very spec and
+        // engine, and a state the step can run (`Simulation::validate`); any other is
+        // built again, which costs time and never a wrong number.
         if let Ok(text) = std::fs::read_to_string(&path)
-            && let Ok(stored) = serde_json::from_str::<Stored>(&text)
-            && stored.spec == *spec
-            && stored.engine == engine()
+            && let Ok(loaded) = checkpoint::decode::<Stored>(KIND, &text)
+            && loaded.checksum_verified
+            && loaded.state.spec == *spec
+            && loaded.state.engine == engine()
+            && loaded.state.specimen.sim.validate().is_ok()
         {
             self.loaded.fetch_add(1, Ordering::Relaxed);
-            return Ok(stored.specimen);
+            return Ok(loaded.state.specimen);
         }
         self.built.fetch_add(1, Ordering::Relaxed);
         let specimen = specimens::build(spec).map_err(|e| format!("specimen: {e}"))?;
@@ -116,8 +125,8 @@ impl SpecimenStore {
             spec: spec.clone(),
             specimen,
         };
-        let text =
-            serde_json::to_string(&stored).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = checkpoint::encode(KIND, key, &stored)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         output::atomic_write(&path, text.as_bytes()).map_err(|e| e.to_string())?;
         Ok(stored.specimen)
     }

@@ -587,9 +587,17 @@ impl Engine {
             Ok(Phase::Finished) if phase_before != Phase::Finished => {
                 let written = write_results(&live.test, &mut live.outputs, &live.dir);
                 let s = live.test.summary();
+                // A warning leads: it says what the numbers cannot be trusted for.
+                let warned = match s.warnings.as_slice() {
+                    [] => String::new(),
+                    [w] => format!("warning: {w}; "),
+                    [w, rest @ ..] => {
+                        format!("warning: {w} (+{} more in summary.json); ", rest.len())
+                    }
+                };
                 self.notice = Some(match written {
                     Ok(()) => format!(
-                        "finished: peak τ {:.3} MPa at {:.3} mm, {} T / {} S cracks; results in {}",
+                        "{warned}finished: peak τ {:.3} MPa at {:.3} mm, {} T / {} S cracks; results in {}",
                         s.peak_shear_stress_mpa,
                         s.shear_disp_at_peak_mm,
                         s.cracks_tensile,
