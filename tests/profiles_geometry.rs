@@ -101,7 +101,7 @@ fn from_points_validates() {
     ));
     assert!(matches!(
         Profile::from_points("p", "s", vec![(0.0, 0.0), (1.0, f64::NAN)]),
-        Err(ProfileError::NotFinite { line: 2, .. })
+        Err(ProfileError::OutOfRange { line: 2, .. })
     ));
     // Hand-built profiles with no points do not panic anywhere.
     let empty = Profile {

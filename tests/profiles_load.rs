@@ -53,7 +53,7 @@ fn nan_and_infinity_are_refused_with_field() {
     let (err, msg) = bad("nan.csv");
     assert_eq!(
         err,
-        ProfileError::NotFinite {
+        ProfileError::OutOfRange {
             file: fixture("bad", "nan.csv").display().to_string(),
             line: 3,
             field: "y_mm".into(),
@@ -63,8 +63,17 @@ fn nan_and_infinity_are_refused_with_field() {
     assert!(msg.contains("a finite number"));
     let (err, _) = bad("infinite.csv");
     assert!(
-        matches!(err, ProfileError::NotFinite { line: 4, ref field, ref value, .. }
+        matches!(err, ProfileError::OutOfRange { line: 4, ref field, ref value, .. }
         if field == "x_mm" && value == "inf")
+    );
+    // A height of 10³⁰⁰ mm is a unit mix-up, and its slopes would overflow Z2.
+    let path = std::env::temp_dir().join(format!("shearbox-huge-{}.csv", std::process::id()));
+    std::fs::write(&path, "x_mm,y_mm\n0,0\n50,1e300\n100,0\n").unwrap();
+    let err = shearbox::joints::load_profile(&path).unwrap_err();
+    let _ = std::fs::remove_file(&path);
+    assert!(
+        matches!(err, ProfileError::OutOfRange { line: 3, ref field, .. } if field == "y_mm"),
+        "{err}"
     );
 }
 

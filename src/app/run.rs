@@ -18,6 +18,7 @@ use super::run_outputs::{Outputs, write_results};
 /// one check of the scene, `Scene::resolve`).
 pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
     let mut scene = Scene::load(&args.scene)?;
+    let as_loaded = scene.clone();
     for s in &args.set {
         let (path, value) = s.split_once('=').with_context(|| {
             format!("--set {s}: must be PATH=VALUE, e.g. test.normal_stress_mpa=2")
@@ -61,6 +62,19 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
         checkpoint_every_mm: args.checkpoint_every,
     });
     let spec = scene.resolve(&args.scene)?;
+    // A description written for the file's own σn, profile or method would mislabel the
+    // run once a flag changed one of them: it then says what runs.
+    let what = |s: &Scene| {
+        (
+            s.test.normal_stress_mpa,
+            s.test.loading,
+            s.joint.profile.clone(),
+            s.joint.method,
+        )
+    };
+    if what(&scene) != what(&as_loaded) {
+        scene.description = shearbox::scene::presets::caption(&scene);
+    }
     Ok((scene, spec))
 }
 
@@ -169,7 +183,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
             Ok(p) => p,
             Err(e) => {
                 // A NaN or a refused step: keep what was measured before it.
-                write_results(&test, &mut outputs, dir)?;
+                print_figures(&write_results(&test, &mut outputs, dir)?);
                 return Err(anyhow::Error::new(e).context(format!(
                     "the run stopped at {:.3} mm of shear (step {}); results so far are in {}",
                     test.shear_disp_mm().max(0.0),
@@ -183,7 +197,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
         outputs.observe(&test)?;
         if shearbox::stop::requested() {
             let ck = write_checkpoint(&test, dir)?;
-            write_results(&test, &mut outputs, dir)?;
+            print_figures(&write_results(&test, &mut outputs, dir)?);
             eprintln!(
                 "interrupted: checkpoint {} and partial results written; continue with `shearbox resume {}`",
                 ck.display(),
@@ -230,7 +244,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
             break;
         }
     }
-    write_results(&test, &mut outputs, dir)?;
+    print_figures(&write_results(&test, &mut outputs, dir)?);
     if every_ckpt > 0.0 {
         write_checkpoint(&test, dir)?;
     }
@@ -251,6 +265,12 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
         dir.display()
     );
     Ok(())
+}
+
+fn print_figures(files: &[String]) {
+    if !files.is_empty() {
+        eprintln!("  figures: {}", files.join(", "));
+    }
 }
 
 #[cfg(test)]

@@ -39,7 +39,13 @@ impl Outputs {
         let opts = FigureOptions {
             frame_width_px: o.frame_width_px,
             frame_height_px: o.frame_height_px,
-            title: Some(format!("{} ({})", scene.description, scene.name)),
+            // From the scene's fields, not its free-text description: the caption states
+            // the σn and the joint that ran, whatever a flag changed.
+            title: Some(format!(
+                "{} ({} quality)",
+                shearbox::scene::presets::caption(scene),
+                scene.quality.name()
+            )),
             ..FigureOptions::default()
         };
         Outputs {
@@ -127,22 +133,22 @@ impl Outputs {
     }
 }
 
-pub fn write_results(test: &DirectShear, outputs: &mut Outputs, dir: &Path) -> Result<()> {
+/// The results, then the figures the scene asks for; returns the figures' file names
+/// (the caller says where they went: a batch run on stderr, the workbench in its status
+/// line, never a print over its screen).
+pub fn write_results(test: &DirectShear, outputs: &mut Outputs, dir: &Path) -> Result<Vec<String>> {
     run_folder::write_shear_results(dir, test, &outputs.scene, outputs.quality)?;
-    if outputs.figures && !test.history.is_empty() {
-        let files = outputs.write_figures(test, dir)?;
-        eprintln!(
-            "  figures: {}",
-            files
-                .iter()
-                .map(|f| f
-                    .file_name()
-                    .unwrap_or_default()
-                    .to_string_lossy()
-                    .into_owned())
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
+    if !(outputs.figures && !test.history.is_empty()) {
+        return Ok(Vec::new());
     }
-    Ok(())
+    let files = outputs.write_figures(test, dir)?;
+    Ok(files
+        .iter()
+        .map(|f| {
+            f.file_name()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect())
 }

@@ -175,6 +175,10 @@ pub const SHEAR_RAMP_S: f64 = 1e-3;
 /// smallest automatic safety factor (`limits::TIMESTEP_SAFETY`).
 pub const MIN_FIXED_STEP_SHARE: f64 = 0.01;
 
+/// The most steps a test's shear may take: about a day at 10 000 steps/s, a week at the
+/// 1 500 steps/s of a standard specimen on two cores.
+pub const MAX_SHEAR_STEPS: f64 = 1e9;
+
 /// The ramp never takes more shear than this (m): above 0.5 m/s it is shortened, so a
 /// fast test (already flagged by its inertial number) does not spend millimetres of its
 /// shear getting up to speed.
@@ -378,6 +382,19 @@ impl DirectShear {
                     ds.sim.dt_critical,
                     0.8 * ds.sim.dt_critical / dt,
                     MIN_FIXED_STEP_SHARE * ds.sim.dt_critical
+                ),
+            ));
+        }
+        // A test that needs more steps than any machine finishes (e.g. 5 mm at 1 µm/s) is
+        // refused now, with its cost, rather than started with a hopeful ETA.
+        let steps = ds.spec.max_shear_mm * 1e-3 / (ds.spec.shear_velocity_m_s * ds.sim.dt);
+        if steps > MAX_SHEAR_STEPS {
+            return Err(invalid(
+                "shear_velocity_m_s",
+                ds.spec.shear_velocity_m_s,
+                &format!(
+                    "{} mm of shear at this velocity takes {steps:.1e} steps of {:.3e} s, more than the {MAX_SHEAR_STEPS:.0e} a run may take (days at any speed): shear faster or less far",
+                    ds.spec.max_shear_mm, ds.sim.dt
                 ),
             ));
         }

@@ -293,7 +293,17 @@ impl Scene {
                 "not an embedded preset (see `shearbox presets`) and not a readable file: {e}"
             ),
         })?;
-        Scene::parse(&text, name_or_path)
+        let mut scene = Scene::parse(&text, name_or_path)?;
+        // A profile file named relative to the scene is found beside the scene, wherever
+        // the command runs from; the path kept is the one that was found, so the
+        // scene.toml a run writes into its folder still points at it.
+        let profile = std::path::Path::new(&scene.joint.profile);
+        if crate::joints::builtin(&scene.joint.profile).is_none() && profile.is_relative() {
+            if let Some(dir) = std::path::Path::new(name_or_path).parent() {
+                scene.joint.profile = dir.join(profile).to_string_lossy().into_owned();
+            }
+        }
+        Ok(scene)
     }
 
     pub fn apply(&mut self, o: &Overrides) {
@@ -599,9 +609,13 @@ pub fn resolve_profile(name_or_path: &str) -> Result<Profile, String> {
     }
     let path = std::path::Path::new(name_or_path);
     if !path.exists() {
+        let tried = std::env::current_dir()
+            .map(|d| d.join(path))
+            .unwrap_or_else(|_| path.to_path_buf());
         return Err(format!(
-            "not an embedded profile ({}) and no such file",
-            joints::builtin_names().join(", ")
+            "not an embedded profile ({}) and no such file: {}",
+            joints::builtin_names().join(", "),
+            tried.display()
         ));
     }
     joints::load_profile(path).map_err(|e| e.to_string())

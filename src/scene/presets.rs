@@ -26,17 +26,50 @@ pub const METHODS: &[&str] = &["bond-removal", "smooth-joint", "genesis"];
 pub const DEFAULT: &str = "default";
 
 fn describe(profile: &str, method: &str) -> String {
-    let p = match profile {
+    format!(
+        "{}, {}, CNL 1 MPa",
+        profile_label(profile),
+        method_label(method)
+    )
+}
+
+fn profile_label(profile: &str) -> String {
+    match profile {
         "planar" => "planar joint".to_string(),
-        p if p.starts_with("sawtooth") => format!("saw-tooth joint, base angle {}°", &p[8..]),
-        p => format!("synthetic JRC {} profile", &p[3..]),
-    };
-    let m = match method {
+        p if p.starts_with("sawtooth") && p[8..].parse::<f64>().is_ok() => {
+            format!("saw-tooth joint, base angle {}°", &p[8..])
+        }
+        p if p.starts_with("jrc") && crate::joints::builtin(p).is_some() => {
+            format!("synthetic JRC {} profile", &p[3..])
+        }
+        // A profile file: its name without the folders and the extension.
+        p => format!(
+            "profile {}",
+            std::path::Path::new(p)
+                .file_stem()
+                .map_or(p.into(), |s| s.to_string_lossy())
+        ),
+    }
+}
+
+fn method_label(method: &str) -> &'static str {
+    match method {
         "bond-removal" => "bond removal",
         "smooth-joint" => "smooth joint in one assembly",
         _ => "shear box genesis",
-    };
-    format!("{p}, {m}, CNL 1 MPa")
+    }
+}
+
+/// What the scene runs, from its own fields: the caption of its figures, and its
+/// description once an override has changed what the preset's text says.
+pub fn caption(scene: &Scene) -> String {
+    format!(
+        "{}, {}, {} {} MPa",
+        profile_label(&scene.joint.profile),
+        method_label(scene.joint.method.name()),
+        scene.test.loading.label(),
+        crate::labs::limits::show(scene.test.normal_stress_mpa)
+    )
 }
 
 pub fn names() -> Vec<String> {

@@ -566,7 +566,7 @@ impl Engine {
             Err(why) => {
                 let written = write_results(&live.test, &mut live.outputs, &live.dir);
                 self.notice = Some(match written {
-                    Ok(()) => format!("partial results written to {}", live.dir.display()),
+                    Ok(_) => format!("partial results written to {}", live.dir.display()),
                     Err(e) => format!("the partial results could not be written: {e:#}"),
                 });
                 live.failed = Some(why);
@@ -596,7 +596,7 @@ impl Engine {
                     }
                 };
                 self.notice = Some(match written {
-                    Ok(()) => format!(
+                    Ok(_) => format!(
                         "{warned}finished: peak τ {:.3} MPa at {:.3} mm, {} T / {} S cracks; results in {}",
                         s.peak_shear_stress_mpa,
                         s.shear_disp_at_peak_mm,
