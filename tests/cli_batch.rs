@@ -121,6 +121,50 @@ fn bad_input_exits_nonzero_with_one_line_naming_the_field() {
     }
 }
 
+/// A flag that changes σn changes what the run says it is: the header, the scene.toml's
+/// description and the summary state the σn that ran, not the preset's 1 MPa.
+#[test]
+fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
+    let d = temp_dir("caption");
+    let out = d.join("out");
+    let o = Command::new(BIN)
+        .args([
+            "run",
+            "planar-genesis",
+            "--batch",
+            "--quality",
+            "draft",
+            "--normal-stress",
+            "2",
+            "--max-shear-mm",
+            "0.05",
+            "--set",
+            "specimen.length_mm=24",
+            "--set",
+            "specimen.height_mm=14",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let header = err.lines().next().unwrap();
+    assert!(
+        header.contains("CNL 2 MPa") && !header.contains("CNL 1 MPa"),
+        "{header}"
+    );
+    assert!(header.contains("draft quality, seed 1"), "{header}");
+    let scene: toml::Value = toml::from_str(&read(&out.join("scene.toml"))).unwrap();
+    assert!(
+        scene["description"].as_str().unwrap().contains("CNL 2 MPa"),
+        "{scene}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&out.join("summary.json"))).unwrap();
+    assert_eq!(summary["normal_stress_mpa"], 2.0);
+}
+
 /// Ctrl-C during the genesis is acted on within a block of steps, not when the genesis
 /// ends: nothing to checkpoint yet, exit 130, only the scene in the folder.
 #[test]

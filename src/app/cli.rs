@@ -73,6 +73,7 @@ pub struct LabArgs {
     /// Embedded material name or a TOML file.
     #[arg(long, default_value = shearbox::assets::DEFAULT_MATERIAL)]
     pub material: String,
+    /// Random seed of the sample's genesis (the same seed, the same sample).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Specimen width (uniaxial, biaxial) or disc diameter (brazilian), mm.
@@ -81,8 +82,10 @@ pub struct LabArgs {
     /// Specimen height, mm (uniaxial, biaxial).
     #[arg(long)]
     pub height_mm: Option<f64>,
+    /// Smallest particle diameter, mm (default: the study's 0.28; Brazilian discs: 0.28).
     #[arg(long)]
     pub dmin_mm: Option<f64>,
+    /// Largest particle diameter, mm (default: the study's 0.42); at most 3 Dmin.
     #[arg(long)]
     pub dmax_mm: Option<f64>,
     /// Confining stress of the biaxial test, MPa.
@@ -178,12 +181,16 @@ pub struct RunArgs {
     /// Random seed of the specimen's genesis (the same seed, the same specimen).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Particle size and loading rate together: draft, standard or paper.
+    /// Particle size and loading rate together: draft, standard or paper (default: the
+    /// scene's own, `standard` for the presets).
     #[arg(long)]
     pub quality: Option<String>,
     /// Write the figures (curves, model frames at the peak and the end).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "no_figures")]
     pub figures: bool,
+    /// Write no figures, even where the scene asks for them (the `default` preset does).
+    #[arg(long)]
+    pub no_figures: bool,
     /// Write a checkpoint every this many mm of shear.
     #[arg(long)]
     pub checkpoint_every: Option<f64>,

@@ -58,7 +58,11 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
         max_shear_mm: args.max_shear_mm,
         seed: args.seed,
         quality,
-        figures: args.figures.then_some(true),
+        figures: if args.no_figures {
+            Some(false)
+        } else {
+            args.figures.then_some(true)
+        },
         checkpoint_every_mm: args.checkpoint_every,
     });
     let spec = scene.resolve(&args.scene)?;
@@ -89,10 +93,11 @@ pub fn batch(args: RunArgs) -> Result<()> {
     let dir = out_dir(&args, &scene);
     run_folder::claim(&dir, &toml::to_string(&scene)?, args.replace)?;
     eprintln!(
-        "{}: {} — {} quality, σn = {} MPa, up to {} mm of shear → {}",
+        "{}: {} — {} quality, seed {}, σn = {} MPa, up to {} mm of shear → {}",
         scene.name,
         scene.description,
         scene.quality.name(),
+        scene.seed,
         spec.normal_stress_mpa,
         spec.max_shear_mm,
         dir.display()
@@ -175,8 +180,6 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
     };
     let (mut last_print, mut last_steps, mut last_t) =
         (Instant::now(), test.sim.steps, Instant::now());
-    let started = Instant::now();
-    let p0 = test.progress();
     let mut last_phase = test.phase;
     loop {
         let phase = match test.advance(200) {
@@ -213,11 +216,13 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
             let rate =
                 (test.sim.steps - last_steps) as f64 / last_t.elapsed().as_secs_f64().max(1e-9);
             let done = test.progress();
-            let eta = if done > p0 {
-                started.elapsed().as_secs_f64() * (1.0 - done) / (done - p0)
-            } else {
-                f64::NAN
-            };
+            // The shear's own remaining steps at the rate just measured: an ETA that is
+            // right from its first line (a share of progress mixed consolidation, whose
+            // length is unknown, into it and started out 10× too long).
+            let eta = test
+                .shear_steps_left()
+                .filter(|_| rate > 0.0)
+                .map_or(f64::NAN, |steps| steps / rate);
             let r = test.history.last().copied().unwrap_or_default();
             eprintln!(
                 "  {:>5.1}%  {:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
@@ -287,6 +292,7 @@ mod tests {
             seed: None,
             quality: None,
             figures: false,
+            no_figures: false,
             checkpoint_every: None,
             set: set.iter().map(|s| s.to_string()).collect(),
             replace: false,

@@ -42,9 +42,10 @@ impl Outputs {
             // From the scene's fields, not its free-text description: the caption states
             // the σn and the joint that ran, whatever a flag changed.
             title: Some(format!(
-                "{} ({} quality)",
+                "{} ({} quality, seed {})",
                 shearbox::scene::presets::caption(scene),
-                scene.quality.name()
+                scene.quality.name(),
+                scene.seed
             )),
             ..FigureOptions::default()
         };

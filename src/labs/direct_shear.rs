@@ -422,6 +422,15 @@ impl DirectShear {
         self.servo.measured_pa(&self.sim) / 1e6
     }
 
+    /// Steps the shear still needs at full velocity, for an ETA from a measured rate
+    /// (none before shearing: how long a consolidation takes is not known in advance).
+    pub fn shear_steps_left(&self) -> Option<f64> {
+        (self.phase == Phase::Shearing).then(|| {
+            ((self.spec.max_shear_mm - self.shear_disp_mm()).max(0.0) * 1e-3)
+                / (self.spec.shear_velocity_m_s * self.sim.dt)
+        })
+    }
+
     /// Fraction of the test done (consolidation counts as the first 5%).
     pub fn progress(&self) -> f64 {
         match self.phase {

@@ -121,7 +121,11 @@ impl Simulation {
             if ct.i == ct.j {
                 return Err(format!("contacts[{k}] joins particle {} to itself", ct.i));
             }
-            index("contacts.class", k, ct.class as u64, classes, "pair class")?;
+            // A state waiting for its rebuild (a merged specimen) gets its pair table and
+            // the contacts' classes there; only a rebuilt one must already agree.
+            if !self.needs_rebuild {
+                index("contacts.class", k, ct.class as u64, classes, "pair class")?;
+            }
             finite("contacts.fs", k, &[ct.fs])?;
             match ct.law {
                 Law::SmoothJoint => index(
@@ -238,7 +242,8 @@ impl Simulation {
             ("pos_ref", self.pos_ref.len(), n),
             ("wall_ref", self.wall_ref.len(), walls.len()),
         ] {
-            if len != 0 && len != want {
+            // The rebuild remakes both from the state.
+            if !self.needs_rebuild && len != 0 && len != want {
                 return Err(format!("{name} has {len} entries for {want}"));
             }
         }

@@ -157,3 +157,65 @@ pub fn write_results(dir: &Path, test: &DirectShear, scene: &Scene) -> Result<()
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::labs::direct_shear::curve_metrics;
+
+    /// A folder with a history and the summary it gives, as a finished run leaves them.
+    fn finished_run(dir: &Path) -> ShearSummary {
+        let h: Vec<ShearRecord> = (0..=300)
+            .map(|k| {
+                let u = k as f64 * 0.01;
+                ShearRecord {
+                    shear_disp_mm: u,
+                    shear_stress_mpa: 0.8 * (1.0 - (-u / 0.2).exp()) + 0.01 * (7.0 * u).sin(),
+                    normal_disp_mm: 0.001 * u,
+                    normal_stress_mpa: 1.0,
+                    cracks_tensile: k / 100,
+                    ..ShearRecord::default()
+                }
+            })
+            .collect();
+        let m = curve_metrics(&h);
+        let s = ShearSummary {
+            peak_shear_stress_mpa: m.peak_shear_stress_mpa,
+            shear_disp_at_peak_mm: m.shear_disp_at_peak_mm,
+            peak_dilation_deg: m.peak_dilation_deg,
+            residual_shear_stress_mpa: m.residual_shear_stress_mpa,
+            cracks_tensile: 3,
+            finished: true,
+            ..ShearSummary::default()
+        };
+        crate::output::write_csv(&dir.join(HISTORY), &h).unwrap();
+        crate::output::write_json(&dir.join(SUMMARY), &s).unwrap();
+        s
+    }
+
+    #[test]
+    fn an_edited_or_cut_summary_is_not_trusted_and_says_why() {
+        let dir = std::env::temp_dir().join(format!("shearbox-verify-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let s = finished_run(&dir);
+        assert_eq!(
+            verified_summary(&dir).unwrap().peak_shear_stress_mpa,
+            s.peak_shear_stress_mpa
+        );
+        // Edited to 99 MPa.
+        let text = std::fs::read_to_string(dir.join(SUMMARY)).unwrap();
+        let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        v["peak_shear_stress_mpa"] = 99.0.into();
+        std::fs::write(dir.join(SUMMARY), v.to_string()).unwrap();
+        let why = verified_summary(&dir).unwrap_err();
+        assert!(why.contains("peak shear stress 99"), "{why}");
+        // Cut short.
+        std::fs::write(dir.join(SUMMARY), &text[..text.len() / 2]).unwrap();
+        let why = verified_summary(&dir).unwrap_err();
+        assert!(why.contains("damaged or cut short"), "{why}");
+        // No summary: simply not finished, nothing to say.
+        std::fs::remove_file(dir.join(SUMMARY)).unwrap();
+        assert_eq!(verified_summary(&dir).unwrap_err(), "");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
