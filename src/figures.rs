@@ -140,6 +140,31 @@ pub fn write_shear_curves(
     write_figure(dir, SHEAR_CURVES_PNG, &shear_curves(history, opts)?)
 }
 
+/// The curves and Fig. 22 of an export made while a run goes (the workbench's `e`):
+/// named by the shear displacement, `shear_curves_u0.42mm.png` and `fig22_u0.42mm.png`,
+/// so an export is never taken for the run's final figures.
+pub fn write_exported_curves(
+    dir: &Path,
+    history: &[ShearRecord],
+    snapshots: &[Snapshot],
+    shear_disp_mm: f64,
+    opts: &FigureOptions,
+) -> Result<Vec<PathBuf>> {
+    let label = shear_label(shear_disp_mm);
+    Ok(vec![
+        write_figure(
+            dir,
+            &format!("shear_curves_{label}.png"),
+            &shear_curves(history, opts)?,
+        )?,
+        write_figure(
+            dir,
+            &format!("fig22_{label}.png"),
+            &fig22(history, snapshots, opts)?,
+        )?,
+    ])
+}
+
 /// `fig22.png` of one run.
 pub fn write_fig22(
     dir: &Path,

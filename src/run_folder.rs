@@ -97,7 +97,10 @@ pub fn is_run_file(name: &str) -> bool {
         ANIMATION_GIF,
     ]
     .contains(&name)
-        || (name.starts_with("frame_") && name.ends_with(".png"))
+        || ((name.starts_with("frame_")
+            || name.starts_with("shear_curves_u")
+            || name.starts_with("fig22_u"))
+            && name.ends_with(".png"))
 }
 
 fn run_files_in(dir: &Path) -> Vec<PathBuf> {

@@ -16,9 +16,7 @@ use std::thread::{self, JoinHandle};
 use std::time::{Duration, Instant};
 
 use rayon::ThreadPool;
-use shearbox::figures::{
-    FigureOptions, Snapshot, shear_label, write_fig22, write_frame, write_shear_curves,
-};
+use shearbox::figures::{FigureOptions, Snapshot, shear_label, write_frame};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
 use shearbox::scene::Scene;
 use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
@@ -912,7 +910,12 @@ fn write_exports(
         written.push(write_frame(dir, &shear_label(*u), f, &opts).map_err(|e| e.to_string())?);
     }
     if !history.is_empty() {
-        written.push(write_shear_curves(dir, history, &opts).map_err(|e| e.to_string())?);
+        // One label for the export's files: the frame's shear, else the last record's.
+        let u = frame
+            .as_ref()
+            .map(|f| f.0)
+            .or_else(|| history.last().map(|r| r.shear_disp_mm))
+            .unwrap_or(0.0);
         let snapshots: Vec<Snapshot> = frame
             .into_iter()
             .map(|(shear_disp_mm, frame)| Snapshot {
@@ -920,7 +923,10 @@ fn write_exports(
                 frame,
             })
             .collect();
-        written.push(write_fig22(dir, history, &snapshots, &opts).map_err(|e| e.to_string())?);
+        written.extend(
+            shearbox::figures::write_exported_curves(dir, history, &snapshots, u, &opts)
+                .map_err(|e| e.to_string())?,
+        );
     }
     if written.is_empty() {
         return Err("nothing to draw yet".into());
@@ -991,7 +997,12 @@ mod tests {
         });
         let notice = done.notice.unwrap();
         assert!(notice.starts_with("exported to"), "{notice}");
-        for f in ["shear_curves.png", "fig22.png", "frame_u0.20mm.png"] {
+        // Named by the shear they show, never as the run's final figures.
+        for f in [
+            "shear_curves_u0.20mm.png",
+            "fig22_u0.20mm.png",
+            "frame_u0.20mm.png",
+        ] {
             assert!(dir.join(f).exists(), "{f} missing: {notice}");
         }
         assert_eq!(
