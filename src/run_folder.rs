@@ -130,19 +130,21 @@ pub fn claim(dir: &Path, scene_toml: &str, replace: bool) -> Result<(), FolderEr
     std::fs::create_dir_all(dir).map_err(|e| refused(dir, format!("cannot be created: {e}")))?;
     let files = run_files_in(dir);
     let id = run_id(scene_toml);
+    let ours = run_id_of(dir).is_ok_and(|theirs| theirs == id);
+    let summary = read_summary_head(dir);
     // Only this run's scene.toml: a start that never got to results, nothing to lose.
-    let only_our_scene = files.len() == 1
-        && files[0].file_name() == Some(SCENE.as_ref())
-        && run_id_of(dir).is_ok_and(|theirs| theirs == id);
+    let only_our_scene = ours && files.len() == 1 && files[0].file_name() == Some(SCENE.as_ref());
     // This very run, finished: running it again reproduces the same files (runs are
     // deterministic), so they may go without asking.
-    let ours_finished = run_id_of(dir).is_ok_and(|theirs| theirs == id)
-        && read_summary_head(dir).is_some_and(|s| s.finished && s.run_id == id);
+    let ours_finished = ours
+        && summary
+            .as_ref()
+            .is_some_and(|s| s.finished && s.run_id == id);
     if !files.is_empty() && !only_our_scene {
         if !replace && !ours_finished {
             return Err(FolderError::Occupied {
                 path: dir.display().to_string(),
-                why: describe_occupant(dir, &id),
+                why: describe_occupant(dir, ours, summary.as_ref()),
             });
         }
         for f in &files {
@@ -179,25 +181,22 @@ pub fn claim_fresh(dir: &Path, scene_toml: &str) -> Result<PathBuf, FolderError>
 }
 
 /// Why a folder is taken, and what to do about it.
-fn describe_occupant(dir: &Path, id: &str) -> String {
-    let theirs = run_id_of(dir).ok();
-    let summary = read_summary_head(dir);
+fn describe_occupant(dir: &Path, ours: bool, summary: Option<&SummaryHead>) -> String {
     let name = summary
-        .as_ref()
         .map(|s| s.scene.clone())
         .filter(|s| !s.is_empty())
         .unwrap_or_else(|| "another scene".into());
     let has_checkpoint = dir.join(CHECKPOINT).is_file();
-    match (theirs.as_deref() == Some(id), &summary) {
-        (true, _) if has_checkpoint => format!(
+    match ours {
+        true if has_checkpoint => format!(
             "holds this run, unfinished: continue it with `shearbox resume {}`, or pass --replace to start again",
             dir.display()
         ),
-        (true, _) => {
+        true => {
             "holds partial results of this run but no checkpoint; pass --replace to start again"
                 .into()
         }
-        (false, _) => format!(
+        false => format!(
             "holds the files of another run ({name}); choose another --out, or pass --replace to delete them and run here"
         ),
     }

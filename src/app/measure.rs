@@ -87,9 +87,11 @@ pub fn run(args: MeasureArgs) -> Result<()> {
         ("--dilation-window-mm", args.dilation_window_mm),
         ("--residual-interval-mm", args.residual_interval_mm),
     ] {
-        if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
-            bail!("{flag} {v}: must lie in [0, 100] mm");
-        }
+        super::flags::num(
+            flag,
+            v,
+            shearbox::labs::limits::Range::closed(0.0, 100.0, "mm"),
+        )?;
     }
     let windows = shear_curve::Windows {
         peak_filter_mm: args.peak_filter_mm,

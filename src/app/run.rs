@@ -5,13 +5,14 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSpec};
 use shearbox::labs::limits;
 use shearbox::run_folder;
 use shearbox::scene::{Overrides, Quality, Scene};
 
 use super::cli::{ResumeArgs, RunArgs};
+use super::flags;
 use super::run_outputs::{Outputs, write_results};
 
 /// A scene with the command line's overrides applied, and the lab spec it resolves to (the
@@ -34,25 +35,17 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
     };
     // The flags are checked against the schema's ranges here only so the message names
     // the flag; the scene's own check follows.
-    for (flag, v, range) in [
-        (
-            "--normal-stress",
-            args.normal_stress,
-            limits::NORMAL_STRESS_MPA,
-        ),
-        ("--max-shear-mm", args.max_shear_mm, limits::MAX_SHEAR_MM),
-        (
-            "--checkpoint-every",
-            args.checkpoint_every,
-            limits::CHECKPOINT_EVERY_MM,
-        ),
-    ] {
-        if let Some(v) = v
-            && let Err(why) = range.check(v)
-        {
-            bail!("{flag} {v}: {why}");
-        }
-    }
+    flags::opt(
+        "--normal-stress",
+        args.normal_stress,
+        limits::NORMAL_STRESS_MPA,
+    )?;
+    flags::opt("--max-shear-mm", args.max_shear_mm, limits::MAX_SHEAR_MM)?;
+    flags::opt(
+        "--checkpoint-every",
+        args.checkpoint_every,
+        limits::CHECKPOINT_EVERY_MM,
+    )?;
     scene.apply(&Overrides {
         normal_stress_mpa: args.normal_stress,
         max_shear_mm: args.max_shear_mm,
