@@ -258,4 +258,12 @@ pub struct CalibrateJointArgs {
     /// [joint] section).
     #[arg(long)]
     pub out: PathBuf,
+    /// Folder that keeps every test of every iteration (run folders, checkpoints, the
+    /// stored genesis), so a stopped calibration continues; default: OUT with the
+    /// extension .runs
+    #[arg(long)]
+    pub work: Option<PathBuf>,
+    /// Checkpoint each planar test every this many mm of shear
+    #[arg(long, default_value_t = 0.1)]
+    pub checkpoint_every_mm: f64,
 }

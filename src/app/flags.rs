@@ -181,6 +181,14 @@ impl CalibrateJointArgs {
             limits::PLATEN_VELOCITY_M_S,
         )?;
         num("--max-shear-mm", self.max_shear_mm, limits::MAX_SHEAR_MM)?;
+        num(
+            "--checkpoint-every-mm",
+            self.checkpoint_every_mm,
+            limits::CHECKPOINT_EVERY_MM,
+        )?;
+        if let Some(w) = &self.work {
+            out_dir("--work", w)?;
+        }
         rock_targets(self.ucs_mpa, self.e_gpa)?;
         count("--max-iterations", self.max_iterations as u64, 1, 100)?;
         opt(

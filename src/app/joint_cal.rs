@@ -11,6 +11,9 @@ use shearbox::labs::normal_deformability::NormalDeformabilitySpec;
 use shearbox::laws::SmoothJointProps;
 use shearbox::output;
 use shearbox::scene::{Quality, presets};
+use shearbox::study::StudyError;
+use shearbox::study::lock::StudyLock;
+use shearbox::study::joint_calibration::{CalibrationRuns, TestEvent};
 
 use super::cli::CalibrateJointArgs;
 
@@ -64,6 +67,7 @@ pub fn run(args: CalibrateJointArgs) -> Result<()> {
     }
     scene.test.max_shear_mm = args.max_shear_mm;
     let base = scene.resolve("planar-genesis")?;
+    scene.name = "joint-calibration".into();
     let normal = NormalDeformabilitySpec {
         specimen: base.specimen.clone(),
         velocity_m_s: args.normal_velocity,
@@ -86,6 +90,25 @@ pub fn run(args: CalibrateJointArgs) -> Result<()> {
         targets.friction_angle_deg,
         args.normal_stresses
     );
+    let work = args
+        .work
+        .clone()
+        .unwrap_or_else(|| args.out.with_extension("runs"));
+    eprintln!(
+        "every test is kept in {} (planar tests checkpointed every {} mm): the same command continues a stopped calibration",
+        work.display(),
+        args.checkpoint_every_mm
+    );
+    std::fs::create_dir_all(&work).with_context(|| format!("--work {}", work.display()))?;
+    // Two calibrations in one folder would each take the other's tests for their own.
+    let _lock = StudyLock::take(&work)?;
+    let runs = CalibrationRuns::new(
+        &work,
+        scene,
+        normal,
+        &args.normal_stresses,
+        args.checkpoint_every_mm,
+    );
     let t0 = Instant::now();
     let mut log = String::new();
     let progress = args.out.with_extension("in-progress.toml");
@@ -102,16 +125,32 @@ pub fn run(args: CalibrateJointArgs) -> Result<()> {
             .as_bytes(),
         );
     };
-    let (props, its) = joint_calibration::calibrate(
-        &base,
-        &normal,
+    let on_event = |ev: TestEvent| {
+        let at = t0.elapsed().as_secs_f64();
+        match ev {
+            TestEvent::Reused(n) => eprintln!("  {n}: finished earlier, its files are used"),
+            TestEvent::Resumed(n, mm) => {
+                eprintln!("  {n}: continues from its checkpoint at {mm:.3} mm  [{at:.0} s]")
+            }
+            TestEvent::Started(n) => eprintln!("  {n}: started  [{at:.0} s]"),
+            TestEvent::Discarded(n, why) => eprintln!("  {n}: starts again: {why}"),
+            TestEvent::Finished(n) => eprintln!("  {n}: finished  [{at:.0} s]"),
+        }
+    };
+    let (props, its) = match joint_calibration::calibrate(
         base.specimen.smooth_joint,
         &targets,
-        &args.normal_stresses,
         rock,
         args.max_iterations,
+        &mut |number, p| runs.measure(number, p, &on_event),
         &mut report,
-    )?;
+    ) {
+        Err(StudyError::Stopped(what)) => {
+            eprintln!("interrupted: {what}; run the same command to continue");
+            std::process::exit(130);
+        }
+        r => r?,
+    };
     let converged = its.last().is_some_and(|i| i.converged);
     let header = format!(
         "# Smooth-joint parameters calibrated by `shearbox calibrate-joint --quality {}` against\n# Kn {} MPa/mm, Ks {} MPa/mm, φ {}° (Table 3 of the study); converged: {converged}.\n{}",
@@ -125,6 +164,9 @@ pub fn run(args: CalibrateJointArgs) -> Result<()> {
     );
     output::atomic_write(&args.out, toml_for(&props, &header).as_bytes())?;
     let _ = std::fs::remove_file(&progress);
+    // The stored genesis is large and rebuilt on demand; the run folders stay as the
+    // record the values rest on.
+    let _ = runs.clear_specimens();
     outln!("{}", toml_for(&props, ""));
     outln!("wrote {}", args.out.display());
     Ok(())

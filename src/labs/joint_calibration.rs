@@ -7,11 +7,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::common::LabError;
-use super::direct_shear::{DirectShear, Phase, ShearRecord, ShearSpec};
-use super::normal_deformability::{self, NormalDeformabilitySpec};
+use super::direct_shear::ShearRecord;
 use crate::laws::SmoothJointProps;
-use crate::specimens::{self, Specimen};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct JointTargets {
@@ -71,72 +68,29 @@ pub fn friction_angle_deg(peaks: &[(f64, f64)]) -> f64 {
     }
 }
 
-/// Runs a planar test to its end on a copy of `specimen`; returns the history.
-pub fn shear_test(
-    base: &ShearSpec,
-    specimen: &Specimen,
-    props: SmoothJointProps,
-    normal_stress_mpa: f64,
-) -> Result<Vec<ShearRecord>, LabError> {
-    let mut spec = base.clone();
-    spec.specimen.smooth_joint = props;
-    spec.normal_stress_mpa = normal_stress_mpa;
-    let mut t = DirectShear::mount(spec, specimen.clone())?;
-    while t.advance(2_000)? != Phase::Finished {
-        if crate::stop::requested() {
-            return Err(LabError::Stopped {
-                at: format!(
-                    "{:.3} mm of the planar test at {normal_stress_mpa} MPa",
-                    t.shear_disp_mm()
-                ),
-            });
-        }
-    }
-    Ok(t.history)
-}
-
-/// Every test of one iteration on copies of one specimen: the smooth-joint properties do
-/// not enter the genesis, so one genesis serves the whole calibration.
-pub fn measure(
-    base: &ShearSpec,
-    normal: &NormalDeformabilitySpec,
-    specimen: &Specimen,
-    props: SmoothJointProps,
+/// One iteration's measurement from its tests' results: the normal deformability test's
+/// system normal stiffness and the planar tests' histories, one per normal stress. The
+/// study reads the shear stiffness at 1 MPa (or the first stress given).
+pub fn measurement(
+    system_normal_stiffness_mpa_per_mm: f64,
     normal_stresses: &[f64],
-) -> Result<JointMeasurement, LabError> {
-    use rayon::prelude::*;
-    let mut nd = normal.clone();
-    nd.specimen.smooth_joint = props;
-    // The five tests share nothing but the specimen they copy, and one DEM run scales
-    // poorly over cores at these sizes, so the tests themselves run side by side; each
-    // is deterministic on its own, so the result does not depend on the thread count.
-    let (normal_test, histories) = rayon::join(
-        || normal_deformability::run_on(&nd, specimen.clone()),
-        || {
-            normal_stresses
-                .par_iter()
-                .map(|&sn| shear_test(base, specimen, props, sn))
-                .collect::<Result<Vec<_>, LabError>>()
-        },
-    );
-    let k_sys = normal_test?.system_normal_stiffness_mpa_per_mm;
-    let histories = histories?;
+    histories: &[Vec<ShearRecord>],
+) -> JointMeasurement {
     let mut peaks = Vec::new();
     let mut ks_sys = 0.0;
-    for (&sn, h) in normal_stresses.iter().zip(&histories) {
+    for (&sn, h) in normal_stresses.iter().zip(histories) {
         let peak = super::direct_shear::curve_metrics(h).peak_shear_stress_mpa;
         if (sn - 1.0).abs() < 1e-9 || ks_sys == 0.0 {
-            // The study reads the shear stiffness at 1 MPa (or the first stress given).
             ks_sys = shear_stiffness(h);
         }
         peaks.push((sn, peak));
     }
-    Ok(JointMeasurement {
-        normal_stiffness_mpa_per_mm: k_sys,
+    JointMeasurement {
+        normal_stiffness_mpa_per_mm: system_normal_stiffness_mpa_per_mm,
         shear_stiffness_mpa_per_mm: ks_sys,
         friction_angle_deg: friction_angle_deg(&peaks),
         peaks,
-    })
+    }
 }
 
 fn converged(m: &JointMeasurement, t: &JointTargets) -> bool {
@@ -175,25 +129,21 @@ pub fn update(
     }
 }
 
-// The inputs are the calibration's own (the two test specs, the start, the targets, the
-// stresses, the rock's share, the budget, the reporter); a struct would only rename them.
-#[allow(clippy::too_many_arguments)]
-pub fn calibrate(
-    base: &ShearSpec,
-    normal: &NormalDeformabilitySpec,
+/// The calibration loop: `measure(number, props)` runs one iteration's tests (the caller
+/// decides where and how: `study::joint_calibration` keeps every test resumable), the
+/// update rule gives the next properties, until all three match or the budget is spent.
+pub fn calibrate<E>(
     start: SmoothJointProps,
     targets: &JointTargets,
-    normal_stresses: &[f64],
     rock_mpa_per_mm: f64,
     max_iterations: usize,
+    measure: &mut dyn FnMut(usize, SmoothJointProps) -> Result<JointMeasurement, E>,
     report: &mut dyn FnMut(&JointIteration),
-) -> Result<(SmoothJointProps, Vec<JointIteration>), LabError> {
-    let specimen = specimens::build(&base.specimen)
-        .map_err(|e| super::common::invalid("specimen", "", &e.to_string()))?;
+) -> Result<(SmoothJointProps, Vec<JointIteration>), E> {
     let mut p = start;
     let mut its = Vec::new();
     for number in 1..=max_iterations {
-        let m = measure(base, normal, &specimen, p, normal_stresses)?;
+        let m = measure(number, p)?;
         let ok = converged(&m, targets);
         let it = JointIteration {
             number,
@@ -238,5 +188,38 @@ mod tests {
         assert!((q.kn_per_area / p.kn_per_area - joint_target / 50.0).abs() < 1e-9);
         assert!((q.ks_per_area - p.ks_per_area).abs() < 1e-3);
         assert!((q.friction - p.friction).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_loop_converges_on_a_model_joint_and_stops_there() {
+        // A model system: the joint (half as stiff as declared, as the old fade-in made
+        // it) in series with 105 MPa/mm of rock; the shear stiffness a fixed share of k̄s;
+        // a friction angle from 0.95 μj. The update rule is exact for the series springs
+        // and the proportional parts, so the loop meets all three within a few iterations.
+        let rock = 105.0;
+        let mut calls = 0;
+        let mut model = |_n: usize, p: SmoothJointProps| -> Result<JointMeasurement, ()> {
+            calls += 1;
+            let joint = 0.5 * p.kn_per_area / 1e9;
+            Ok(JointMeasurement {
+                normal_stiffness_mpa_per_mm: 1.0 / (1.0 / joint + 1.0 / rock),
+                shear_stiffness_mpa_per_mm: 0.13 * p.ks_per_area / 1e9,
+                friction_angle_deg: (0.95 * p.friction).atan().to_degrees(),
+                peaks: vec![],
+            })
+        };
+        let t = JointTargets::hawkesbury();
+        let start = SmoothJointProps::from_mpa_per_mm(200.0, 50.0, 0.78);
+        let (p, its) = calibrate(start, &t, rock, 10, &mut model, &mut |_| {}).unwrap();
+        let last = its.last().unwrap();
+        assert!(last.converged, "{its:?}");
+        assert_eq!(its.len(), calls);
+        assert!(its.len() <= 3, "{} iterations", its.len());
+        // The returned properties are the converged iteration's, not one update past it.
+        assert_eq!(p, last.props);
+        let m = &last.measured;
+        assert!((m.normal_stiffness_mpa_per_mm / 28.77 - 1.0).abs() <= 0.05);
+        assert!((m.shear_stiffness_mpa_per_mm / 6.42 - 1.0).abs() <= 0.05);
+        assert!((m.friction_angle_deg - 37.62).abs() <= 0.5);
     }
 }

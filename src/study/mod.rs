@@ -14,6 +14,7 @@ pub mod envelopes;
 #[cfg(feature = "figures")]
 pub mod figures;
 pub mod findings;
+pub mod joint_calibration;
 pub mod lock;
 pub mod mode;
 pub mod plan;
@@ -61,6 +62,9 @@ pub enum StudyError {
          write to another --out folder or delete that run folder to run it again"
     )]
     Stale { dir: String },
+    /// The stop flag was seen; what was kept, and where.
+    #[error("stopped: {0}; the same command continues from there")]
+    Stopped(String),
 }
 
 pub(crate) fn io_error(path: &std::path::Path, e: impl std::fmt::Display) -> StudyError {

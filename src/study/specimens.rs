@@ -33,6 +33,8 @@ pub struct SpecimenStore {
     cells: Mutex<HashMap<String, (Cell, usize)>>,
     built: AtomicUsize,
     loaded: AtomicUsize,
+    /// Specimens that differ only in their smooth-joint properties are one specimen.
+    joint_blind: bool,
 }
 
 /// The file: the full spec beside the specimen, so a name clash can never mount the
@@ -67,17 +69,50 @@ impl SpecimenStore {
             cells: Mutex::new(HashMap::new()),
             built: AtomicUsize::new(0),
             loaded: AtomicUsize::new(0),
+            joint_blind: false,
         }
+    }
+
+    /// A store for runs that vary only the smooth joint's properties over shear box
+    /// genesis specimens (a joint calibration). Their genesis never steps with those
+    /// properties (the blocks are built apart, and a test replaces them at mount:
+    /// `labs::common::loaded_specimen`), so one genesis serves every iteration. Not for
+    /// the one-assembly method, whose genesis relaxes with the joint installed.
+    pub fn joint_blind(dir: &Path) -> Self {
+        SpecimenStore {
+            joint_blind: true,
+            ..SpecimenStore::new(dir)
+        }
+    }
+
+    /// The spec a specimen is built from and keyed by.
+    fn canonical(&self, spec: &SpecimenSpec) -> SpecimenSpec {
+        let mut spec = spec.clone();
+        if self.joint_blind {
+            use crate::scene::{SJ_FRICTION, SJ_NORMAL_STIFFNESS_MPA_PER_MM, SJ_SHEAR_STIFFNESS_MPA_PER_MM};
+            spec.smooth_joint = crate::laws::SmoothJointProps {
+                radius_multiplier: spec.smooth_joint.radius_multiplier,
+                spin: spec.smooth_joint.spin,
+                ..crate::laws::SmoothJointProps::from_mpa_per_mm(
+                    SJ_NORMAL_STIFFNESS_MPA_PER_MM,
+                    SJ_SHEAR_STIFFNESS_MPA_PER_MM,
+                    SJ_FRICTION,
+                )
+            };
+        }
+        spec
     }
 
     /// Announces one more run that will mount the specimen of `spec`.
     pub fn expect(&self, spec: &SpecimenSpec) {
-        self.cells.lock().unwrap().entry(key(spec)).or_default().1 += 1;
+        let spec = self.canonical(spec);
+        self.cells.lock().unwrap().entry(key(&spec)).or_default().1 += 1;
     }
 
     /// A copy of the specimen for `spec`: built once, whoever asks first; others asking
     /// meanwhile wait for it rather than build it again.
     pub fn get(&self, spec: &SpecimenSpec) -> Result<Specimen, String> {
+        let spec = &self.canonical(spec);
         let key = key(spec);
         let cell = self
             .cells
