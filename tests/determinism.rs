@@ -46,7 +46,13 @@ fn a_bonded_sample_cracks_identically_on_one_and_two_threads() {
     assert_eq!(a.ucs_mpa.to_bits(), b.ucs_mpa.to_bits());
 }
 
+/// A 40 mm × 16 mm saw-tooth specimen at 3 MPa, 0.6 mm of shear: cracks form. Its genesis
+/// is built once and shared by the tests below (a copy is exact, see the last test; the
+/// genesis itself is checked on one and two threads by the uniaxial test above, whose
+/// sample is built the same way).
 fn small_shear() -> DirectShear {
+    static SPECIMEN: std::sync::OnceLock<shearbox::specimens::Specimen> =
+        std::sync::OnceLock::new();
     let mut s = presets::preset("sawtooth25-genesis").unwrap();
     s.quality = Quality::Draft;
     s.specimen.length_mm = 40.0;
@@ -54,7 +60,11 @@ fn small_shear() -> DirectShear {
     s.test.normal_stress_mpa = 3.0;
     s.test.max_shear_mm = 0.6;
     s.output.energy = true;
-    DirectShear::prepare(s.resolve("test").unwrap()).unwrap()
+    let spec = s.resolve("test").unwrap();
+    let specimen = SPECIMEN
+        .get_or_init(|| shearbox::specimens::build(&spec.specimen).unwrap())
+        .clone();
+    DirectShear::mount(spec, specimen).unwrap()
 }
 
 #[test]
@@ -87,6 +97,10 @@ fn a_shear_test_is_identical_on_one_and_two_threads() {
     };
     let (h1, c1) = in_pool(1, run);
     let (h2, c2) = in_pool(2, run);
+    assert!(
+        !c1.is_empty(),
+        "no crack formed: the test would not cover their order"
+    );
     assert_eq!(h1, h2);
     assert_eq!(c1, c2);
 }

@@ -5,7 +5,9 @@
 //! full-size runs are documented commands in the README.
 
 use shearbox::labs::direct_shear::{DirectShear, NormalLoading, Phase, ShearRecord, ShearSummary};
+use shearbox::measure::joint_load::joint_load;
 use shearbox::scene::{Quality, SJ_FRICTION, presets};
+use shearbox::specimens::{LOWER, UPPER};
 
 fn run(
     preset: &str,
@@ -44,7 +46,7 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
         "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
         s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
     );
-    // μ_j = SJ_FRICTION (0.75). Once sliding, every smooth joint sits on its Coulomb limit
+    // μ_j = SJ_FRICTION (0.8063). Once sliding, every smooth joint sits on its Coulomb limit
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
     // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
     // unloaded, so it ripples by a few per cent: asserted within 7% of μ_j (measured
@@ -73,46 +75,72 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
 
 #[test]
 fn smooth_joint_in_one_assembly_locks_up_past_dmin() {
-    // The lock-up needs disks whose centres sit just above the trace to dip below it while
-    // passing through disks of the other block; the study's full 100 mm × 40 mm specimen
-    // has enough of them near the trace for it to show within 2.5 mm of shear.
-    let (h, s) = run("planar-smooth-joint", 1.0, 2.5, |s| {
-        s.specimen.length_mm = 100.0;
-        s.specimen.height_mm = 40.0;
-    });
-    // Dmin is 0.8 mm here. Before it the joint behaves like a planar one (friction, no
-    // dilation); past it, disks whose centres crossed the trace form ordinary contacts
-    // with the other block and lock, as the study's Figs. 9–10: shear stress and dilation
-    // rise.
-    let before = mean(&h, 0.15, 0.6, |r| r.shear_stress_mpa);
-    let dn_before = h
+    // The study's mechanism (Fig. 10): a disk whose centre crosses the joint plane as the
+    // blocks slide meets a disk of the other block on its own side, and that new contact
+    // is an ordinary one, not a smooth joint, so the disks lock. It needs disks whose
+    // centres sit just above the trace, so the study's full 100 mm × 40 mm specimen; with
+    // seed 3 the first locking contact forms at 0.65 mm (`examples/joint_load_share.rs`,
+    // docs/studies/fig9.md). 1 mm of shear covers it.
+    let mut s = presets::preset("planar-smooth-joint").unwrap();
+    s.quality = Quality::Draft;
+    s.seed = 3;
+    s.specimen.length_mm = 100.0;
+    s.specimen.height_mm = 40.0;
+    s.test.normal_stress_mpa = 1.0;
+    s.test.max_shear_mm = 1.0;
+    let spec = s.resolve("planar-smooth-joint").unwrap();
+    let dmin = spec.specimen.dmin_mm;
+    let mut t = DirectShear::prepare(spec).unwrap();
+    let mut samples = Vec::new();
+    let mut next = 0.0;
+    while t.advance(500).unwrap() != Phase::Finished {
+        if t.phase == Phase::Shearing && t.shear_disp_mm() >= next {
+            samples.push((t.shear_disp_mm(), joint_load(&t.sim, UPPER, LOWER)));
+            next += 0.025;
+        }
+    }
+    let h = &t.history;
+    // Before half of Dmin no disk has crossed: every force between the blocks is a smooth
+    // joint's (the share is a ratio of sums of the same forces: zero means zero).
+    for (u, j) in samples.iter().filter(|(u, _)| *u <= 0.5 * dmin) {
+        assert_eq!(
+            j.linear.contacts, 0,
+            "an ordinary contact across the joint at {u} mm"
+        );
+        assert_eq!(j.bonded.contacts, 0, "a bond across the joint at {u} mm");
+    }
+    // Past Dmin the locked disks carry a real part of the normal load (measured 0.47 at
+    // 0.97 mm; asserted above a fifth so another packing's first lock-up still counts).
+    let locked = samples
         .iter()
-        .filter(|r| r.shear_disp_mm <= 0.6)
-        .map(|r| r.normal_disp_mm)
-        .fold(f64::MIN, f64::max);
-    let after_peak = h
+        .filter(|(u, _)| *u >= dmin)
+        .map(|(_, j)| j.non_joint_normal_share())
+        .fold(0.0, f64::max);
+    assert!(locked > 0.2, "non-joint share of σn past Dmin: {locked}");
+    // And the shear stress rises above the joint's own sliding stress: measured 1.032
+    // against 0.80 MPa (1.29×); asserted at 1.1×.
+    let before = mean(h, 0.15, 0.5 * dmin, |r| r.shear_stress_mpa);
+    let after = h
         .iter()
-        .filter(|r| r.shear_disp_mm > 0.8)
+        .filter(|r| r.shear_disp_mm > 0.5 * dmin)
         .map(|r| r.shear_stress_mpa)
         .fold(f64::MIN, f64::max);
-    let dn_after = h.iter().map(|r| r.normal_disp_mm).fold(f64::MIN, f64::max);
+    let dn_before = h
+        .iter()
+        .filter(|r| r.shear_disp_mm <= 0.5 * dmin)
+        .map(|r| r.normal_disp_mm.abs())
+        .fold(0.0, f64::max);
     eprintln!(
-        "smooth joint: τ before Dmin {before:.3}, max after {after_peak:.3}; dn before {dn_before:.4}, max {dn_after:.4}; {s:?}"
+        "one-assembly smooth joint: τ {before:.3} then up to {after:.3} MPa, non-joint share {locked:.3}, |dn| before {dn_before:.4} mm"
+    );
+    // Before the lock-up it is a planar joint: friction, no dilation (0.03 mm is a
+    // twenty-fifth of a disk).
+    assert!(
+        (before / SJ_FRICTION - 1.0).abs() < 0.07,
+        "τ/σn before Dmin {before}"
     );
     assert!(dn_before < 0.03, "dilation before Dmin: {dn_before}");
-    // The locked disks either lift the upper block or break their bonds: a planar smooth
-    // joint alone does neither. Which one wins is a matter of a few per cent of bond
-    // strength (the Table 1 material lifted the block by 0.5 mm; the calibrated one, 2.8%
-    // weaker, breaks 37 bonds and lifts it by 0.01 mm).
-    let cracks = s.cracks_tensile + s.cracks_shear;
-    assert!(
-        dn_after > dn_before + 0.1 || cracks > 10,
-        "no dilation and no damage from interlocking: dn {dn_before} then {dn_after}, {cracks} cracks"
-    );
-    assert!(
-        after_peak > 1.1 * before,
-        "no lock-up: {before} then {after_peak}"
-    );
+    assert!(after > 1.1 * before, "no lock-up: {before} then {after}");
 }
 
 #[test]

@@ -64,7 +64,10 @@ fn a_calibration_reuses_finished_tests_and_resumes_a_stopped_one_exactly() {
     assert_eq!(again, first);
     let ev = events.lock().unwrap().clone();
     assert_eq!(ev.len(), 3, "{ev:?}");
-    assert!(ev.iter().all(|e| matches!(e, TestEvent::Reused(_))), "{ev:?}");
+    assert!(
+        ev.iter().all(|e| matches!(e, TestEvent::Reused(_))),
+        "{ev:?}"
+    );
 
     // Iteration 2 stopped once a planar test has a checkpoint on disk.
     let ckpt = cut.join("runs/it2-sn1/checkpoint.json");
@@ -87,9 +90,7 @@ fn a_calibration_reuses_finished_tests_and_resumes_a_stopped_one_exactly() {
     // Continued: the stopped test resumes from its checkpoint, and the iteration measures
     // what the uninterrupted one did (the engine resumes exactly).
     events.lock().unwrap().clear();
-    let resumed = runs(&cut, never)
-        .measure(2, p2, &collect(&events))
-        .unwrap();
+    let resumed = runs(&cut, never).measure(2, p2, &collect(&events)).unwrap();
     let ev = events.lock().unwrap().clone();
     assert!(
         ev.iter()

@@ -27,7 +27,11 @@ fn is_png(path: &Path) -> bool {
 
 #[test]
 fn ci_study_runs_writes_its_results_and_resumes_without_rerunning() {
-    let plan = Plan::new(presets::preset("ci").unwrap().unwrap(), "ci").unwrap();
+    // The preset's 1.5 mm cut to 0.8: past the peaks of a 15° tooth at draft size (about
+    // 0.4 mm), which is what the tables and the report need; the machinery is under test.
+    let mut spec = presets::preset("ci").unwrap().unwrap();
+    spec.max_shear_mm = 0.8;
+    let plan = Plan::new(spec, "ci").unwrap();
     assert_eq!(plan.runs.len(), 2);
     let out = temp_dir("study-ci");
 
@@ -52,7 +56,7 @@ fn ci_study_runs_writes_its_results_and_resumes_without_rerunning() {
         assert!(r.patton_mpa.is_some() && r.ladanyi_archambault_mpa.is_some());
         assert!(r.barton_choubey_mpa.is_none() && r.coulomb_mpa.is_none());
         assert!(["sliding", "asperity wear", "shearing off"].contains(&r.mode));
-        // 1.5 mm of shear stays short of the box clash of a 15° tooth, (1.2/2)/tan 15° mm.
+        // 0.8 mm of shear stays short of the box clash of a 15° tooth, (1.2/2)/tan 15° mm.
         assert!(r.box_clash_mm.is_none() && !r.peak_past_clash);
     }
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();

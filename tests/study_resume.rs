@@ -14,10 +14,11 @@ fn temp_dir(name: &str) -> PathBuf {
     d
 }
 
-/// The `ci` study cut to one run, checkpointing every 0.25 mm.
+/// The `ci` study cut to one run of 0.75 mm, checkpointing every 0.25 mm.
 fn one_run_spec() -> StudySpec {
     let mut s = presets::preset("ci").unwrap().unwrap();
     s.normal_stresses_mpa = vec![1.0];
+    s.max_shear_mm = 0.75;
     s.checkpoint_every_mm = 0.25;
     s
 }

@@ -15,8 +15,11 @@ fn temp_dir(name: &str) -> PathBuf {
     d
 }
 
+/// The `ci` study cut to 0.4 mm of shear: sharing is about the specimen, not the curve.
 fn ci_plan() -> Plan {
-    Plan::new(presets::preset("ci").unwrap().unwrap(), "ci").unwrap()
+    let mut spec = presets::preset("ci").unwrap().unwrap();
+    spec.max_shear_mm = 0.4;
+    Plan::new(spec, "ci").unwrap()
 }
 
 #[test]

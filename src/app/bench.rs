@@ -17,6 +17,96 @@ pub fn run(args: BenchArgs) -> Result<()> {
     if args.what.contains(&BenchPart::Labs) {
         labs()?;
     }
+    if args.what.contains(&BenchPart::Cost) {
+        cost()?;
+    }
+    Ok(())
+}
+
+/// The README's main job cut to 1 mm of shear, estimated then run, phase by phase; the
+/// packing's rate measured just before and just after, so the ratio of the run's rate to
+/// it (the constant the estimate uses) is measured side by side.
+fn cost() -> Result<()> {
+    use shearbox::labs::cost::{self, BONDED_OVER_PACKING, GENESIS_OVER_PACKING, RunCost};
+    use shearbox::labs::direct_shear::{DirectShear, Phase};
+    use std::time::Instant;
+    let mut scene = shearbox::scene::presets::preset("default").expect("the default preset");
+    scene.quality = shearbox::scene::Quality::Draft;
+    scene.test.max_shear_mm = 1.0;
+    let spec = scene.resolve("default")?;
+    let est = RunCost::estimate(&spec);
+    let before = cost::packing_rate(1.0);
+    let t0 = Instant::now();
+    let mut test = DirectShear::prepare(spec)?;
+    let genesis_s = t0.elapsed().as_secs_f64();
+    let genesis_steps = test.sim.steps as f64;
+    // Two-block genesis steps each block on its own: the work is Σ steps × its particles.
+    let genesis_work: f64 = test
+        .genesis
+        .iter()
+        .map(|g| g.steps as f64 * g.particles as f64)
+        .sum();
+    let t1 = Instant::now();
+    while test.advance(500)? == Phase::Consolidating {}
+    let consolidation_s = t1.elapsed().as_secs_f64();
+    let consolidation_steps = test.consolidation_steps() as f64;
+    let t2 = Instant::now();
+    let s0 = test.sim.steps;
+    while test.advance(2_000)? != Phase::Finished {}
+    let shear_s = t2.elapsed().as_secs_f64();
+    let shear_steps = (test.sim.steps - s0) as f64;
+    let after = cost::packing_rate(1.0);
+    let n = test.sim.particles.len() as f64;
+    println!("cost: the default scene at draft, 1 mm of shear; estimate against the run");
+    println!(
+        "{:>14} {:>12} {:>12} {:>10} {:>10}",
+        "phase", "est. steps", "steps", "seconds", "Mps/s"
+    );
+    let packing = 0.5 * (before + after);
+    for (name, e, steps, work, secs) in [
+        (
+            "genesis",
+            est.genesis.steps,
+            genesis_steps,
+            genesis_work,
+            genesis_s,
+        ),
+        (
+            "consolidation",
+            est.consolidation.steps,
+            consolidation_steps,
+            consolidation_steps * n,
+            consolidation_s,
+        ),
+        (
+            "shear",
+            est.shear.steps,
+            shear_steps,
+            shear_steps * n,
+            shear_s,
+        ),
+    ] {
+        let rate = work / secs.max(1e-9);
+        println!(
+            "{name:>14} {e:>12.0} {steps:>12.0} {secs:>10.1} {:>10.2}  {:.3} of the packing's rate",
+            rate / 1e6,
+            rate / packing
+        );
+    }
+    println!(
+        "particles {} (est. {}), Δt {:.4e} s (est. {:.4e} s)",
+        n, est.particles, test.sim.dt, est.timestep_s
+    );
+    println!(
+        "packing {:.2} M particle-steps/s before, {:.2} after (the estimate takes {GENESIS_OVER_PACKING} of it for the genesis, {BONDED_OVER_PACKING} for the bonded phases)",
+        before / 1e6,
+        after / 1e6,
+    );
+    println!(
+        "wall time: estimated {:.0} s from the rate before, took {:.0} s",
+        est.wall_seconds(before),
+        genesis_s + consolidation_s + shear_s
+    );
     Ok(())
 }
 

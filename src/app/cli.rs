@@ -64,6 +64,9 @@ pub enum BenchPart {
     Render,
     /// Uniaxial tests of growing samples.
     Labs,
+    /// The cost model (`labs::cost`) against a real direct shear test, phase by phase,
+    /// and the bonded-over-packing rate ratio it uses.
+    Cost,
 }
 
 #[derive(Args, Debug)]

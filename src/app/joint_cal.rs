@@ -12,8 +12,8 @@ use shearbox::laws::SmoothJointProps;
 use shearbox::output;
 use shearbox::scene::{Quality, presets};
 use shearbox::study::StudyError;
-use shearbox::study::lock::StudyLock;
 use shearbox::study::joint_calibration::{CalibrationRuns, TestEvent};
+use shearbox::study::lock::StudyLock;
 
 use super::cli::CalibrateJointArgs;
 

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use shearbox::labs::cost::{self, RunCost};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSpec};
 use shearbox::labs::limits;
 use shearbox::run_folder;
@@ -101,6 +102,10 @@ pub fn batch(args: RunArgs) -> Result<()> {
             "warning: inertial number {inertial:.2e}: this shear velocity is too fast for a quasi-static test; the summary will say so"
         );
     }
+    // Before any work: what the run will cost, from a rate measured here and now.
+    let estimate = RunCost::estimate(&spec);
+    let rate = cost::packing_rate(0.3);
+    eprintln!("  estimate: {}", estimate.describe(Some(rate)));
     let t0 = Instant::now();
     let test = DirectShear::prepare(spec);
     if test.is_err() {
@@ -174,6 +179,8 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
     let (mut last_print, mut last_steps, mut last_t) =
         (Instant::now(), test.sim.steps, Instant::now());
     let mut last_phase = test.phase;
+    // The model re-based on the built specimen (its particles and its time step).
+    let cost = RunCost::with_timestep(&test.spec, test.sim.particles.len(), test.sim.dt);
     loop {
         let phase = match test.advance(200) {
             Ok(p) => p,
@@ -209,13 +216,13 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
             let rate =
                 (test.sim.steps - last_steps) as f64 / last_t.elapsed().as_secs_f64().max(1e-9);
             let done = test.progress();
-            // The shear's own remaining steps at the rate just measured: an ETA that is
-            // right from its first line (a share of progress mixed consolidation, whose
-            // length is unknown, into it and started out 10× too long).
-            let eta = test
-                .shear_steps_left()
-                .filter(|_| rate > 0.0)
-                .map_or(f64::NAN, |steps| steps / rate);
+            // Each phase's own remaining steps at the rate just measured: the shear's
+            // exactly, the consolidation's by its model (`labs::cost`).
+            let eta = if rate > 0.0 {
+                cost::remaining_steps(&test, &cost) / rate
+            } else {
+                f64::NAN
+            };
             let r = test.history.last().copied().unwrap_or_default();
             eprintln!(
                 "  {:>5.1}%  {:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
@@ -229,7 +236,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
                 r.cracks_shear,
                 rate,
                 if eta.is_finite() {
-                    format!("{eta:.0} s")
+                    cost::duration(eta)
                 } else {
                     "—".into()
                 }

@@ -8,6 +8,7 @@
 //! and the laboratory tests' forms onto their specs in `lab_form` (run by `lab`).
 
 mod engine;
+mod estimate;
 #[cfg(test)]
 mod harness;
 mod lab;

@@ -431,6 +431,11 @@ impl DirectShear {
         })
     }
 
+    /// Steps the servo has spent consolidating so far.
+    pub fn consolidation_steps(&self) -> u64 {
+        self.consolidation_steps
+    }
+
     /// Fraction of the test done (consolidation counts as the first 5%).
     pub fn progress(&self) -> f64 {
         match self.phase {

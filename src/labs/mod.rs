@@ -6,6 +6,7 @@ pub mod biaxial;
 pub mod brazilian;
 pub mod calibrate;
 pub mod common;
+pub mod cost;
 pub mod direct_shear;
 pub mod joint_calibration;
 pub mod limits;

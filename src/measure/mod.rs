@@ -3,6 +3,7 @@
 //! use them.
 
 pub mod circles;
+pub mod joint_load;
 pub mod shear_curve;
 
 pub use circles::{CircleReading, MeasurementCircle};

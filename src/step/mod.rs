@@ -70,6 +70,8 @@ pub struct ForceView {
     /// Its component along the line from `from` to `on`: positive in compression.
     pub normal: f64,
     pub kind: ForceKind,
+    /// The contact law of a ball–ball contact (`None` for bonds and walls).
+    pub law: Option<crate::state::Law>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -603,15 +605,15 @@ impl Simulation {
             .iter()
             .zip(&self.pipe.contact_out)
             .filter(|(c, _)| c.law != crate::state::Law::Open)
-            .map(|(c, o)| (c.i, c.j, o, ForceKind::Contact));
+            .map(|(c, o)| (c.i, c.j, o, ForceKind::Contact, Some(c.law)));
         let bonds = self
             .bonds
             .bonds
             .iter()
             .zip(&self.pipe.bond_out)
             .filter(|(b, _)| !b.broken)
-            .map(|(b, o)| (b.i, b.j, o, ForceKind::ParallelBond));
-        for (i, j, o, kind) in pairs.chain(bonds) {
+            .map(|(b, o)| (b.i, b.j, o, ForceKind::ParallelBond, None));
+        for (i, j, o, kind, law) in pairs.chain(bonds) {
             let (c, n) = point(i as usize, j as usize);
             f(ForceView {
                 from: Some(i),
@@ -620,6 +622,7 @@ impl Simulation {
                 force: o.f,
                 normal: o.f[0] * n[0] + o.f[1] * n[1],
                 kind,
+                law,
             });
         }
         for (wc, fo) in self.wall_contacts.iter().zip(&self.pipe.wall_out) {
@@ -637,6 +640,7 @@ impl Simulation {
                 force: *fo,
                 normal: mag,
                 kind: ForceKind::Wall,
+                law: None,
             });
         }
     }

@@ -101,9 +101,8 @@ impl CalibrationRuns {
         let name = format!("it{number}-sn{sn}");
         let mut scene = self.scene.clone();
         scene.name = format!("joint-calibration-{name}");
-        scene.description = format!(
-            "smooth-joint calibration, iteration {number}: planar test at {sn} MPa"
-        );
+        scene.description =
+            format!("smooth-joint calibration, iteration {number}: planar test at {sn} MPa");
         scene.joint.sj_normal_stiffness_mpa_per_mm = props.kn_per_area / 1e9;
         scene.joint.sj_shear_stiffness_mpa_per_mm = props.ks_per_area / 1e9;
         scene.joint.sj_friction = props.friction;
@@ -206,9 +205,11 @@ impl CalibrationRuns {
                     on_event(TestEvent::Reused(name));
                     return Ok(r.system_normal_stiffness_mpa_per_mm);
                 }
-                Ok(_) => return Err(StudyError::Stale {
-                    dir: dir.display().to_string(),
-                }),
+                Ok(_) => {
+                    return Err(StudyError::Stale {
+                        dir: dir.display().to_string(),
+                    });
+                }
                 Err(e) => on_event(TestEvent::Discarded(
                     name.clone(),
                     format!("result.json is damaged or cut short ({e})"),
@@ -216,10 +217,13 @@ impl CalibrationRuns {
             }
         }
         on_event(TestEvent::Started(name.clone()));
-        let specimen = self.specimens.get(&spec.specimen).map_err(|why| StudyError::Io {
-            path: dir.display().to_string(),
-            why,
-        })?;
+        let specimen = self
+            .specimens
+            .get(&spec.specimen)
+            .map_err(|why| StudyError::Io {
+                path: dir.display().to_string(),
+                why,
+            })?;
         let result = normal_deformability::run_on(&spec, specimen).map_err(|e| {
             if crate::stop::requested() {
                 StudyError::Stopped(format!(

@@ -89,7 +89,9 @@ impl SpecimenStore {
     fn canonical(&self, spec: &SpecimenSpec) -> SpecimenSpec {
         let mut spec = spec.clone();
         if self.joint_blind {
-            use crate::scene::{SJ_FRICTION, SJ_NORMAL_STIFFNESS_MPA_PER_MM, SJ_SHEAR_STIFFNESS_MPA_PER_MM};
+            use crate::scene::{
+                SJ_FRICTION, SJ_NORMAL_STIFFNESS_MPA_PER_MM, SJ_SHEAR_STIFFNESS_MPA_PER_MM,
+            };
             spec.smooth_joint = crate::laws::SmoothJointProps {
                 radius_multiplier: spec.smooth_joint.radius_multiplier,
                 spin: spec.smooth_joint.spin,

@@ -151,6 +151,16 @@ fn fake_engine(commands: Receiver<Command>, telemetry: Sender<Telemetry>) {
                 }
                 continue;
             }
+            Ok(Command::Estimate(_)) => {
+                let t = Telemetry {
+                    estimate: Some("demo: no engine, no estimate".into()),
+                    ..Telemetry::default()
+                };
+                if telemetry.send(t).is_err() {
+                    return;
+                }
+                continue;
+            }
             Ok(Command::Pause) => run.iter_mut().for_each(|r| r.paused = true),
             Ok(Command::Resume) => run.iter_mut().for_each(|r| r.paused = false),
             Ok(Command::Step) => {

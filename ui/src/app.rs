@@ -165,6 +165,8 @@ pub struct ParamsState {
     pub layout: Option<RunLayout>,
     /// Why the last start was refused, cleared by the next edit.
     pub notice: Option<String>,
+    /// What the run would cost, as the binary estimated it for the current values.
+    pub estimate: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -207,6 +209,7 @@ impl App {
                 preset: None,
                 layout: None,
                 notice: None,
+                estimate: None,
             },
             run: RunView::new("", RunLayout::default()),
             notice: None,
@@ -238,7 +241,29 @@ impl App {
             }
         }
         self.params.notice = None;
+        self.params.estimate = None;
         self.mode = Mode::Params;
+    }
+
+    /// The estimate request for the form as it stands: direct shear forms only (a
+    /// laboratory test's form has a layout of its own), and only when every value is valid
+    /// (an invalid form shows its errors, not a stale cost).
+    pub fn estimate_request(&mut self) -> Option<crate::command::Command> {
+        if self.params.layout.is_some() {
+            return None;
+        }
+        match self.params.form.values() {
+            Ok(values) => Some(crate::command::Command::Estimate(
+                crate::command::RunRequest {
+                    preset: self.params.preset.clone(),
+                    values,
+                },
+            )),
+            Err(_) => {
+                self.params.estimate = None;
+                None
+            }
+        }
     }
 
     /// Switches to a fresh run screen. The binary calls this itself when it starts a run
@@ -266,6 +291,9 @@ impl App {
         }
         if let Some(runs) = telemetry.recent_runs.take() {
             self.home.set_recent_runs(runs);
+        }
+        if let Some(e) = telemetry.estimate.take() {
+            self.params.estimate = Some(e);
         }
         self.run.apply(telemetry);
     }

@@ -26,6 +26,10 @@ pub enum Command {
     ExportFrame,
     SaveCheckpoint,
     StartRun(RunRequest),
+    /// What this form's run would cost (particles, time step, steps, wall time): the
+    /// binary answers with telemetry holding `estimate`. Sent whenever the form's values
+    /// change and are all valid.
+    Estimate(RunRequest),
     /// Show a past run from its output folder; the binary answers with telemetry holding the
     /// full history (`history_start = 0`) and status `Finished`.
     OpenRun(PathBuf),

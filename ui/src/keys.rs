@@ -101,6 +101,7 @@ fn home_key(app: &mut App, key: KeyEvent) -> Option<Command> {
                 let preset = home.selected_preset().cloned();
                 if preset.is_some() {
                     app.open_params(preset.as_ref());
+                    return app.estimate_request();
                 }
             }
             HomeFocus::Recent => {
@@ -143,21 +144,30 @@ fn params_key(app: &mut App, key: KeyEvent) -> Option<Command> {
         KeyCode::Char(c) if text_focused => {
             form.type_char(c);
             app.params.notice = None;
+            return app.estimate_request();
         }
         KeyCode::Backspace => {
             form.backspace();
             app.params.notice = None;
+            return app.estimate_request();
         }
         KeyCode::Delete => {
             form.clear_focused();
             app.params.notice = None;
+            return app.estimate_request();
         }
         KeyCode::Char('q') => return request_quit(app),
         KeyCode::Char('?') => app.overlay = Some(Overlay::Help),
         KeyCode::Up | KeyCode::BackTab => form.focus_prev(),
         KeyCode::Down | KeyCode::Tab => form.focus_next(),
-        KeyCode::Left => form.cycle_choice(-1),
-        KeyCode::Right | KeyCode::Char(' ') => form.cycle_choice(1),
+        KeyCode::Left => {
+            form.cycle_choice(-1);
+            return app.estimate_request();
+        }
+        KeyCode::Right | KeyCode::Char(' ') => {
+            form.cycle_choice(1);
+            return app.estimate_request();
+        }
         KeyCode::Enter if form.focus == form.start_row() => return start_run(app),
         KeyCode::Enter => form.focus_next(),
         _ => {}

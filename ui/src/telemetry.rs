@@ -173,4 +173,7 @@ pub struct Telemetry {
     /// replaces the running maximum the view keeps of the points.
     #[serde(default)]
     pub peak: Option<(f64, f64)>,
+    /// The cost of the run the form describes, one line ([`Command::Estimate`](crate::Command::Estimate)).
+    #[serde(default)]
+    pub estimate: Option<String>,
 }

@@ -354,3 +354,41 @@ fn a_long_title_gives_way_to_the_status() {
     assert!(header.ends_with("… · preparing, paused"), "{header}");
     assert!(header.chars().count() <= 80, "{header}");
 }
+
+#[test]
+fn the_form_asks_what_its_run_costs_and_shows_it_before_start() {
+    let mut app = sample_app();
+    // Opening a preset's form asks for its cost at once.
+    let asked = press(&mut app, &[KeyCode::Enter]);
+    assert!(
+        matches!(asked.as_slice(), [shearbox_ui::Command::Estimate(_)]),
+        "{asked:?}"
+    );
+    app.apply_telemetry(Telemetry {
+        estimate: Some("about 4 000 particles, Δt 1.27e-7 s, 166 k steps".into()),
+        ..Telemetry::default()
+    });
+    // An edit that leaves the form invalid drops the line (no stale cost beside an error)
+    // and asks nothing; the next valid value asks again, with that value.
+    let asked = press(&mut app, &[KeyCode::Down, KeyCode::Down, KeyCode::Delete]);
+    assert!(asked.is_empty(), "{asked:?}");
+    assert_eq!(app.params.estimate, None);
+    let asked = press(&mut app, &[KeyCode::Char('2')]);
+    let [shearbox_ui::Command::Estimate(req)] = asked.as_slice() else {
+        panic!("{asked:?}")
+    };
+    assert_eq!(req.values.float("normal_stress_mpa"), Some(2.0));
+    app.apply_telemetry(Telemetry {
+        estimate: Some(
+            "about 34 000 particles, Δt 4.44e-8 s, 380 k steps; estimated 1 h 10 min on this machine"
+                .into(),
+        ),
+        ..Telemetry::default()
+    });
+    let screen = text(&render(&app, 100, 30));
+    assert!(
+        screen.contains("Cost about 34 000 particles, Δt 4.44e-8 s, 380 k steps"),
+        "{screen}"
+    );
+    assert_snapshot("params_cost_100x30", &screen);
+}

@@ -23,6 +23,7 @@ use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
 use shearbox_render::ModelFrame;
 use shearbox_ui::{Command, RunStatus, Telemetry};
 
+use super::estimate::Estimator;
 use super::lab::{self, LabNews, LabRun};
 use super::lab_form::{LabKind, LabLaunch, lab_request};
 use super::past::{self, PastRun};
@@ -209,6 +210,7 @@ struct Engine {
     picture_now: bool,
     /// The numbers of the last message, resent when only a notice is new.
     last: Telemetry,
+    estimator: Estimator,
 }
 
 enum Flow {
@@ -247,6 +249,7 @@ impl Engine {
             dirty: false,
             picture_now: false,
             last: Telemetry::default(),
+            estimator: Estimator::new(),
         })
     }
 
@@ -339,6 +342,20 @@ impl Engine {
                 }
             }
             Command::OpenRun(dir) => self.open(&dir),
+            Command::Estimate(request) => {
+                self.dirty = false;
+                let busy = matches!(
+                    self.state,
+                    State::Live(_) | State::Preparing(_) | State::Lab(_)
+                );
+                let t = Telemetry {
+                    estimate: Some(self.estimator.line(&request, &self.pool, busy)),
+                    ..self.last.clone()
+                };
+                if self.transmit(t).is_err() {
+                    return Flow::Quit;
+                }
+            }
             Command::RefreshRecentRuns => {
                 self.dirty = false;
                 let t = Telemetry {
@@ -846,6 +863,7 @@ impl Engine {
             particles: None,
             notice: None,
             recent_runs: None,
+            estimate: None,
             ..t.clone()
         };
         self.last_sent = Instant::now();

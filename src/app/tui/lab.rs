@@ -522,6 +522,7 @@ impl LabRun {
             layout: announce.then(|| self.launch.spec.kind().layout()),
             result: self.result.take(),
             recent_runs: None,
+            estimate: None,
             // A lab's peak is its largest sample (the strength of a specimen that fails).
             peak: None,
         }

@@ -41,6 +41,12 @@ impl Widget for &ParamsState {
         Paragraph::new(lines).render(fields_area, buf);
 
         let mut messages: Vec<Line> = Vec::new();
+        if let Some(e) = &self.estimate {
+            messages.push(Line::from(vec![
+                Span::styled("Cost ", Style::default().add_modifier(Modifier::BOLD)),
+                Span::styled(e.clone(), Style::default().fg(Color::Cyan)),
+            ]));
+        }
         let errors = form.errors();
         // The focused field's error first (it is the one being typed), then the others.
         let mut ordered: Vec<_> = errors.iter().filter(|(i, _)| *i == form.focus).collect();

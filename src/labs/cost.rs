@@ -1,0 +1,278 @@
+//! What a direct shear test will cost before it runs: particles, time step, steps of each
+//! phase, and (with a rate measured on this machine) wall time. The same model gives the
+//! ETA while it runs, each phase from its own remaining work, re-based on what the run has
+//! measured so far (its real time step once the specimen exists, its real rate).
+//!
+//! How each number is estimated (docs/cost.md has the measurements behind the constants):
+//! - particles: the specimen's area at its porosity over the mean disk area, as genesis
+//!   fills it (`genesis::particle_count`; within a few per cent of every run measured);
+//! - time step: explicit central differences are stable to Δt ∝ R_min √(ρ / k), and with
+//!   the 2D springs of this engine k does not depend on R (k_n = 2tE_c for balls, k̄_n·A ∝
+//!   Ē_c for bonds): Δt = K · safety · R_min √(ρ / (E_c + λ̄Ē_c)), with K fitted to the
+//!   engine's own critical step on bonded Hawkesbury specimens at three particle sizes;
+//! - shear: exact, the distance over the velocity plus half the velocity ramp;
+//! - consolidation: the servo's settling time, a model time of about 2.5 ms measured
+//!   over the presets (0.6–3.3 ms), so the least certain phase;
+//! - genesis: about 63 000 · (0.8 mm / D_min)^0.6 steps of every particle (two-block
+//!   genesis runs twice as many steps on half the particles each), fitted to runs at
+//!   draft and standard size;
+//! - wall time: each phase's particle-steps over its rate, a measured share of the rate
+//!   of a dense packing stepped for 0.3 s just before (`packing_rate`).
+
+use std::time::Instant;
+
+use super::direct_shear::{DirectShear, MAX_RAMP_SHEAR_M, Phase, SHEAR_RAMP_S, ShearSpec};
+use crate::TimeStep;
+use crate::material::BondModel;
+
+/// K of the time-step model (dimensionless): the engine's critical step on bonded
+/// Hawkesbury specimens is 0.626 R_min √(ρ / (E_c + λ̄Ē_c)) (4.44·10⁻⁸ s at D_min 0.28 mm,
+/// 1.26·10⁻⁷ s at 0.8 mm, safety 0.8).
+const TIMESTEP_K: f64 = 0.626;
+
+/// Model time of the servo's consolidation (s).
+const CONSOLIDATION_S: f64 = 2.5e-3;
+
+/// Genesis steps of every particle at D_min = 0.8 mm, and how they grow with refinement.
+const GENESIS_STEPS_DRAFT: f64 = 63_000.0;
+const GENESIS_GROWTH: f64 = 0.6;
+
+/// One phase's work.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PhaseCost {
+    pub steps: f64,
+    /// Steps × particles stepped: what wall time is proportional to.
+    pub particle_steps: f64,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RunCost {
+    pub particles: usize,
+    pub timestep_s: f64,
+    pub genesis: PhaseCost,
+    pub consolidation: PhaseCost,
+    pub shear: PhaseCost,
+}
+
+impl RunCost {
+    pub fn estimate(spec: &ShearSpec) -> RunCost {
+        let s = &spec.specimen;
+        let particles = crate::genesis::particle_count(
+            s.length_mm * s.height_mm * 1e-6,
+            s.porosity,
+            s.dmin_mm * 1e-3,
+            s.dmax_mm * 1e-3,
+        );
+        let timestep_s = match spec.timestep {
+            TimeStep::Fixed(dt) => dt,
+            TimeStep::Auto { safety } => safety * critical_timestep(spec),
+            TimeStep::AtMost(dt) => dt.min(0.8 * critical_timestep(spec)),
+        };
+        RunCost::with_timestep(spec, particles, timestep_s)
+    }
+
+    /// The same model on a known particle count and time step (a built specimen's).
+    pub fn with_timestep(spec: &ShearSpec, particles: usize, timestep_s: f64) -> RunCost {
+        let n = particles as f64;
+        let phase = |steps: f64| PhaseCost {
+            steps,
+            particle_steps: steps * n,
+        };
+        let refinement = (0.8 / spec.specimen.dmin_mm).max(0.0);
+        RunCost {
+            particles,
+            timestep_s,
+            genesis: phase(GENESIS_STEPS_DRAFT * refinement.powf(GENESIS_GROWTH)),
+            consolidation: phase(
+                (CONSOLIDATION_S / timestep_s).min(spec.consolidation_max_steps as f64),
+            ),
+            shear: phase(shear_time_s(spec) / timestep_s),
+        }
+    }
+
+    pub fn steps(&self) -> f64 {
+        self.genesis.steps + self.consolidation.steps + self.shear.steps
+    }
+
+    pub fn particle_steps(&self) -> f64 {
+        self.genesis.particle_steps + self.consolidation.particle_steps + self.shear.particle_steps
+    }
+
+    /// Wall time when a dense packing steps at `packing_rate` particle-steps per second
+    /// (`packing_rate()`), each phase at its own share of that rate.
+    pub fn wall_seconds(&self, packing_rate: f64) -> f64 {
+        let r = packing_rate.max(1.0);
+        self.genesis.particle_steps / (GENESIS_OVER_PACKING * r)
+            + (self.consolidation.particle_steps + self.shear.particle_steps)
+                / (BONDED_OVER_PACKING * r)
+    }
+
+    /// One line for a terminal: "about 34 000 particles, Δt 4.4e-8 s, 574 k steps;
+    /// estimate 1 h 10 min on this machine".
+    /// `packing_rate` as `wall_seconds` takes it.
+    pub fn describe(&self, packing_rate: Option<f64>) -> String {
+        let mut s = format!(
+            "about {} particles, Δt {:.2e} s, {} steps (genesis {}, consolidation {}, shear {})",
+            thousands(self.particles as f64),
+            self.timestep_s,
+            thousands(self.steps()),
+            thousands(self.genesis.steps),
+            thousands(self.consolidation.steps),
+            thousands(self.shear.steps),
+        );
+        if let Some(r) = packing_rate {
+            s.push_str(&format!(
+                "; estimated {} on this machine (from {:.1} M particle-steps/s measured now; an estimate, the consolidation's length least of all)",
+                duration(self.wall_seconds(r)),
+                r / 1e6
+            ));
+        }
+        s
+    }
+}
+
+/// Steps still to run in a test under way, each phase from its own model: consolidation
+/// by its estimate (never less than a tenth of it while the servo is still settling, so a
+/// long consolidation does not read as finished), the shear exactly.
+pub fn remaining_steps(test: &DirectShear, cost: &RunCost) -> f64 {
+    match test.phase {
+        Phase::Consolidating => {
+            let c = cost.consolidation.steps;
+            (c - test.consolidation_steps() as f64).max(0.1 * c) + cost.shear.steps
+        }
+        Phase::Shearing => test.shear_steps_left().unwrap_or(0.0),
+        Phase::Finished => 0.0,
+    }
+}
+
+/// Seconds the shear takes at the scene's velocity, with its ramp.
+pub fn shear_time_s(spec: &ShearSpec) -> f64 {
+    let v = spec.shear_velocity_m_s.max(1e-12);
+    let ramp = if 0.5 * v * SHEAR_RAMP_S > MAX_RAMP_SHEAR_M {
+        2.0 * MAX_RAMP_SHEAR_M / v
+    } else {
+        SHEAR_RAMP_S
+    };
+    // Over the ramp the box covers half of what it would at full speed.
+    spec.max_shear_mm * 1e-3 / v + 0.5 * ramp
+}
+
+/// The model's critical step (s) for the specimen's smallest disk.
+pub fn critical_timestep(spec: &ShearSpec) -> f64 {
+    let m = &spec.specimen.material;
+    let bond = match &m.bond {
+        BondModel::Parallel {
+            modulus_gpa,
+            radius_multiplier,
+            ..
+        } => modulus_gpa * radius_multiplier,
+        BondModel::Contact { .. } | BondModel::None => 0.0,
+    };
+    let modulus_pa = (m.ball_modulus_gpa + bond) * 1e9;
+    let r_min = 0.5 * spec.specimen.dmin_mm * 1e-3;
+    TIMESTEP_K * r_min * (m.density_kg_m3 / modulus_pa).sqrt()
+}
+
+/// Each phase's particle-step rate over a dense unbonded packing's, same engine, machine
+/// and moment (`shearbox bench --what cost`, docs/cost.md): the genesis steps unbonded
+/// disks as the packing does; the bonded specimen pays for its bonds and smooth joints.
+pub const GENESIS_OVER_PACKING: f64 = 1.0;
+pub const BONDED_OVER_PACKING: f64 = 0.64;
+
+/// Particle-steps per second of a dense unbonded packing of 4000 disks.
+pub fn packing_rate(budget_s: f64) -> f64 {
+    let n = 4000;
+    let mut sim = crate::bench::dense_packing(n, 1);
+    let _ = sim.run(20);
+    let t0 = Instant::now();
+    let mut steps = 0u64;
+    while t0.elapsed().as_secs_f64() < budget_s || steps < 20 {
+        if sim.run(20).is_err() {
+            break;
+        }
+        steps += 20;
+    }
+    let secs = t0.elapsed().as_secs_f64().max(1e-9);
+    steps as f64 * n as f64 / secs
+}
+
+/// 34 453 → "34 000"; 574 213 → "574 k"; 1.2e6 → "1.2 M".
+pub fn thousands(x: f64) -> String {
+    if x >= 1e6 {
+        format!("{:.1} M", x / 1e6)
+    } else if x >= 1e5 {
+        format!("{:.0} k", x / 1e3)
+    } else if x >= 1e3 {
+        format!("{:.0} 000", (x / 1e3).round())
+    } else {
+        format!("{x:.0}")
+    }
+}
+
+/// 75 → "1 min 15 s"; 4000 → "1 h 07 min".
+pub fn duration(s: f64) -> String {
+    let t = s.max(0.0).round() as u64;
+    if t < 60 {
+        format!("{t} s")
+    } else if t < 3600 {
+        format!("{} min {:02} s", t / 60, t % 60)
+    } else {
+        let m = (t + 30) / 60;
+        format!("{} h {:02} min", m / 60, m % 60)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Quality, presets};
+
+    fn spec(preset: &str, quality: Quality, max_shear_mm: f64) -> ShearSpec {
+        let mut s = presets::preset(preset).unwrap();
+        s.quality = quality;
+        s.test.max_shear_mm = max_shear_mm;
+        s.resolve(preset).unwrap()
+    }
+
+    #[test]
+    fn the_model_meets_the_runs_it_was_fitted_to() {
+        // Fig. 9 at standard (`shearbox run planar-smooth-joint --quality standard --seed 3
+        // --max-shear-mm 1.6`, docs/cost.md): 34 453 particles, Δt 4.4375e-8 s, 118 301
+        // genesis, 74 401 consolidation and 191 552 shear steps.
+        let c = RunCost::estimate(&spec("planar-smooth-joint", Quality::Standard, 1.6));
+        // Genesis fills the area at its porosity, less the floaters it removes: 1%.
+        assert!((c.particles as f64 / 34_453.0 - 1.0).abs() < 0.01, "{c:?}");
+        // The engine's step is set by the stiffest neighbourhood of the smallest disk, a
+        // matter of its packing: 2% here, and 10% over the seeds and sizes measured.
+        assert!((c.timestep_s / 4.4375e-8 - 1.0).abs() < 0.02, "{c:?}");
+        // The shear is exact but for the step's drift as contacts change: 1%.
+        assert!((c.shear.steps / 191_552.0 - 1.0).abs() < 0.01, "{c:?}");
+        // Genesis and consolidation are the fitted, uncertain phases: a factor of 1.5.
+        let within = |est: f64, real: f64| (est / real).max(real / est) < 1.5;
+        assert!(within(c.genesis.steps, 118_301.0), "{c:?}");
+        assert!(within(c.consolidation.steps, 74_401.0), "{c:?}");
+        // The README's main job at draft (4 222 disks, Δt 1.26e-7 s).
+        let d = RunCost::estimate(&spec("default", Quality::Draft, 2.5));
+        assert!((d.timestep_s / 1.26e-7 - 1.0).abs() < 0.03, "{d:?}");
+        assert!((d.particles as f64 / 4_222.0 - 1.0).abs() < 0.02, "{d:?}");
+    }
+
+    #[test]
+    fn the_shear_takes_its_distance_over_its_velocity_plus_half_its_ramp() {
+        let s = spec("planar-genesis", Quality::Draft, 2.0);
+        let expected = 2.0e-3 / s.shear_velocity_m_s
+            + 0.5 * SHEAR_RAMP_S.min(2.0 * MAX_RAMP_SHEAR_M / s.shear_velocity_m_s);
+        assert!((shear_time_s(&s) - expected).abs() < 1e-15);
+    }
+
+    #[test]
+    fn durations_and_counts_read_as_a_person_writes_them() {
+        assert_eq!(duration(42.4), "42 s");
+        assert_eq!(duration(75.0), "1 min 15 s");
+        assert_eq!(duration(119.6), "2 min 00 s");
+        assert_eq!(duration(4000.0), "1 h 07 min");
+        assert_eq!(thousands(34_453.0), "34 000");
+        assert_eq!(thousands(574_213.0), "574 k");
+        assert_eq!(thousands(1_234_567.0), "1.2 M");
+    }
+}
