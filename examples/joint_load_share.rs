@@ -3,8 +3,9 @@
 //! the blocks, with the particles that have lost every bond. The measurement behind
 //! docs/studies/fig9.md (the study's Fig. 9: interlocking past Dmin in method 2).
 //!
-//! `cargo run --release --example joint_load_share -- PRESET QUALITY SEED MAX_SHEAR_MM EVERY_MM [DIR]`
-//! (defaults: planar-smooth-joint draft 3 1.6 0.05). With DIR, a checkpoint is kept there
+//! `cargo run --release --example joint_load_share -- PRESET QUALITY SEED MAX_SHEAR_MM EVERY_MM [DIR [SJ_KN]]`
+//! (defaults: planar-smooth-joint draft 3 1.6 0.05); SJ_KN overrides the smooth joint's
+//! normal stiffness (MPa/mm; the study's is 200). With DIR, a checkpoint is kept there
 //! at every line and the same command continues from it (a standard-size run outlasts a
 //! session); the lines are appended to DIR/joint_load.txt.
 
@@ -25,6 +26,9 @@ fn main() {
     scene.seed = arg(2, "3").parse().expect("a seed");
     scene.test.max_shear_mm = arg(3, "1.6").parse().expect("mm");
     let every: f64 = arg(4, "0.05").parse().expect("mm");
+    if let Some(kn) = a.get(6) {
+        scene.joint.sj_normal_stiffness_mpa_per_mm = kn.parse().expect("MPa/mm");
+    }
     let spec = scene.resolve(&preset).expect("the scene resolves");
     let (l_m, t_m) = (spec.specimen.length_mm * 1e-3, 1.0);
     let dir = a.get(5).map(std::path::PathBuf::from);

@@ -123,30 +123,29 @@ fn bad_input_exits_nonzero_with_one_line_naming_the_field() {
 
 /// A flag that changes σn changes what the run says it is: the header, the scene.toml's
 /// description and the summary state the σn that ran, not the preset's 1 MPa.
-#[test]
-fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
-    let d = temp_dir("caption");
-    let out = d.join("out");
-    let o = Command::new(BIN)
+/// A 24 mm × 14 mm planar genesis test at draft, 0.05 mm of shear, with `extra` flags.
+fn small_planar(extra: &[&str], out: &Path) -> std::process::Output {
+    Command::new(BIN)
+        .args(["run", "planar-genesis", "--batch", "--quality", "draft"])
+        .args(["--max-shear-mm", "0.05"])
         .args([
-            "run",
-            "planar-genesis",
-            "--batch",
-            "--quality",
-            "draft",
-            "--normal-stress",
-            "2",
-            "--max-shear-mm",
-            "0.05",
             "--set",
             "specimen.length_mm=24",
             "--set",
             "specimen.height_mm=14",
-            "--out",
         ])
-        .arg(&out)
+        .args(extra)
+        .arg("--out")
+        .arg(out)
         .output()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
+    let d = temp_dir("caption");
+    let out = d.join("out");
+    let o = small_planar(&["--normal-stress", "2"], &out);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     let header = err.lines().next().unwrap();
@@ -155,6 +154,12 @@ fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
         "{header}"
     );
     assert!(header.contains("draft quality, seed 1"), "{header}");
+    // Before any work, what it will cost (docs/cost.md).
+    let estimate = err.lines().nth(1).unwrap();
+    assert!(
+        estimate.starts_with("  estimate: about") && estimate.contains("on this machine"),
+        "{estimate}"
+    );
     let scene: toml::Value = toml::from_str(&read(&out.join("scene.toml"))).unwrap();
     assert!(
         scene["description"].as_str().unwrap().contains("CNL 2 MPa"),
@@ -163,6 +168,17 @@ fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
     let summary: serde_json::Value =
         serde_json::from_str(&read(&out.join("summary.json"))).unwrap();
     assert_eq!(summary["normal_stress_mpa"], 2.0);
+
+    // --quiet: the result line alone, no header, estimate or progress.
+    let quiet = d.join("quiet");
+    let o = small_planar(&["--quiet"], &quiet);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.lines().all(|l| l.starts_with("warning:")),
+        "only warnings may print: {err}"
+    );
+    assert!(String::from_utf8_lossy(&o.stdout).contains("peak τ"));
 }
 
 /// Ctrl-C during the genesis is acted on within a block of steps, not when the genesis

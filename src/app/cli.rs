@@ -206,12 +206,18 @@ pub struct RunArgs {
     /// files first and run here. Without it such a folder is refused.
     #[arg(long)]
     pub replace: bool,
+    /// Batch: no progress lines, only warnings, errors and the final result line
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct ResumeArgs {
     /// Output folder of the interrupted run (it holds checkpoint.json).
     pub dir: PathBuf,
+    /// No progress lines, only warnings, errors and the final result line
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 #[derive(Args, Debug)]

@@ -82,11 +82,22 @@ pub fn out_dir(args: &RunArgs, scene: &Scene) -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("out").join(&scene.name))
 }
 
+/// `eprintln!` unless `--quiet`.
+macro_rules! say {
+    ($quiet:expr, $($t:tt)*) => {
+        if !$quiet {
+            eprintln!($($t)*);
+        }
+    };
+}
+
 pub fn batch(args: RunArgs) -> Result<()> {
+    let quiet = args.quiet;
     let (scene, spec) = load_scene(&args)?;
     let dir = out_dir(&args, &scene);
     run_folder::claim(&dir, &toml::to_string(&scene)?, args.replace)?;
-    eprintln!(
+    say!(
+        quiet,
         "{}: {} — {} quality, seed {}, σn = {} MPa, up to {} mm of shear → {}",
         scene.name,
         scene.description,
@@ -105,7 +116,7 @@ pub fn batch(args: RunArgs) -> Result<()> {
     // Before any work: what the run will cost, from a rate measured here and now.
     let estimate = RunCost::estimate(&spec);
     let rate = cost::packing_rate(0.3);
-    eprintln!("  estimate: {}", estimate.describe(Some(rate)));
+    say!(quiet, "  estimate: {}", estimate.describe(Some(rate)));
     let t0 = Instant::now();
     let test = DirectShear::prepare(spec);
     if test.is_err() {
@@ -116,26 +127,29 @@ pub fn batch(args: RunArgs) -> Result<()> {
     }
     let test = test?;
     for (k, g) in test.genesis.iter().enumerate() {
-        eprintln!(
+        say!(
+            quiet,
             "  genesis of block {k}: {} particles, porosity {:.3}, {} bonds",
             g.particles,
             g.porosity,
             g.parallel_bonds + g.contact_bonds
         );
         for ph in &g.phases {
-            eprintln!("    {ph}");
+            say!(quiet, "    {ph}");
         }
     }
-    eprintln!(
+    say!(
+        quiet,
         "  specimen ready in {:.0} s: {} particles, Δt = {:.3e} s",
         t0.elapsed().as_secs_f64(),
         test.sim.particles.len(),
         test.sim.dt
     );
-    drive(test, &scene, &dir)
+    drive(test, &scene, &dir, args.quiet)
 }
 
 pub fn resume(args: ResumeArgs) -> Result<()> {
+    let quiet = args.quiet;
     let dir = args.dir;
     // The checkpoint first: it is checked against the scene.toml and the results beside it.
     let (test, notice) = run_folder::read_checkpoint(&dir)?;
@@ -146,13 +160,14 @@ pub fn resume(args: ResumeArgs) -> Result<()> {
     let text = std::fs::read_to_string(&scene_path)
         .with_context(|| format!("cannot read {}", scene_path.display()))?;
     let scene = Scene::parse(&text, &scene_path.display().to_string())?;
-    eprintln!(
+    say!(
+        quiet,
         "{}: resuming at {:.3} mm of shear, step {}",
         scene.name,
         test.shear_disp_mm(),
         test.sim.steps
     );
-    drive(test, &scene, &dir)
+    drive(test, &scene, &dir, args.quiet)
 }
 
 /// A checkpoint file read and checked (format, checksum, every array and range), of
@@ -168,7 +183,7 @@ pub fn write_checkpoint(test: &DirectShear, dir: &Path) -> Result<PathBuf> {
 
 /// Steps the test to the end, printing progress, writing checkpoints and frames as the
 /// scene asks, then the results.
-fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
+fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()> {
     let mut outputs = Outputs::new(scene, dir);
     let every_ckpt = scene.output.checkpoint_every_mm;
     let mut next_ckpt = if every_ckpt > 0.0 {
@@ -212,7 +227,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path) -> Result<()> {
             write_checkpoint(&test, dir)?;
             next_ckpt += every_ckpt;
         }
-        if last_print.elapsed().as_secs_f64() >= 2.0 || phase_changed {
+        if !quiet && (last_print.elapsed().as_secs_f64() >= 2.0 || phase_changed) {
             let rate =
                 (test.sim.steps - last_steps) as f64 / last_t.elapsed().as_secs_f64().max(1e-9);
             let done = test.progress();
@@ -296,6 +311,7 @@ mod tests {
             checkpoint_every: None,
             set: set.iter().map(|s| s.to_string()).collect(),
             replace: false,
+            quiet: false,
         }
     }
 

@@ -14,6 +14,7 @@ mod harness;
 mod lab;
 mod lab_form;
 mod past;
+mod saved;
 mod scene_form;
 mod telemetry;
 

@@ -35,6 +35,9 @@ pub struct BiaxialResult {
     pub particles: usize,
     pub steps: u64,
     pub wall_seconds: f64,
+    /// Simulated time at the end of the test (s); 0 in files written before it was kept.
+    #[serde(default)]
+    pub sim_time_s: f64,
     pub records: Vec<BiaxialRecord>,
 }
 
@@ -148,6 +151,7 @@ pub fn run(spec: &BiaxialSpec, obs: &mut dyn Observer) -> Result<BiaxialResult, 
         particles: sim.particles.len(),
         steps: sim.steps,
         wall_seconds: t0.elapsed().as_secs_f64(),
+        sim_time_s: sim.time,
         records,
     })
 }

@@ -56,6 +56,9 @@ pub struct BrazilianResult {
     pub particles: usize,
     pub steps: u64,
     pub wall_seconds: f64,
+    /// Simulated time at the end of the test (s); 0 in files written before it was kept.
+    #[serde(default)]
+    pub sim_time_s: f64,
     pub genesis: GenesisReport,
     pub records: Vec<BrazilianRecord>,
 }
@@ -153,6 +156,7 @@ pub fn run(spec: &BrazilianSpec, obs: &mut dyn Observer) -> Result<BrazilianResu
         particles: sim.particles.len(),
         steps: sim.steps,
         wall_seconds: t0.elapsed().as_secs_f64(),
+        sim_time_s: sim.time,
         genesis,
         records,
     })

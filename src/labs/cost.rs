@@ -56,13 +56,7 @@ pub struct RunCost {
 
 impl RunCost {
     pub fn estimate(spec: &ShearSpec) -> RunCost {
-        let s = &spec.specimen;
-        let particles = crate::genesis::particle_count(
-            s.length_mm * s.height_mm * 1e-6,
-            s.porosity,
-            s.dmin_mm * 1e-3,
-            s.dmax_mm * 1e-3,
-        );
+        let particles = particles(&spec.specimen);
         let timestep_s = match spec.timestep {
             TimeStep::Fixed(dt) => dt,
             TimeStep::Auto { safety } => safety * critical_timestep(spec),
@@ -143,6 +137,16 @@ pub fn remaining_steps(test: &DirectShear, cost: &RunCost) -> f64 {
         Phase::Shearing => test.shear_steps_left().unwrap_or(0.0),
         Phase::Finished => 0.0,
     }
+}
+
+/// The disks a specimen's genesis will make: its area at its porosity over the mean disk.
+pub fn particles(s: &crate::specimens::SpecimenSpec) -> usize {
+    crate::genesis::particle_count(
+        s.length_mm * s.height_mm * 1e-6,
+        s.porosity,
+        s.dmin_mm * 1e-3,
+        s.dmax_mm * 1e-3,
+    )
 }
 
 /// Seconds the shear takes at the scene's velocity, with its ramp.
@@ -251,10 +255,20 @@ mod tests {
         let within = |est: f64, real: f64| (est / real).max(real / est) < 1.5;
         assert!(within(c.genesis.steps, 118_301.0), "{c:?}");
         assert!(within(c.consolidation.steps, 74_401.0), "{c:?}");
-        // The README's main job at draft (4 222 disks, Δt 1.26e-7 s).
-        let d = RunCost::estimate(&spec("default", Quality::Draft, 2.5));
-        assert!((d.timestep_s / 1.26e-7 - 1.0).abs() < 0.03, "{d:?}");
-        assert!((d.particles as f64 / 4_222.0 - 1.0).abs() < 0.02, "{d:?}");
+        // The README's main job at draft, 1 mm (`shearbox bench --what cost`, 2026-12-18):
+        // 4 222 disks, Δt 1.2609e-7 s, 23 500 consolidation and 19 829 shear steps.
+        let d = RunCost::estimate(&spec("default", Quality::Draft, 1.0));
+        assert!((d.timestep_s / 1.2609e-7 - 1.0).abs() < 0.02, "{d:?}");
+        assert!((d.particles as f64 / 4_222.0 - 1.0).abs() < 0.01, "{d:?}");
+        assert!((d.shear.steps / 19_829.0 - 1.0).abs() < 0.01, "{d:?}");
+        assert!(within(d.consolidation.steps, 23_500.0), "{d:?}");
+        // The ETA at the start of the consolidation (its model plus the exact shear)
+        // against the steps both runs really had left: within the factor of 1.5 asked of
+        // an ETA from its first value (measured 0.91 and 0.93).
+        for (c, real) in [(&c, 74_401.0 + 191_552.0), (&d, 23_500.0 + 19_829.0)] {
+            let first = c.consolidation.steps + c.shear.steps;
+            assert!(within(first, real), "{first} against {real}");
+        }
     }
 
     #[test]

@@ -96,6 +96,9 @@ pub struct UniaxialResult {
     pub particles: usize,
     pub steps: u64,
     pub wall_seconds: f64,
+    /// Simulated time at the end of the test (s); 0 in files written before it was kept.
+    #[serde(default)]
+    pub sim_time_s: f64,
     pub genesis: GenesisReport,
     pub records: Vec<UniaxialRecord>,
 }
@@ -109,6 +112,7 @@ pub fn run(spec: &UniaxialSpec, obs: &mut dyn Observer) -> Result<UniaxialResult
     let mut res = compress(&mut sim, spec, obs)?;
     res.genesis = genesis;
     res.wall_seconds = t0.elapsed().as_secs_f64();
+    res.sim_time_s = sim.time;
     Ok(res)
 }
 
@@ -226,6 +230,7 @@ fn summarise(
         particles,
         steps,
         wall_seconds: 0.0,
+        sim_time_s: 0.0,
         genesis: GenesisReport::default(),
         records,
     }

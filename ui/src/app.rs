@@ -182,6 +182,10 @@ pub struct App {
     pub should_quit: bool,
     /// The telemetry channel closed: the engine thread is gone.
     pub engine_gone: bool,
+    /// The terminal is below the smallest size the screens are laid out for: nothing is
+    /// drawn but that message, so no key but Ctrl-C may act (a space would pause the run
+    /// unseen). The event loop keeps it up to date.
+    pub too_small: bool,
     /// The config's form, for presets without one of their own.
     main_form: FormSpec,
 }
@@ -215,6 +219,7 @@ impl App {
             notice: None,
             should_quit: false,
             engine_gone: false,
+            too_small: false,
             main_form: config.form,
         }
     }

@@ -22,6 +22,9 @@ pub enum Command {
     Resume,
     /// Advance one step; only sent while paused.
     Step,
+    /// Advance to the history's next record (a shear test records every 0.01–0.02 mm of
+    /// shear, far more visible than one step); only sent while paused.
+    StepRecord,
     /// Write a PNG of the particles and the plots now.
     ExportFrame,
     SaveCheckpoint,

@@ -16,7 +16,7 @@ use crate::app::App;
 use crate::command::Command;
 use crate::error::UiError;
 use crate::keys::handle_event;
-use crate::screens::draw;
+use crate::screens::{MIN_HEIGHT, MIN_WIDTH, draw};
 use crate::telemetry::Telemetry;
 
 /// Where input events come from: the real terminal, or a script in tests.
@@ -77,7 +77,11 @@ pub fn run_app_with<B: Backend, E: EventSource>(
     loop {
         if dirty {
             terminal
-                .draw(|frame| draw(app, frame))
+                .draw(|frame| {
+                    let a = frame.area();
+                    app.too_small = a.width < MIN_WIDTH || a.height < MIN_HEIGHT;
+                    draw(app, frame)
+                })
                 .map_err(|e| UiError::Draw(e.to_string()))?;
             dirty = false;
         }

@@ -27,6 +27,10 @@ pub fn handle_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     if key.modifiers.contains(KeyModifiers::CONTROL) && key.code == KeyCode::Char('c') {
         return quit(app);
     }
+    if app.too_small {
+        app.notice = Some("the terminal is too small: enlarge it, or Ctrl-C quits".into());
+        return None;
+    }
     match app.overlay {
         Some(Overlay::Help) => {
             if matches!(
@@ -260,7 +264,7 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
             } else {
                 app.run.status = RunStatus::Paused;
                 app.notice = Some(if single_step {
-                    "paused: s steps once, space resumes".into()
+                    "paused: s steps once, r to the next record, space resumes".into()
                 } else {
                     "paused: space resumes".into()
                 });
@@ -274,6 +278,15 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
                 return Some(Command::Step);
             } else {
                 app.notice = Some("single step works when paused (space)".into());
+            }
+        }
+        KeyCode::Char('r') if live && single_step => {
+            if preparing {
+                app.notice = Some("the specimen is being prepared: nothing to step yet".into());
+            } else if status == RunStatus::Paused {
+                return Some(Command::StepRecord);
+            } else {
+                app.notice = Some("stepping to the next record works when paused (space)".into());
             }
         }
         KeyCode::Char('e') if export => {

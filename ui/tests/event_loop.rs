@@ -92,27 +92,34 @@ fn telemetry_is_drained_and_keys_become_commands() {
     drop(telemetry_tx);
 }
 
-#[test]
-fn a_silent_engine_does_not_block_input() {
-    // The sender stays alive and sends nothing: a blocking receive would hang here.
+/// Runs `steps` on a terminal of `size` with an engine that stays alive and sends nothing;
+/// returns the commands the interface sent.
+fn run_silent(app: &mut shearbox_ui::App, size: (u16, u16), steps: Vec<Step>) -> Vec<Command> {
     let (_telemetry_tx, telemetry_rx) = mpsc::channel();
     let (command_tx, command_rx) = mpsc::channel();
-    let mut app = sample_app();
-    let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
-    let mut script = Script::new(vec![Step::Idle, Step::Idle, press(KeyCode::Char('q'))]);
+    let mut terminal = Terminal::new(TestBackend::new(size.0, size.1)).unwrap();
     run_app_with(
         &mut terminal,
-        &mut app,
+        app,
         &telemetry_rx,
         &command_tx,
         TICK,
-        &mut script,
+        &mut Script::new(steps),
     )
     .unwrap();
-    assert_eq!(
-        command_rx.try_iter().collect::<Vec<_>>(),
-        vec![Command::Quit]
+    command_rx.try_iter().collect()
+}
+
+#[test]
+fn a_silent_engine_does_not_block_input() {
+    // The sender stays alive and sends nothing: a blocking receive would hang here.
+    let mut app = sample_app();
+    let commands = run_silent(
+        &mut app,
+        (80, 24),
+        vec![Step::Idle, Step::Idle, press(KeyCode::Char('q'))],
     );
+    assert_eq!(commands, vec![Command::Quit]);
 }
 
 #[test]
@@ -203,4 +210,26 @@ fn a_closed_command_channel_is_reported_not_fatal() {
     assert_eq!(app.mode, Mode::Run, "StartRun was produced");
     let screen = text(terminal.backend().buffer());
     assert!(screen.contains("the engine is not listening"), "{screen}");
+}
+
+#[test]
+fn keys_do_nothing_behind_the_too_small_screen_but_ctrl_c_quits() {
+    // At 60 × 12 only the "too small" message is drawn: a space must not pause the run
+    // unseen, nor `q` open a confirmation no one can read.
+    let mut app = sample_app();
+    app.show_run("scripted", common::shear_layout());
+    app.run.status = RunStatus::Running;
+    let commands = run_silent(
+        &mut app,
+        (60, 12),
+        vec![
+            Step::Idle,
+            press(KeyCode::Char(' ')),
+            press(KeyCode::Char('q')),
+            press(KeyCode::Char('e')),
+            Step::Input(Event::Key(ctrl_c())),
+        ],
+    );
+    assert_eq!(commands, vec![Command::Quit]);
+    assert_eq!(app.overlay, None);
 }

@@ -286,7 +286,14 @@ fn preparing_app() -> App {
         &mut app,
         &[KeyCode::Enter, KeyCode::BackTab, KeyCode::Enter],
     );
-    assert!(matches!(commands.as_slice(), [Command::StartRun(_)]));
+    // Opening the form asks for its cost first.
+    assert!(
+        matches!(
+            commands.as_slice(),
+            [Command::Estimate(_), Command::StartRun(_)]
+        ),
+        "{commands:?}"
+    );
     assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
     app
 }

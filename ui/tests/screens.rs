@@ -173,6 +173,7 @@ fn help_overlay_lists_the_keys() {
     for needle in [
         "pause / resume",
         "one step (when paused)",
+        "to the next record (when paused)",
         "export PNG frame and plots now",
         "save a checkpoint",
         "quit at once",
@@ -198,7 +199,9 @@ fn quit_asks_for_confirmation_during_a_run() {
         screen.contains(&format!("The run is at 60% (step {step}).")),
         "{screen}"
     );
-    assert!(screen.contains("y quit   n / esc keep running"));
+    // A shear test is saved before the quit, and the dialog says so.
+    assert!(screen.contains("Quitting saves it first"), "{screen}");
+    assert!(screen.contains("y save and quit   n / esc keep running"), "{screen}");
     assert_snapshot("quit_confirm_80x24", &screen);
 }
 

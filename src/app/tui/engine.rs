@@ -27,6 +27,7 @@ use super::estimate::Estimator;
 use super::lab::{self, LabNews, LabRun};
 use super::lab_form::{LabKind, LabLaunch, lab_request};
 use super::past::{self, PastRun};
+use super::saved;
 use super::scene_form::scene_from_request;
 use super::telemetry::Reporter;
 use crate::app::run::write_checkpoint;
@@ -83,6 +84,24 @@ impl Launch {
             t.loading.label(),
             t.normal_stress_mpa
         )
+    }
+}
+
+/// A live run of a built or restored test.
+fn live(test: DirectShear, scene: Scene, dir: PathBuf) -> Live {
+    let next_checkpoint_mm = match scene.output.checkpoint_every_mm {
+        every if every > 0.0 => (test.shear_disp_mm().max(0.0) / every).floor() * every + every,
+        _ => f64::INFINITY,
+    };
+    Live {
+        outputs: Outputs::new(&scene, &dir),
+        reporter: Reporter::new(&test),
+        chunk: FIRST_CHUNK,
+        failed: None,
+        next_checkpoint_mm,
+        test,
+        scene,
+        dir,
     }
 }
 
@@ -211,6 +230,8 @@ struct Engine {
     /// The numbers of the last message, resent when only a notice is new.
     last: Telemetry,
     estimator: Estimator,
+    /// Paused, stepping on until the history holds this many records (`StepRecord`).
+    until_record: Option<usize>,
 }
 
 enum Flow {
@@ -250,13 +271,18 @@ impl Engine {
             picture_now: false,
             last: Telemetry::default(),
             estimator: Estimator::new(),
+            until_record: None,
         })
     }
 
     /// True while there is work to do between commands.
     fn stepping(&self) -> bool {
         match &self.state {
-            State::Live(l) => !self.paused && l.failed.is_none() && l.test.phase != Phase::Finished,
+            State::Live(l) => {
+                (!self.paused || self.until_record.is_some())
+                    && l.failed.is_none()
+                    && l.test.phase != Phase::Finished
+            }
             _ => false,
         }
     }
@@ -310,9 +336,13 @@ impl Engine {
             self.last = Telemetry::default();
         }
         match command {
-            Command::Quit => return Flow::Quit,
+            Command::Quit => {
+                self.save_on_quit();
+                return Flow::Quit;
+            }
             Command::Pause => {
                 self.paused = true;
+                self.until_record = None;
                 self.picture_now = true;
                 if let State::Lab(l) = &self.state {
                     l.set_paused(true);
@@ -320,11 +350,24 @@ impl Engine {
             }
             Command::Resume => {
                 self.paused = false;
+                self.until_record = None;
                 if let State::Lab(l) = &self.state {
                     l.set_paused(false);
                 }
             }
             Command::Step => self.single_step(),
+            Command::StepRecord => match &self.state {
+                State::Live(l)
+                    if self.paused && l.failed.is_none() && l.test.phase != Phase::Finished =>
+                {
+                    self.until_record = Some(l.test.history.len() + 1);
+                }
+                State::Live(_) => {
+                    self.notice =
+                        Some("stepping to the next record works when paused (space)".into())
+                }
+                _ => self.notice = Some("no shear test in progress to step".into()),
+            },
             Command::ExportFrame => self.export(),
             Command::SaveCheckpoint => self.checkpoint(),
             Command::StartRun(request) => {
@@ -444,6 +487,9 @@ impl Engine {
                 shearbox::run_folder::claim_fresh(&launch.dir, &text).map_err(|e| e.to_string())
             });
         let mut launch = launch;
+        // One header whichever way the run was started (the form's own title lacks the
+        // quality): the engine's, from the resolved scene, on every message.
+        self.last.title = Some(launch.title());
         match claimed {
             Ok(dir) => launch.dir = dir,
             Err(e) => {
@@ -451,13 +497,7 @@ impl Engine {
                 return;
             }
         }
-        let sp = &spec.specimen;
-        let particles = shearbox::genesis::particle_count(
-            sp.length_mm * sp.height_mm * 1e-6,
-            sp.porosity,
-            sp.dmin_mm * 1e-3,
-            sp.dmax_mm * 1e-3,
-        );
+        let particles = shearbox::labs::cost::particles(&spec.specimen);
         let (tx, result) = mpsc::channel();
         let pool = self.pool.clone();
         let started = thread::Builder::new()
@@ -510,22 +550,20 @@ impl Engine {
                     test.spec.normal_stress_mpa
                 ));
                 let Launch { scene, dir, .. } = p.launch;
-                State::Live(Box::new(Live {
-                    outputs: Outputs::new(&scene, &dir),
-                    reporter: Reporter::new(&test),
-                    chunk: FIRST_CHUNK,
-                    failed: None,
-                    next_checkpoint_mm: match scene.output.checkpoint_every_mm {
-                        every if every > 0.0 => every,
-                        _ => f64::INFINITY,
-                    },
-                    test,
-                    scene,
-                    dir,
-                }))
+                State::Live(Box::new(live(test, scene, dir)))
             }
             Err(why) => State::Failed(why),
         };
+    }
+
+    /// On quit, a shear test still under way is saved (checkpoint and results so far), so
+    /// quitting never loses it: the home screen continues it.
+    fn save_on_quit(&mut self) {
+        if let State::Live(l) = &mut self.state
+            && l.failed.is_none()
+        {
+            let _ = saved::save_unfinished(&l.test, &mut l.outputs, &l.dir);
+        }
     }
 
     fn poll_exports(&mut self) {
@@ -542,11 +580,25 @@ impl Engine {
         let State::Live(live) = &mut self.state else {
             return;
         };
-        let chunk = live.chunk;
+        // Towards a record, small chunks: it stops just past the record, not a chunk later.
+        let chunk = if self.until_record.is_some() {
+            live.chunk.min(200)
+        } else {
+            live.chunk
+        };
         let steps = self.step_live(chunk);
         let State::Live(live) = &mut self.state else {
             return;
         };
+        if let Some(n) = self.until_record
+            && (live.test.history.len() >= n
+                || live.failed.is_some()
+                || live.test.phase == Phase::Finished)
+        {
+            self.until_record = None;
+            self.picture_now = true;
+            self.dirty = true;
+        }
         if let Some((done, spent)) = steps
             && done > 0
         {
@@ -568,9 +620,6 @@ impl Engine {
         let test = &mut live.test;
         let result = self.pool.install(|| test.advance(max_steps));
         let spent = t0.elapsed();
-        live.reporter
-            .pace
-            .stepped(spent, live.test.phase, live.test.progress());
         let result = result.map_err(|e| e.to_string()).and_then(|phase| {
             live.outputs
                 .observe(&live.test)
@@ -756,6 +805,25 @@ impl Engine {
                 }
                 Err(why) => self.state = State::Failed(why),
             }
+            return;
+        }
+        // A run saved on quit (or interrupted in batch) continues, paused at its checkpoint.
+        if let Some((test, scene)) = saved::interrupted(dir) {
+            let launch = Launch::new(scene, "the run folder", dir.to_path_buf());
+            self.last.title = Some(launch.title());
+            self.last.layout = Some(shearbox_ui::RunLayout::direct_shear(
+                launch.scene.test.max_shear_mm,
+            ));
+            self.notice = Some(format!(
+                "{}: continues from its checkpoint at {:.3} mm of shear (step {}); space runs it",
+                dir.display(),
+                test.shear_disp_mm().max(0.0),
+                test.sim.steps
+            ));
+            self.paused = true;
+            self.picture_now = true;
+            let Launch { scene, dir, .. } = launch;
+            self.state = State::Live(Box::new(live(test, scene, dir)));
             return;
         }
         match PastRun::read(dir) {
@@ -1059,11 +1127,77 @@ mod tests {
         let test = crate::app::run::read_checkpoint(&dir.join("checkpoint.json")).unwrap();
         assert_eq!(test.sim.steps, two.step);
 
+        // r: on to the history's next record, then still paused, and still.
+        let records = h.view.history.len();
+        h.send(Command::StepRecord);
+        let at = h.until("the next record", |t| {
+            t.history_start + t.history.len() > records
+        });
+        // The message that brings the record is the last: the engine stopped there.
+        assert_eq!(at.status, RunStatus::Paused);
+        thread::sleep(Duration::from_millis(100));
+        while let Ok(t) = h.telemetry.try_recv() {
+            assert_eq!(t.step, at.step, "it stopped at the record");
+        }
+        // One record more (two at most: it stops within 200 steps of the record).
+        let more = h.view.history.len() - records;
+        assert!((1..=2).contains(&more), "{more} records more");
+
         h.send(Command::Resume);
         h.until("running again", |t| {
             t.status == RunStatus::Running && t.step > two.step
         });
         h.quit();
+    }
+
+    #[test]
+    fn quitting_saves_an_unfinished_run_and_opening_its_folder_continues_it() {
+        let root = temp_dir("save-on-quit");
+        let dir = root.join("tiny");
+        let mut h = Harness::start_in(
+            Some(Launch::new(tiny_scene(0.6), "tiny", dir.clone())),
+            root.clone(),
+        );
+        h.until("shearing", |t| {
+            t.status == RunStatus::Running && t.history_start + t.history.len() > 2
+        });
+        // Paused first, so the run is surely unfinished when the quit arrives.
+        h.send(Command::Pause);
+        let paused = h.until("the pause", |t| t.status == RunStatus::Paused);
+        h.quit();
+        // Saved as batch saves on Ctrl-C: the checkpoint, the results so far.
+        let saved = crate::app::run::read_checkpoint(&dir.join("checkpoint.json")).unwrap();
+        assert_eq!(saved.sim.steps, paused.step);
+        let summary = |d: &Path| -> serde_json::Value {
+            serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap()
+        };
+        assert_eq!(summary(&dir)["finished"], false);
+        // The home screen's list says it continues.
+        let runs = past::recent_runs(&root);
+        let listed = runs.iter().find(|r| r.out_dir == dir).expect("listed");
+        assert!(
+            listed.date.contains("interrupted: enter continues"),
+            "{listed:?}"
+        );
+
+        // Opened again: paused at its checkpoint, with its whole history, then to the end.
+        let mut h = Harness::start_in(None, root.clone());
+        h.send(Command::OpenRun(dir.clone()));
+        let t = h.until("the resumed run", |t| {
+            t.status == RunStatus::Paused && t.history_start == 0 && !t.history.is_empty()
+        });
+        assert_eq!(t.history.len(), saved.history.len());
+        assert_eq!(t.step, saved.sim.steps);
+        assert!(
+            noticed(&h, "continues from its checkpoint"),
+            "{:?}",
+            h.notices
+        );
+        h.send(Command::Resume);
+        h.until("the end", |t| t.status == RunStatus::Finished);
+        assert_eq!(summary(&dir)["finished"], true);
+        h.quit();
+        let _ = std::fs::remove_dir_all(&root);
     }
 
     #[test]

@@ -63,6 +63,15 @@ impl LabOutcome {
     }
 
     /// (tensile, shear) cracks of the loading, and the steps.
+    /// Simulated time at the end (s).
+    fn sim_time_s(&self) -> f64 {
+        match self {
+            LabOutcome::Uniaxial(r) => r.sim_time_s,
+            LabOutcome::Brazilian(r) => r.sim_time_s,
+            LabOutcome::Biaxial(r) => r.sim_time_s,
+        }
+    }
+
     fn counts(&self) -> (u64, u64, u64) {
         match self {
             LabOutcome::Uniaxial(r) => (r.cracks_tensile, r.cracks_shear, r.steps),
@@ -489,13 +498,14 @@ impl LabRun {
         let history_start = self.sent;
         let history = self.history[self.sent..].to_vec();
         self.sent = self.history.len();
-        let (mut tensile, mut shear, mut step, time) =
+        let (mut tensile, mut shear, mut step, mut time) =
             self.last.as_ref().map_or((0, 0, 0, 0.0), |r| {
                 (r.cracks_tensile, r.cracks_shear, r.step, r.time_s)
             });
         let finished = matches!(self.outcome, Some(Ok(_)));
         if let Some(Ok(outcome)) = &self.outcome {
             (tensile, shear, step) = outcome.counts();
+            time = outcome.sim_time_s();
         }
         let announce = std::mem::take(&mut self.announce);
         Telemetry {
@@ -660,6 +670,7 @@ pub fn past_telemetry(dir: &Path, outcome: &LabOutcome) -> Telemetry {
         tensile_cracks: tensile,
         shear_cracks: shear,
         step: steps,
+        sim_time_s: outcome.sim_time_s(),
         progress: 1.0,
         status: RunStatus::Finished,
         layout: Some(RunLayout {
@@ -784,6 +795,13 @@ mod tests {
         assert_eq!(t.layout.as_ref().unwrap().chart.x_title, "axial strain (%)");
         assert_eq!(t.result.unwrap()[0].value, result[0].value);
         assert_eq!(t.status, RunStatus::Finished);
+        // The simulated time it ended at, not 0.
+        assert!(
+            t.sim_time_s > 0.0 && t.sim_time_s == last.sim_time_s,
+            "{} against {}",
+            t.sim_time_s,
+            last.sim_time_s
+        );
         h.quit();
     }
 

@@ -102,7 +102,12 @@ pub fn recent_runs(root: &Path) -> Vec<RecentRun> {
             let lab = super::lab::kind_of_summary(&summary).is_some();
             let finished = summary.get("finished").and_then(|f| f.as_bool());
             if !lab && finished != Some(true) {
-                date.push_str(" (partial)");
+                // Saved on quit or interrupted with a checkpoint: enter continues it.
+                date.push_str(if dir.join(shearbox::run_folder::CHECKPOINT).exists() {
+                    " (interrupted: enter continues)"
+                } else {
+                    " (partial)"
+                });
             }
             Some((
                 modified,

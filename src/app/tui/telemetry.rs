@@ -7,6 +7,7 @@
 
 use std::time::{Duration, Instant};
 
+use shearbox::labs::cost::{self, RunCost};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
 use shearbox::specimens::UPPER;
 use shearbox::state::{Crack, CrackKind};
@@ -213,15 +214,12 @@ pub fn energy_balance(e: &EnergyLedger) -> Option<EnergyBalance> {
     })
 }
 
-/// Steps per second over the last second or so, and the time left from the pace of
-/// shearing so far (consolidation ends when the sample settles, so it has no ETA).
+/// Steps per second over the last second or so (the ETA divides the cost model's
+/// remaining steps by it: `Reporter`).
 #[derive(Debug, Clone)]
 pub struct Pace {
     window_start: (Instant, u64),
     rate: f64,
-    /// Wall time spent in `advance` while shearing, and the progress when shearing began.
-    shearing_s: f64,
-    shear_start_progress: Option<f64>,
 }
 
 impl Pace {
@@ -229,16 +227,6 @@ impl Pace {
         Pace {
             window_start: (Instant::now(), steps),
             rate: 0.0,
-            shearing_s: 0.0,
-            shear_start_progress: None,
-        }
-    }
-
-    /// Counts one `advance` call that took `spent` and left the test in `phase`.
-    pub fn stepped(&mut self, spent: Duration, phase: Phase, progress: f64) {
-        if phase == Phase::Shearing || phase == Phase::Finished {
-            self.shear_start_progress.get_or_insert(progress);
-            self.shearing_s += spent.as_secs_f64();
         }
     }
 
@@ -257,12 +245,6 @@ impl Pace {
         }
         self.rate
     }
-
-    pub fn eta_s(&self, progress: f64) -> Option<f64> {
-        let p0 = self.shear_start_progress?;
-        let done = progress - p0;
-        (done > 1e-3 && self.shearing_s > 0.0).then(|| self.shearing_s * (1.0 - progress) / done)
-    }
 }
 
 /// Builds the messages of one live run.
@@ -271,6 +253,10 @@ pub struct Reporter {
     pub cursor: HistoryCursor,
     pub pace: Pace,
     last_picture: Option<Instant>,
+    /// The run's cost model on its built specimen: the ETA is each phase's remaining
+    /// steps (`labs::cost::remaining_steps`) at the last measured step rate.
+    cost: RunCost,
+    last_rate: f64,
 }
 
 impl Reporter {
@@ -279,6 +265,8 @@ impl Reporter {
             cursor: HistoryCursor::default(),
             pace: Pace::new(test.sim.steps),
             last_picture: None,
+            cost: RunCost::with_timestep(&test.spec, test.sim.particles.len(), test.sim.dt),
+            last_rate: 0.0,
         }
     }
 
@@ -301,19 +289,24 @@ impl Reporter {
         let last = test.history.last();
         let progress = test.progress();
         let running = status == RunStatus::Running;
+        let rate = self.pace.rate(test.sim.steps, running);
+        if rate > 0.0 {
+            self.last_rate = rate;
+        }
         Telemetry {
             history_start,
             history,
             tensile_cracks: last.map_or(0, |r| r.cracks_tensile),
             shear_cracks: last.map_or(0, |r| r.cracks_shear),
-            steps_per_second: self.pace.rate(test.sim.steps, running),
+            steps_per_second: rate,
             sim_time_s: test.sim.time,
             step: test.sim.steps,
             progress,
             eta_s: if test.phase == Phase::Finished {
                 Some(0.0)
             } else {
-                self.pace.eta_s(progress)
+                (self.last_rate > 0.0)
+                    .then(|| cost::remaining_steps(test, &self.cost) / self.last_rate)
             },
             energy: energy_balance(&test.sim.energy),
             particles,
@@ -554,16 +547,5 @@ mod tests {
         let b = energy_balance(&e).unwrap();
         assert_eq!(b.boundary_work_j, 2.0);
         assert!(b.relative_error.abs() < 1e-12);
-    }
-
-    #[test]
-    fn eta_comes_from_the_pace_of_shearing() {
-        let mut pace = Pace::new(0);
-        pace.stepped(Duration::from_secs(10), Phase::Consolidating, 0.05);
-        assert_eq!(pace.eta_s(0.05), None, "no ETA while consolidating");
-        pace.stepped(Duration::from_secs(10), Phase::Shearing, 0.05);
-        // 10 s of shearing took it from 5% to 50% (set at the first shearing call: 5%).
-        let eta = pace.eta_s(0.5).unwrap();
-        assert!((eta - 10.0 * 0.5 / 0.45).abs() < 1e-9, "{eta}");
     }
 }

@@ -29,6 +29,7 @@ const PARAMS: &[(&str, &str)] = &[
 const RUN: &[(&str, &str)] = &[
     ("space", "pause / resume"),
     ("s / n", "one step (when paused)"),
+    ("r", "to the next record (when paused)"),
     ("e", "export PNG frame and plots now"),
     ("c", "save a checkpoint"),
     ("esc", "back to home once the run is over"),
@@ -39,7 +40,7 @@ fn run_keys(layout: &RunLayout) -> Vec<(&'static str, &'static str)> {
     RUN.iter()
         .copied()
         .filter(|(k, _)| match *k {
-            "s / n" => layout.single_step,
+            "s / n" | "r" => layout.single_step,
             "e" => layout.export,
             "c" => layout.checkpoints,
             _ => true,

@@ -22,12 +22,12 @@ pub(super) fn render(run: &RunView, area: Rect, buf: &mut Buffer) {
     } else {
         (
             format!(
-                "The run is at {:.0}% (step {}). Quitting stops it and loses what is not saved.",
+                "The run is at {:.0}% (step {}).",
                 run.progress * 100.0,
                 run.step
             ),
             if run.layout.checkpoints {
-                "To keep it: n, then c saves a checkpoint."
+                "Quitting saves it first (a checkpoint and the results so far): the home screen's recent runs continue it."
             } else {
                 "To keep it: n, and let it finish."
             },
@@ -39,7 +39,11 @@ pub(super) fn render(run: &RunView, area: Rect, buf: &mut Buffer) {
         Line::raw(""),
         Line::from(vec![
             Span::styled("y", key),
-            Span::raw(" quit   "),
+            Span::raw(if run.layout.checkpoints && !run.status.is_preparing() {
+                " save and quit   "
+            } else {
+                " quit   "
+            }),
             Span::styled("n", key),
             Span::raw(" / esc keep running"),
         ]),
