@@ -201,7 +201,10 @@ fn quit_asks_for_confirmation_during_a_run() {
     );
     // A shear test is saved before the quit, and the dialog says so.
     assert!(screen.contains("Quitting saves it first"), "{screen}");
-    assert!(screen.contains("y save and quit   n / esc keep running"), "{screen}");
+    assert!(
+        screen.contains("y save and quit   n / esc keep running"),
+        "{screen}"
+    );
     assert_snapshot("quit_confirm_80x24", &screen);
 }
 
