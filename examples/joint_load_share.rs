@@ -57,7 +57,7 @@ fn main() {
     let mut next = if fresh {
         0.0
     } else {
-        (test.shear_disp_mm() / every).floor() * every + every
+        shearbox::labs::direct_shear::next_checkpoint_mm(test.shear_disp_mm(), every)
     };
     if !fresh {
         eprintln!("continuing at {:.3} mm", test.shear_disp_mm());

@@ -35,7 +35,7 @@ fn cost() -> Result<()> {
     scene.test.max_shear_mm = 1.0;
     let spec = scene.resolve("default")?;
     let est = RunCost::estimate(&spec);
-    let before = cost::packing_rate(1.0);
+    let before = cost::packing_rate(700);
     let t0 = Instant::now();
     let mut test = DirectShear::prepare(spec)?;
     let genesis_s = t0.elapsed().as_secs_f64();
@@ -55,7 +55,7 @@ fn cost() -> Result<()> {
     while test.advance(2_000)? != Phase::Finished {}
     let shear_s = t2.elapsed().as_secs_f64();
     let shear_steps = (test.sim.steps - s0) as f64;
-    let after = cost::packing_rate(1.0);
+    let after = cost::packing_rate(700);
     let n = test.sim.particles.len() as f64;
     println!("cost: the default scene at draft, 1 mm of shear; estimate against the run");
     println!(

@@ -115,7 +115,7 @@ pub fn batch(args: RunArgs) -> Result<()> {
     }
     // Before any work: what the run will cost, from a rate measured here and now.
     let estimate = RunCost::estimate(&spec);
-    let rate = cost::packing_rate(0.3);
+    let rate = cost::packing_rate(200);
     say!(quiet, "  estimate: {}", estimate.describe(Some(rate)));
     let t0 = Instant::now();
     let test = DirectShear::prepare(spec);

@@ -17,11 +17,9 @@
 //!   genesis runs twice as many steps on half the particles each), fitted to runs at
 //!   draft and standard size;
 //! - wall time: each phase's particle-steps over its rate, a measured share of the rate
-//!   of a dense packing stepped for 0.3 s just before (`packing_rate`).
+//!   of a dense packing stepped 200 times just before (`packing_rate`).
 
-use std::time::Instant;
-
-use super::direct_shear::{DirectShear, MAX_RAMP_SHEAR_M, Phase, SHEAR_RAMP_S, ShearSpec};
+use super::direct_shear::{DirectShear, Phase, ShearSpec, ramp_duration_s};
 use crate::TimeStep;
 use crate::material::BondModel;
 
@@ -152,13 +150,8 @@ pub fn particles(s: &crate::specimens::SpecimenSpec) -> usize {
 /// Seconds the shear takes at the scene's velocity, with its ramp.
 pub fn shear_time_s(spec: &ShearSpec) -> f64 {
     let v = spec.shear_velocity_m_s.max(1e-12);
-    let ramp = if 0.5 * v * SHEAR_RAMP_S > MAX_RAMP_SHEAR_M {
-        2.0 * MAX_RAMP_SHEAR_M / v
-    } else {
-        SHEAR_RAMP_S
-    };
     // Over the ramp the box covers half of what it would at full speed.
-    spec.max_shear_mm * 1e-3 / v + 0.5 * ramp
+    spec.max_shear_mm * 1e-3 / v + 0.5 * ramp_duration_s(v)
 }
 
 /// The model's critical step (s) for the specimen's smallest disk.
@@ -183,21 +176,11 @@ pub fn critical_timestep(spec: &ShearSpec) -> f64 {
 pub const GENESIS_OVER_PACKING: f64 = 1.0;
 pub const BONDED_OVER_PACKING: f64 = 0.64;
 
-/// Particle-steps per second of a dense unbonded packing of 4000 disks.
-pub fn packing_rate(budget_s: f64) -> f64 {
-    let n = 4000;
-    let mut sim = crate::bench::dense_packing(n, 1);
-    let _ = sim.run(20);
-    let t0 = Instant::now();
-    let mut steps = 0u64;
-    while t0.elapsed().as_secs_f64() < budget_s || steps < 20 {
-        if sim.run(20).is_err() {
-            break;
-        }
-        steps += 20;
-    }
-    let secs = t0.elapsed().as_secs_f64().max(1e-9);
-    steps as f64 * n as f64 / secs
+/// Particle-steps per second of a dense unbonded packing of 4000 disks stepped `steps`
+/// times on the current pool's thread count (`bench::engine`; 200 steps take about 0.3 s).
+pub fn packing_rate(steps: u64) -> f64 {
+    let b = crate::bench::engine(4000, rayon::current_num_threads(), steps.max(20));
+    1.0 / b.seconds_per_step_per_particle().max(1e-300)
 }
 
 /// 34 453 → "34 000"; 574 213 → "574 k"; 1.2e6 → "1.2 M".
@@ -229,6 +212,7 @@ pub fn duration(s: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::labs::direct_shear::{MAX_RAMP_SHEAR_M, SHEAR_RAMP_S};
     use crate::scene::{Quality, presets};
 
     fn spec(preset: &str, quality: Quality, max_shear_mm: f64) -> ShearSpec {

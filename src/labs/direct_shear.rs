@@ -184,14 +184,28 @@ pub const MAX_SHEAR_STEPS: f64 = 1e9;
 /// shear getting up to speed.
 pub const MAX_RAMP_SHEAR_M: f64 = 0.25e-3;
 
-/// The share of the shear velocity `v` reached `t` seconds into the shear.
-fn ramp(t: f64, v: f64) -> f64 {
-    let duration = if 0.5 * v * SHEAR_RAMP_S > MAX_RAMP_SHEAR_M {
+/// How long the velocity ramp to `v` lasts (s): `SHEAR_RAMP_S`, shortened so it never
+/// takes more than `MAX_RAMP_SHEAR_M` of shear.
+pub fn ramp_duration_s(v: f64) -> f64 {
+    if 0.5 * v * SHEAR_RAMP_S > MAX_RAMP_SHEAR_M {
         2.0 * MAX_RAMP_SHEAR_M / v
     } else {
         SHEAR_RAMP_S
-    };
-    let x = (t / duration).clamp(0.0, 1.0);
+    }
+}
+
+/// The next checkpoint distance (mm) after `u` mm for checkpoints every `every` mm.
+pub fn next_checkpoint_mm(u: f64, every: f64) -> f64 {
+    if every > 0.0 {
+        (u.max(0.0) / every).floor() * every + every
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The share of the shear velocity `v` reached `t` seconds into the shear.
+fn ramp(t: f64, v: f64) -> f64 {
+    let x = (t / ramp_duration_s(v)).clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
 }
 

@@ -63,11 +63,7 @@ pub(super) fn execute(
         }
     };
     let every = checkpoint_every_mm;
-    let mut next_ckpt = if every > 0.0 {
-        (test.shear_disp_mm().max(0.0) / every).floor() * every + every
-    } else {
-        f64::INFINITY
-    };
+    let mut next_ckpt = crate::labs::direct_shear::next_checkpoint_mm(test.shear_disp_mm(), every);
     loop {
         let phase = match test.advance(CHUNK_STEPS) {
             Ok(p) => p,

@@ -89,10 +89,10 @@ impl Launch {
 
 /// A live run of a built or restored test.
 fn live(test: DirectShear, scene: Scene, dir: PathBuf) -> Live {
-    let next_checkpoint_mm = match scene.output.checkpoint_every_mm {
-        every if every > 0.0 => (test.shear_disp_mm().max(0.0) / every).floor() * every + every,
-        _ => f64::INFINITY,
-    };
+    let next_checkpoint_mm = shearbox::labs::direct_shear::next_checkpoint_mm(
+        test.shear_disp_mm(),
+        scene.output.checkpoint_every_mm,
+    );
     Live {
         outputs: Outputs::new(&scene, &dir),
         reporter: Reporter::new(&test),

@@ -7,7 +7,7 @@ use shearbox_ui::RunRequest;
 use super::scene_form::scene_from_request;
 
 /// The machine's rate, measured once on the engine's own pool when the form first asks
-/// (0.3 s); while a run is stepping it is not measured (it would measure the run), and the
+/// (200 steps, about 0.3 s); while a run is stepping it is not measured (it would measure the run), and the
 /// line leaves the wall time out until it can be.
 pub struct Estimator {
     rate: Option<f64>,
@@ -26,7 +26,7 @@ impl Estimator {
             Err(why) => return format!("not estimated: {why}"),
         };
         if self.rate.is_none() && !busy {
-            self.rate = Some(pool.install(|| cost::packing_rate(0.3)));
+            self.rate = Some(pool.install(|| cost::packing_rate(200)));
         }
         RunCost::estimate(&spec).describe(self.rate)
     }
