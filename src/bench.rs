@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use crate::rng::Rng;
 use crate::state::{BallMaterial, ParticleSet, WallSet};
+use crate::step::StepError;
 use crate::{Simulation, StepConfig, TimeStep};
 
 /// A dense, slightly compressed polydisperse packing of `n` disks (triangular lattice,
@@ -69,22 +70,23 @@ impl EngineBench {
 }
 
 /// Times `steps` steps of a dense packing of `n` disks on `threads` threads, after a
-/// warm-up that builds the lists and settles the first contacts.
-pub fn engine(n: usize, threads: usize, steps: u64) -> EngineBench {
+/// warm-up that builds the lists and settles the first contacts. The only error is the
+/// stop request (`shearbox::stop`), which ends the timing like any other run.
+pub fn engine(n: usize, threads: usize, steps: u64) -> Result<EngineBench, StepError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .expect("thread pool");
     pool.install(|| {
         let mut sim = dense_packing(n, 1);
-        sim.run(20).expect("warm-up");
+        sim.run(20)?;
         let touching = sim.contacts.touching();
         let pairs = sim.contacts.len();
         let rebuilds0 = sim.stage_times().rebuilds;
         let t = Instant::now();
-        sim.run(steps).expect("bench steps");
+        sim.run(steps)?;
         let secs = t.elapsed().as_secs_f64();
-        EngineBench {
+        Ok(EngineBench {
             particles: n,
             threads,
             steps,
@@ -93,6 +95,6 @@ pub fn engine(n: usize, threads: usize, steps: u64) -> EngineBench {
             seconds_per_step: secs / steps as f64,
             contact_updates_per_s: touching as f64 * steps as f64 / secs,
             rebuilds: sim.stage_times().rebuilds - rebuilds0,
-        }
+        })
     })
 }

@@ -181,11 +181,10 @@ fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("peak τ"));
 }
 
-/// Ctrl-C during the genesis is acted on within a block of steps, not when the genesis
-/// ends: nothing to checkpoint yet, exit 130, only the scene in the folder.
-#[test]
-fn ctrl_c_during_the_genesis_stops_it() {
-    let d = temp_dir("genesis-int");
+/// Starts the README's main job and sends Ctrl-C once `lines` lines of stderr are out;
+/// returns the exit code, the lines before and after, and the run folder.
+fn interrupt_after(tag: &str, lines: usize) -> (Option<i32>, Vec<String>, Vec<String>, PathBuf) {
+    let d = temp_dir(tag);
     let out = d.join("out");
     let mut child = Command::new(BIN)
         .args(["run", "default", "--batch", "--quality", "draft", "--out"])
@@ -196,12 +195,26 @@ fn ctrl_c_during_the_genesis_stops_it() {
         .unwrap();
     let pid = child.id().to_string();
     let mut err = BufReader::new(child.stderr.take().unwrap());
-    let mut first = String::new();
-    err.read_line(&mut first).unwrap(); // the header: the genesis has begun
+    let mut before = Vec::new();
+    for _ in 0..lines {
+        let mut l = String::new();
+        err.read_line(&mut l).unwrap();
+        before.push(l);
+    }
     Command::new("kill").args(["-INT", &pid]).status().unwrap();
     let rest: Vec<String> = err.lines().map(|l| l.unwrap()).collect();
     let status = child.wait().unwrap();
-    assert_eq!(status.code(), Some(130), "{first}{rest:?}");
+    (status.code(), before, rest, out)
+}
+
+/// Ctrl-C during the genesis is acted on within a block of steps, not when the genesis
+/// ends: nothing to checkpoint yet, exit 130, only the scene in the folder.
+#[test]
+fn ctrl_c_during_the_genesis_stops_it() {
+    // Line 1 is the header, line 2 the estimate: the genesis has begun.
+    let (code, before, rest, out) = interrupt_after("genesis-int", 2);
+    assert!(before[1].contains("estimate:"), "{before:?}");
+    assert_eq!(code, Some(130), "{before:?}{rest:?}");
     assert!(
         rest.iter()
             .any(|l| l.contains("interrupted during the genesis")),
@@ -211,6 +224,21 @@ fn ctrl_c_during_the_genesis_stops_it() {
         !rest.iter().any(|l| l.contains("specimen ready")),
         "the genesis ran to its end: {rest:?}"
     );
+    let files: Vec<_> = std::fs::read_dir(&out).unwrap().collect();
+    assert_eq!(files.len(), 1, "only scene.toml");
+}
+
+/// Ctrl-C straight after the header lands in the cost estimate's timing (or, on a fast
+/// machine, the genesis): either way a clean stop with exit 130, never a panic.
+#[test]
+fn ctrl_c_during_the_estimate_is_a_clean_stop() {
+    let (code, before, rest, out) = interrupt_after("estimate-int", 1);
+    assert_eq!(code, Some(130), "{before:?}{rest:?}");
+    assert!(
+        rest.iter().any(|l| l.contains("interrupted during")),
+        "{rest:?}"
+    );
+    assert!(!rest.iter().any(|l| l.contains("panicked")), "{rest:?}");
     let files: Vec<_> = std::fs::read_dir(&out).unwrap().collect();
     assert_eq!(files.len(), 1, "only scene.toml");
 }

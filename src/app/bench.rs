@@ -35,7 +35,8 @@ fn cost() -> Result<()> {
     scene.test.max_shear_mm = 1.0;
     let spec = scene.resolve("default")?;
     let est = RunCost::estimate(&spec);
-    let before = cost::packing_rate(700);
+    let interrupted = || anyhow::anyhow!("interrupted while the packing rate was timed");
+    let before = cost::packing_rate(700).ok_or_else(interrupted)?;
     let t0 = Instant::now();
     let mut test = DirectShear::prepare(spec)?;
     let genesis_s = t0.elapsed().as_secs_f64();
@@ -55,7 +56,7 @@ fn cost() -> Result<()> {
     while test.advance(2_000)? != Phase::Finished {}
     let shear_s = t2.elapsed().as_secs_f64();
     let shear_steps = (test.sim.steps - s0) as f64;
-    let after = cost::packing_rate(700);
+    let after = cost::packing_rate(700).ok_or_else(interrupted)?;
     let n = test.sim.particles.len() as f64;
     println!("cost: the default scene at draft, 1 mm of shear; estimate against the run");
     println!(
@@ -164,7 +165,8 @@ fn engine(args: &BenchArgs) -> Result<()> {
     for &n in &args.sizes {
         for threads in [1usize, 2] {
             let steps = (args.work / n as u64).clamp(20, 100_000);
-            let b = bench::engine(n, threads, steps);
+            let b = bench::engine(n, threads, steps)
+                .map_err(|e| anyhow::anyhow!("{n} disks on {threads} threads: {e}"))?;
             outln!(
                 "{:>9} {:>7} {:>9} {:>11.3} {:>13.1} {:>13.1} {:>14.1}",
                 b.particles,

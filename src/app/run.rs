@@ -116,7 +116,13 @@ pub fn batch(args: RunArgs) -> Result<()> {
     // Before any work: what the run will cost, from a rate measured here and now.
     let estimate = RunCost::estimate(&spec);
     let rate = cost::packing_rate(200);
-    say!(quiet, "  estimate: {}", estimate.describe(Some(rate)));
+    if rate.is_none() {
+        super::signals::exit_if_interrupted(
+            "the cost estimate, before the genesis",
+            "nothing was run; run the same command again",
+        );
+    }
+    say!(quiet, "  estimate: {}", estimate.describe(rate));
     let t0 = Instant::now();
     let test = DirectShear::prepare(spec);
     if test.is_err() {

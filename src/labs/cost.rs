@@ -178,9 +178,11 @@ pub const BONDED_OVER_PACKING: f64 = 0.64;
 
 /// Particle-steps per second of a dense unbonded packing of 4000 disks stepped `steps`
 /// times on the current pool's thread count (`bench::engine`; 200 steps take about 0.3 s).
-pub fn packing_rate(steps: u64) -> f64 {
-    let b = crate::bench::engine(4000, rayon::current_num_threads(), steps.max(20));
-    1.0 / b.seconds_per_step_per_particle().max(1e-300)
+/// None when the stop request (`shearbox::stop`) ended the timing: nothing to estimate
+/// from, and the caller has a stop to honour.
+pub fn packing_rate(steps: u64) -> Option<f64> {
+    let b = crate::bench::engine(4000, rayon::current_num_threads(), steps.max(20)).ok()?;
+    Some(1.0 / b.seconds_per_step_per_particle().max(1e-300))
 }
 
 /// 34 453 → "34 000"; 574 213 → "574 k"; 1.2e6 → "1.2 M".

@@ -26,7 +26,7 @@ impl Estimator {
             Err(why) => return format!("not estimated: {why}"),
         };
         if self.rate.is_none() && !busy {
-            self.rate = Some(pool.install(|| cost::packing_rate(200)));
+            self.rate = pool.install(|| cost::packing_rate(200));
         }
         RunCost::estimate(&spec).describe(self.rate)
     }
