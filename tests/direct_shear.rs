@@ -245,11 +245,17 @@ fn the_energy_ledger_balances_through_a_shear_test() {
         "losses are losses: {e:?}"
     );
     assert!(e.boundary > 0.0, "the box does work on the specimen");
-    // Central differences with contacts that form and break, bonds that snap and a servo
-    // close the ledger to a few per cent of the energy that flowed (the gas and the damped
-    // compression in engine_core close to 0.3%); 5% catches a missing term.
+    // With the smooth joints' formation fade and hold-gap exits booked (joint_formation,
+    // -4.7 J of 145 J here) the ledger closes to 0.07% of the energy that flowed (the gas
+    // and the damped compression in engine_core close to 0.3%; the default scene stays
+    // under 1% through consolidation, `cargo run --release --example energy_ledger`).
+    // Without that line it was 3% here and 40-700% in consolidation; 0.5% catches it.
     assert!(
-        e.relative_error() < 0.05,
+        e.joint_formation != 0.0,
+        "shear box genesis joints form with a preload"
+    );
+    assert!(
+        e.relative_error() < 0.005,
         "balance error {}",
         e.relative_error()
     );

@@ -106,3 +106,57 @@ fn a_joint_contact_holds_over_its_end_band_and_lets_go_beyond_it() {
     let beyond = force_at(&mut sim, [dx_for_gap(1.5 * HOLD_GAP * R), dy]);
     assert_eq!(beyond, 0.0);
 }
+
+/// A free disk sliding at `vx` over a fixed one across a block interface, its face
+/// interpenetrating by 2 µm, energy ledger on, until it is past the end band; returns the
+/// ledger, the largest strain energy held, and whether it left through the band with the
+/// faces still interpenetrating (else the faces parted first).
+fn slide_off(vx: f64) -> (shearbox::step::energy::EnergyLedger, f64, bool) {
+    let dt = 1e-8;
+    let dy = 2.0 * R - 2e-6;
+    let (mut sim, _) = pair([0.0, dy], dt);
+    sim.particles.inv_mass[1] = 1.0 / sim.particles.mass[1];
+    sim.particles.vel[1] = [vx, 0.0];
+    sim.config.energy = true;
+    let mut max_strain: f64 = 0.0;
+    for _ in 0..100_000 {
+        sim.step().unwrap();
+        max_strain = max_strain.max(sim.energy.strain);
+        let gap =
+            (sim.particles.pos[1][0].powi(2) + sim.particles.pos[1][1].powi(2)).sqrt() - 2.0 * R;
+        if gap > HOLD_GAP * R {
+            // Past the band: the next force stage ends the contact.
+            let loaded = sim.energy.strain > 0.0;
+            sim.step().unwrap();
+            return (sim.energy, max_strain, loaded);
+        }
+    }
+    panic!("the disk never left the band");
+}
+
+/// The formation fade and the hold gap are the model's own energy source and sink, and the
+/// ledger books them (`EnergyLedger::joint_formation`): the faded-in preload pushes the
+/// free disk off, and either it slides out through the end band still loaded (20 m/s) or
+/// the faces part first (2 m/s); the ledger closes in both.
+#[test]
+fn the_energy_ledger_books_the_formation_fade_and_the_hold_gap() {
+    // Without the booking the error is of the order of the preload energy (at 20 m/s
+    // 4.6e-6 J let in, 3.8e-6 J held at the exit; in the default scene the balance error
+    // was 40-700% through consolidation). With it: rounding at the band's exit (1e-16 J),
+    // and 1e-5 of the preload when the faces part (an O(dt) term of the step they part
+    // in: halving dt halves it); the bounds are those with a margin of 5-10.
+    for (vx, through_band, tol) in [(20.0, true, 1e-9), (2.0, false, 5e-5)] {
+        let (e, max_strain, loaded) = slide_off(vx);
+        assert_eq!(loaded, through_band, "{vx} m/s: how the contact ended");
+        assert!(e.joint_formation > 0.0, "{vx} m/s: the fade is booked");
+        assert_eq!(
+            e.strain, 0.0,
+            "{vx} m/s: nothing is held once the contact ended"
+        );
+        assert!(
+            e.balance_error().abs() < tol * max_strain,
+            "{vx} m/s: balance error {:e} against a preload energy {max_strain:e}",
+            e.balance_error()
+        );
+    }
+}

@@ -157,6 +157,39 @@ pub fn advance_formation(
     };
 }
 
+/// The elastic energy a forming contact's fade let in over one step, from its state
+/// before the step (`before`) and after it (`after`); `k` = k̄n·A. The fade is a numerical
+/// device, not a boundary, so the energy ledger books it on its own line
+/// (`EnergyLedger::joint_formation`). It is what the springs' energy gained beyond the work
+/// of their normal force over the step's approach, that work taken by the trapezoid rule as
+/// velocity Verlet does; for a formed contact (constant stiffness, linear law) the two are
+/// equal to rounding, so nothing is booked once the fade is over.
+#[inline]
+pub fn formation_energy(k: f64, before: &SmoothJointState, after: &SmoothJointState) -> f64 {
+    if before.formation >= 1.0 {
+        return 0.0;
+    }
+    let force = |s: &SmoothJointState| {
+        if s.un <= 0.0 {
+            0.0
+        } else {
+            k * loaded_un(s).max(0.0)
+        }
+    };
+    let work = 0.5 * (force(before) + force(after)) * (after.un - before.un);
+    normal_energy(k, after) - normal_energy(k, before) - work
+}
+
+/// ½·k·U², U the loaded part of the normal overlap (`loaded_un`); `k` = k̄n·A.
+#[inline]
+fn normal_energy(k: f64, s: &SmoothJointState) -> f64 {
+    if s.un <= 0.0 {
+        return 0.0;
+    }
+    let u = loaded_un(s).max(0.0);
+    0.5 * k * u * u
+}
+
 /// R_i + R_j − (x_j − x_i)·m, from the pair geometry.
 #[inline]
 pub fn surface_overlap(ri: f64, rj: f64, k: &PairKinematics, m: [f64; 2]) -> f64 {
@@ -170,10 +203,8 @@ pub fn strain_energy(props: &SmoothJointProps, ri: f64, rj: f64, s: &SmoothJoint
         return 0.0;
     }
     let area = props.area(ri, rj);
-    let kn = props.kn_per_area * area;
     let ks = props.ks_per_area * area;
-    let u = loaded_un(s).max(0.0);
-    0.5 * kn * u * u + 0.5 * s.fs * s.fs / ks
+    normal_energy(props.kn_per_area * area, s) + 0.5 * s.fs * s.fs / ks
 }
 
 /// Which new contacts become smooth joints. Evaluated once, when a pair starts to touch

@@ -20,6 +20,9 @@ pub struct PairOut {
 pub struct ChunkSums {
     pub dissipated: f64,
     pub strain: f64,
+    /// Smooth joints' formation fade: energy let in, less what contacts ended at their
+    /// hold gap took with them (`EnergyLedger::joint_formation`).
+    pub joint_formation: f64,
     pub touching: u32,
     /// Pairs (by index in their list) that broke in this step.
     pub events: Vec<(u32, Breakage)>,
@@ -31,6 +34,7 @@ impl ChunkSums {
     fn add(mut self, mut o: ChunkSums) -> Self {
         self.dissipated += o.dissipated;
         self.strain += o.strain;
+        self.joint_formation += o.joint_formation;
         self.touching += o.touching;
         self.events.append(&mut o.events);
         self.new_joints.append(&mut o.new_joints);
@@ -188,6 +192,26 @@ pub fn side_laws(
             0.0
         };
         if apart_by(p, i, j, hold) {
+            if inp.energy {
+                // Shaped faces part at the hold gap still interpenetrating (U_n > 0): the
+                // springs' energy leaves with the contact: their energy where the disks are
+                // now, plus half a step of the power their force would have had now (a
+                // living contact's pair holds that in the ledger's kinetic energy,
+                // ½m·v₋·v₊, and this one's does not: without it the booking is off by
+                // O(dt)); the slip of the step that brought them here is friction as ever.
+                let props = &inp.joints[e.state.joint as usize];
+                let (ri, rj) = (p.radius[i], p.radius[j]);
+                let kin = kinematics(p, i, j, inp.dt);
+                let mut now = e.state;
+                let r = laws::smooth_joint::force(props, ri, rj, &kin, &mut now);
+                let power = r.f[0] * (p.vel[j][0] - p.vel[i][0])
+                    + r.f[1] * (p.vel[j][1] - p.vel[i][1])
+                    + r.mi * p.omega[i]
+                    + r.mj * p.omega[j];
+                sums.dissipated += r.dissipated;
+                sums.joint_formation -=
+                    laws::smooth_joint::strain_energy(props, ri, rj, &now) + 0.5 * inp.dt * power;
+            }
             e.alive = false;
             ct.law = Law::Open;
             ct.fs = 0.0;
@@ -210,6 +234,7 @@ pub fn side_laws(
             )
         };
         let (ri, rj) = (p.radius[i], p.radius[j]);
+        let before = e.state;
         laws::smooth_joint::advance_formation(
             props,
             ri,
@@ -226,6 +251,8 @@ pub fn side_laws(
         }
         if inp.energy {
             sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, &e.state);
+            let k = props.kn_per_area * props.area(ri, rj);
+            sums.joint_formation += laws::smooth_joint::formation_energy(k, &before, &e.state);
         }
         sums.touching += 1;
         sums.dissipated += r.dissipated;

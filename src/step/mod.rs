@@ -407,6 +407,7 @@ impl Simulation {
         );
         csum.dissipated += side.dissipated;
         csum.strain += side.strain;
+        csum.joint_formation += side.joint_formation;
         csum.touching += side.touching;
         let contact_events = side.events;
         self.pipe.times.contacts += t.elapsed();
@@ -518,6 +519,7 @@ impl Simulation {
                 e.friction += csum.dissipated + wsum.dissipated;
                 e.damping -= isum.damping_work;
                 e.fracture += bsum.dissipated;
+                e.joint_formation += csum.joint_formation;
                 e.boundary += isum.frame_work;
                 e.boundary += boundary_work;
                 e.gravity += isum.gravity_work;

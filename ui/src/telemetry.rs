@@ -47,7 +47,17 @@ pub struct EnergyBalance {
     pub friction_j: f64,
     pub damping_j: f64,
     pub boundary_work_j: f64,
-    /// (work − stored − dissipated) / work, as the engine computes it; shown as a percentage.
+    /// Elastic energy released by broken bonds.
+    #[serde(default)]
+    pub fracture_j: f64,
+    /// What the smooth joints' formation fade let in, less what joint contacts took with
+    /// them when they ended still loaded: an input of the model, not of a boundary.
+    #[serde(default)]
+    pub joint_formation_j: f64,
+    /// |held + dissipated − what came in| over what came in (the initial energy, the
+    /// boundary work, the joint formation), as the engine computes it; shown as a
+    /// percentage. Large while little has come in (the start of a run), a few tenths of a
+    /// per cent in a settled run; growing means too large a time step or too fast a run.
     pub relative_error: f64,
 }
 

@@ -177,6 +177,9 @@ fn help_overlay_lists_the_keys() {
         "export PNG frame and plots now",
         "save a checkpoint",
         "quit at once",
+        // The energy panel's error is explained where the keys are.
+        "|held + lost − came in| / came in",
+        "while little has come in",
     ] {
         assert!(screen.contains(needle), "missing {needle:?}:\n{screen}");
     }

@@ -210,6 +210,8 @@ pub fn energy_balance(e: &EnergyLedger) -> Option<EnergyBalance> {
         friction_j: e.friction,
         damping_j: e.damping,
         boundary_work_j: e.boundary,
+        fracture_j: e.fracture,
+        joint_formation_j: e.joint_formation,
         relative_error: e.relative_error(),
     })
 }

@@ -35,6 +35,15 @@ const RUN: &[(&str, &str)] = &[
     ("esc", "back to home once the run is over"),
 ];
 
+/// What the energy panel's last lines mean (a run with an energy ledger).
+const ENERGY: &[(&str, &str)] = &[
+    ("error", "|held + lost − came in| / came in: large"),
+    ("", "while little has come in (a run's start),"),
+    ("", "about 0.1-1% once settled; if it grows, the"),
+    ("", "time step or the loading rate is too large"),
+    ("formation", "what joints' fade-in let in, less exits"),
+];
+
 /// The run keys this kind of run offers.
 fn run_keys(layout: &RunLayout) -> Vec<(&'static str, &'static str)> {
     RUN.iter()
@@ -71,13 +80,24 @@ pub(super) fn render(mode: Mode, layout: &RunLayout, area: Rect, buf: &mut Buffe
     };
     let first = sections.remove(current);
     sections.insert(0, first);
+    if mode == Mode::Run && layout.energy {
+        sections.insert(1, ("Energy balance", ENERGY));
+    }
+    // The current screen's sections always; the other screens' only where they fit.
+    let own = if sections.len() > 3 { 2 } else { 1 };
+    let height_of = |s: &[(&str, &[(&str, &str)])]| -> usize {
+        s.iter().map(|(_, k)| k.len() + 1).sum::<usize>() + EVERYWHERE.len() + 1 + 2
+    };
+    while sections.len() > own && height_of(&sections) > area.height as usize {
+        sections.pop();
+    }
     let mut lines = Vec::new();
     for (title, keys) in sections {
         section(&mut lines, title, keys);
     }
     section(&mut lines, "Everywhere", EVERYWHERE);
     let height = lines.len() as u16 + 2;
-    let popup = centered(area, 56, height);
+    let popup = centered(area, 58, height);
     Clear.render(popup, buf);
     Paragraph::new(lines)
         .block(

@@ -126,7 +126,7 @@ fn roomy(view: &RunView, area: Rect, buf: &mut Buffer) {
         Constraint::Length(counters.len() as u16 + 2),
     ];
     if view.layout.energy {
-        rows.push(Constraint::Length(8));
+        rows.push(Constraint::Length(10));
     }
     if !result.is_empty() {
         rows.push(Constraint::Length(result.len() as u16 + 2));
@@ -309,7 +309,9 @@ fn energy_full(energy: Option<&EnergyBalance>) -> Vec<Line<'static>> {
         row("strain", e.strain_j),
         row("friction", e.friction_j),
         row("damping", e.damping_j),
+        row("bond fracture", e.fracture_j),
         row("boundary work", e.boundary_work_j),
+        row("joint formation", e.joint_formation_j),
         Line::from(vec![
             Span::styled(
                 format!("{:<15}", "balance error"),

@@ -120,6 +120,8 @@ pub fn message(m: usize, total: usize, per_message: usize) -> Telemetry {
             friction_j: 0.6 * work,
             damping_j: 0.096 * work,
             boundary_work_j: work,
+            fracture_j: 1.0e-3 * work,
+            joint_formation_j: 0.0,
             relative_error: 0.004,
         }),
         particles: m.is_multiple_of(5).then(|| picture(x)),
