@@ -163,7 +163,7 @@ fn fake_engine(commands: Receiver<Command>, telemetry: Sender<Telemetry>) {
             }
             Ok(Command::Pause) => run.iter_mut().for_each(|r| r.paused = true),
             Ok(Command::Resume) => run.iter_mut().for_each(|r| r.paused = false),
-            Ok(Command::Step) | Ok(Command::StepRecord) => {
+            Ok(Command::Steps(_)) | Ok(Command::StepRecord) => {
                 if let Some(r) = run.as_mut().filter(|r| r.paused && !r.done()) {
                     if telemetry.send(r.advance()).is_err() {
                         return;

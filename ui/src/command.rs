@@ -20,8 +20,8 @@ pub struct RunRequest {
 pub enum Command {
     Pause,
     Resume,
-    /// Advance one step; only sent while paused.
-    Step,
+    /// Advance this many steps (at least one), then stay paused; only sent while paused.
+    Steps(u64),
     /// Advance to the history's next record (a shear test records every 0.01–0.02 mm of
     /// shear, far more visible than one step); only sent while paused.
     StepRecord,

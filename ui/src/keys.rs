@@ -229,6 +229,10 @@ fn run_title(preset: Option<&str>, form: &crate::form::Form) -> String {
     parts.join(" · ")
 }
 
+/// The largest count `s` takes at once: at draft quality about a tenth of a millimetre of
+/// shear; beyond it `r` (to the next record) or resuming is the way on.
+pub const MAX_STEP_COUNT: u64 = 1_000_000;
+
 fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     let status = app.run.status.clone();
     let live = status.in_progress() && !app.engine_gone;
@@ -236,9 +240,34 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     let layout = &app.run.layout;
     let (single_step, checkpoints, export) =
         (layout.single_step, layout.checkpoints, layout.export);
+    let paused_shear = live && single_step && status == RunStatus::Paused;
     match key.code {
         KeyCode::Char('q') => return request_quit(app),
         KeyCode::Char('?') | KeyCode::F(1) => app.overlay = Some(Overlay::Help),
+        // A count typed while paused: `1000 s` takes a thousand steps.
+        KeyCode::Char(d) if paused_shear && d.is_ascii_digit() => {
+            let digit = u64::from(d as u8 - b'0');
+            let n = app.run.step_count.unwrap_or(0) * 10 + digit;
+            if n > MAX_STEP_COUNT {
+                app.notice = Some(format!(
+                    "at most {MAX_STEP_COUNT} steps at a time (r steps to the next record)"
+                ));
+            } else if n > 0 {
+                app.run.step_count = Some(n);
+                app.notice = Some(format!("{n} steps: s takes them, esc forgets the count"));
+            }
+        }
+        KeyCode::Backspace if app.run.step_count.is_some() => {
+            app.run.step_count = app.run.step_count.map(|n| n / 10).filter(|&n| n > 0);
+            app.notice = app
+                .run
+                .step_count
+                .map(|n| format!("{n} steps: s takes them, esc forgets the count"));
+        }
+        KeyCode::Esc if app.run.step_count.is_some() => {
+            app.run.step_count = None;
+            app.notice = None;
+        }
         KeyCode::Esc => {
             if live {
                 app.notice = Some("run in progress: space pauses, q quits".into());
@@ -249,6 +278,7 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
         // The status flips at once so a second space resumes even before the engine's
         // next message confirms the pause.
         KeyCode::Char(' ') if live => {
+            app.run.step_count = None;
             if status.is_paused() {
                 app.run.status = if preparing {
                     RunStatus::Preparing { paused: false }
@@ -264,7 +294,7 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
             } else {
                 app.run.status = RunStatus::Paused;
                 app.notice = Some(if single_step {
-                    "paused: s steps once, r to the next record, space resumes".into()
+                    "paused: s steps once (a number first: that many), r to the next record, space resumes".into()
                 } else {
                     "paused: space resumes".into()
                 });
@@ -275,7 +305,9 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
             if preparing {
                 app.notice = Some("the specimen is being prepared: nothing to step yet".into());
             } else if status == RunStatus::Paused {
-                return Some(Command::Step);
+                let n = app.run.step_count.take().unwrap_or(1);
+                app.notice = (n > 1).then(|| format!("taking {n} steps"));
+                return Some(Command::Steps(n));
             } else {
                 app.notice = Some("single step works when paused (space)".into());
             }

@@ -99,6 +99,8 @@ pub struct RunView {
     pub status: RunStatus,
     /// Messages that did not fit the history (a gap), kept for the status line.
     pub dropped_messages: u64,
+    /// Digits typed while paused: the next `s` takes this many steps.
+    pub step_count: Option<u64>,
 }
 
 impl RunView {
@@ -126,6 +128,7 @@ impl RunView {
             result: None,
             status: RunStatus::Running,
             dropped_messages: 0,
+            step_count: None,
         }
     }
 

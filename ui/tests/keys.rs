@@ -49,7 +49,56 @@ fn single_step_only_while_paused() {
         &mut app,
         &[KeyCode::Char(' '), KeyCode::Char('s'), KeyCode::Char('n')],
     );
-    assert_eq!(commands, vec![Command::Pause, Command::Step, Command::Step]);
+    assert_eq!(
+        commands,
+        vec![Command::Pause, Command::Steps(1), Command::Steps(1)]
+    );
+}
+
+#[test]
+fn a_count_typed_while_paused_sets_how_many_steps_s_takes() {
+    let mut app = running_app();
+    // Digits mean nothing while running.
+    assert!(press(&mut app, &[KeyCode::Char('5')]).is_empty());
+    assert_eq!(app.run.step_count, None);
+    let digits = |s: &str| s.chars().map(KeyCode::Char).collect::<Vec<_>>();
+    press(&mut app, &[KeyCode::Char(' ')]);
+    press(&mut app, &digits("2500"));
+    assert!(app.notice.as_deref().unwrap().starts_with("2500 steps"));
+    // ⌫ takes back a digit; s takes the count once, then it is one step again.
+    press(&mut app, &[KeyCode::Backspace]);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char('s')]),
+        vec![Command::Steps(250)]
+    );
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char('s')]),
+        vec![Command::Steps(1)]
+    );
+    // esc forgets a count (and does not leave the run screen).
+    press(&mut app, &digits("40"));
+    press(&mut app, &[KeyCode::Esc]);
+    assert_eq!(app.mode, Mode::Run);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char('n')]),
+        vec![Command::Steps(1)]
+    );
+    // A count beyond the cap is refused with the cap named; the count so far stays.
+    press(&mut app, &digits("1000000"));
+    press(&mut app, &digits("0"));
+    assert!(app.notice.as_deref().unwrap().contains("at most 1000000"));
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char('s')]),
+        vec![Command::Steps(1_000_000)]
+    );
+    // Resuming forgets a count.
+    press(&mut app, &digits("7"));
+    press(&mut app, &[KeyCode::Char(' ')]);
+    press(&mut app, &[KeyCode::Char(' ')]);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char('s')]),
+        vec![Command::Steps(1)]
+    );
 }
 
 #[test]
@@ -335,7 +384,10 @@ fn a_paused_preparation_becomes_a_paused_run() {
         status: RunStatus::Paused,
         ..Default::default()
     });
-    assert_eq!(press(&mut app, &[KeyCode::Char('s')]), vec![Command::Step]);
+    assert_eq!(
+        press(&mut app, &[KeyCode::Char('s')]),
+        vec![Command::Steps(1)]
+    );
     assert_eq!(
         press(&mut app, &[KeyCode::Char(' ')]),
         vec![Command::Resume]

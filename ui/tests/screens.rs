@@ -172,7 +172,7 @@ fn help_overlay_lists_the_keys() {
     let screen = text(&render(&app, 80, 24));
     for needle in [
         "pause / resume",
-        "one step (when paused)",
+        "N steps, one without N (when paused)",
         "to the next record (when paused)",
         "export PNG frame and plots now",
         "save a checkpoint",

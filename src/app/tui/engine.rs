@@ -230,8 +230,17 @@ struct Engine {
     /// The numbers of the last message, resent when only a notice is new.
     last: Telemetry,
     estimator: Estimator,
-    /// Paused, stepping on until the history holds this many records (`StepRecord`).
-    until_record: Option<usize>,
+    /// Paused, stepping on to a target (`Steps`, `StepRecord`).
+    until: Option<StepTarget>,
+}
+
+/// Where a paused shear test steps to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum StepTarget {
+    /// Until the simulation has taken this many steps in all.
+    Step(u64),
+    /// Until the history holds this many records.
+    Record(usize),
 }
 
 enum Flow {
@@ -271,7 +280,7 @@ impl Engine {
             picture_now: false,
             last: Telemetry::default(),
             estimator: Estimator::new(),
-            until_record: None,
+            until: None,
         })
     }
 
@@ -279,7 +288,7 @@ impl Engine {
     fn stepping(&self) -> bool {
         match &self.state {
             State::Live(l) => {
-                (!self.paused || self.until_record.is_some())
+                (!self.paused || self.until.is_some())
                     && l.failed.is_none()
                     && l.test.phase != Phase::Finished
             }
@@ -342,7 +351,7 @@ impl Engine {
             }
             Command::Pause => {
                 self.paused = true;
-                self.until_record = None;
+                self.until = None;
                 self.picture_now = true;
                 if let State::Lab(l) = &self.state {
                     l.set_paused(true);
@@ -350,17 +359,17 @@ impl Engine {
             }
             Command::Resume => {
                 self.paused = false;
-                self.until_record = None;
+                self.until = None;
                 if let State::Lab(l) = &self.state {
                     l.set_paused(false);
                 }
             }
-            Command::Step => self.single_step(),
+            Command::Steps(n) => self.step_paused(n),
             Command::StepRecord => match &self.state {
                 State::Live(l)
                     if self.paused && l.failed.is_none() && l.test.phase != Phase::Finished =>
                 {
-                    self.until_record = Some(l.test.history.len() + 1);
+                    self.until = Some(StepTarget::Record(l.test.history.len() + 1));
                 }
                 State::Live(_) => {
                     self.notice =
@@ -580,22 +589,26 @@ impl Engine {
         let State::Live(live) = &mut self.state else {
             return;
         };
-        // Towards a record, small chunks: it stops just past the record, not a chunk later.
-        let chunk = if self.until_record.is_some() {
-            live.chunk.min(200)
-        } else {
-            live.chunk
+        // Towards a record, small chunks: it stops just past the record, not a chunk later;
+        // towards a step count, exactly the steps left.
+        let chunk = match self.until {
+            Some(StepTarget::Record(_)) => live.chunk.min(200),
+            Some(StepTarget::Step(n)) => live.chunk.min(n.saturating_sub(live.test.sim.steps)),
+            None => live.chunk,
         };
         let steps = self.step_live(chunk);
         let State::Live(live) = &mut self.state else {
             return;
         };
-        if let Some(n) = self.until_record
-            && (live.test.history.len() >= n
-                || live.failed.is_some()
-                || live.test.phase == Phase::Finished)
+        let reached = match self.until {
+            Some(StepTarget::Record(n)) => live.test.history.len() >= n,
+            Some(StepTarget::Step(n)) => live.test.sim.steps >= n,
+            None => false,
+        };
+        if self.until.is_some()
+            && (reached || live.failed.is_some() || live.test.phase == Phase::Finished)
         {
-            self.until_record = None;
+            self.until = None;
             self.picture_now = true;
             self.dirty = true;
         }
@@ -691,14 +704,18 @@ impl Engine {
         Some((live.test.sim.steps - before, spent))
     }
 
-    fn single_step(&mut self) {
+    /// `n` steps of a paused shear test: one at once, more in chunks like a running test
+    /// (commands and telemetry keep flowing), then paused again.
+    fn step_paused(&mut self, n: u64) {
         match &self.state {
             State::Live(l) if l.failed.is_none() && l.test.phase != Phase::Finished => {
-                if self.paused {
+                if !self.paused {
+                    self.notice = Some("single step works when paused (space)".into());
+                } else if n <= 1 {
                     self.step_live(1);
                     self.picture_now = true;
                 } else {
-                    self.notice = Some("single step works when paused (space)".into());
+                    self.until = Some(StepTarget::Step(l.test.sim.steps + n));
                 }
             }
             State::Preparing(_) => {
@@ -1100,7 +1117,7 @@ mod tests {
     }
 
     #[test]
-    fn pause_steps_one_at_a_time_and_a_checkpoint_saves_that_state() {
+    fn pause_steps_one_or_n_and_a_checkpoint_saves_that_state() {
         let dir = temp_dir("pause");
         let mut h = Harness::start(Some(Launch::new(tiny_scene(8.0), "tiny", dir.clone())));
         h.until("stepping", |t| t.step > 0 && t.status == RunStatus::Running);
@@ -1113,12 +1130,21 @@ mod tests {
         while let Ok(t) = h.telemetry.try_recv() {
             assert_eq!(t.step, paused.step);
         }
-        h.send(Command::Step);
+        h.send(Command::Steps(1));
         let one = h.until("one step", |_| true);
         assert_eq!(one.step, paused.step + 1);
-        h.send(Command::Step);
+        // N steps: exactly N, however the engine chunks them, then paused and still.
+        h.send(Command::Steps(1234));
+        let many = h.until("1234 steps", |t| t.step >= one.step + 1234);
+        assert_eq!(many.step, one.step + 1234);
+        assert_eq!(many.status, RunStatus::Paused);
+        thread::sleep(Duration::from_millis(100));
+        while let Ok(t) = h.telemetry.try_recv() {
+            assert_eq!(t.step, many.step, "nothing moves after the count");
+        }
+        h.send(Command::Steps(1));
         let two = h.until("another step", |_| true);
-        assert_eq!(two.step, paused.step + 2);
+        assert_eq!(two.step, many.step + 1);
         assert_eq!(two.status, RunStatus::Paused);
 
         h.send(Command::SaveCheckpoint);

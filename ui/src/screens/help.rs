@@ -28,7 +28,7 @@ const PARAMS: &[(&str, &str)] = &[
 ];
 const RUN: &[(&str, &str)] = &[
     ("space", "pause / resume"),
-    ("s / n", "one step (when paused)"),
+    ("[N] s / n", "N steps, one without N (when paused)"),
     ("r", "to the next record (when paused)"),
     ("e", "export PNG frame and plots now"),
     ("c", "save a checkpoint"),
@@ -49,7 +49,7 @@ fn run_keys(layout: &RunLayout) -> Vec<(&'static str, &'static str)> {
     RUN.iter()
         .copied()
         .filter(|(k, _)| match *k {
-            "s / n" | "r" => layout.single_step,
+            "[N] s / n" | "r" => layout.single_step,
             "e" => layout.export,
             "c" => layout.checkpoints,
             _ => true,

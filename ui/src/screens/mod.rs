@@ -16,6 +16,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 use crate::app::{App, Mode, Overlay};
+use crate::telemetry::RunStatus;
 
 /// The smallest terminal every screen is laid out for.
 pub const MIN_WIDTH: u16 = 80;
@@ -123,8 +124,9 @@ fn run_hints(app: &App) -> String {
     if app.run_in_progress() {
         keys.push("space pause/resume");
         if !app.run.status.is_preparing() {
-            if layout.single_step {
-                keys.push("s step");
+            if layout.single_step && app.run.status == RunStatus::Paused {
+                keys.push("[N] s step");
+                keys.push("r record");
             }
             if layout.export {
                 keys.push("e export");
