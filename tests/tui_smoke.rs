@@ -353,3 +353,36 @@ fn a_lab_test_from_home_runs_shows_its_result_and_joins_the_recent_runs() {
     pane.keys(&["q"]);
     pane.assert_exited_cleanly();
 }
+
+/// `run --batch` on a terminal draws one progress bar redrawn in place (not a line every
+/// two seconds, which is what a pipe or a log gets: tests/cli_batch.rs), and clears it
+/// before the result line.
+#[test]
+fn a_batch_run_on_a_terminal_shows_one_progress_bar_then_its_result() {
+    if tmux_missing() {
+        return;
+    }
+    let dir = temp_dir("bar");
+    write_tiny_scene(&dir, 1.0);
+    let pane = Pane::start(
+        "bar",
+        160,
+        30,
+        &dir,
+        &shell_line("run tiny.toml --batch --out out"),
+    );
+    let s = pane.wait("the bar while shearing", |s| {
+        s.contains('█') && s.contains("Shearing  shear")
+    });
+    assert_eq!(
+        s.lines().filter(|l| l.contains("steps/s  ETA")).count(),
+        1,
+        "one bar, redrawn in place:\n{s}"
+    );
+    let s = pane.wait_for("peak τ");
+    assert!(
+        !s.lines().any(|l| l.contains("steps/s  ETA")),
+        "the bar is cleared before the result:\n{s}"
+    );
+    pane.assert_exited_cleanly();
+}

@@ -22,6 +22,7 @@ mod lab;
 mod measure;
 mod presets;
 mod profiles;
+mod progress;
 mod run;
 mod run_outputs;
 mod signals;

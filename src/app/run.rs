@@ -14,6 +14,7 @@ use shearbox::scene::{Overrides, Quality, Scene};
 
 use super::cli::{ResumeArgs, RunArgs};
 use super::flags;
+use super::progress::Progress;
 use super::run_outputs::{Outputs, write_results};
 
 /// A scene with the command line's overrides applied, and the lab spec it resolves to (the
@@ -197,8 +198,9 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
     } else {
         f64::INFINITY
     };
-    let (mut last_print, mut last_steps, mut last_t) =
-        (Instant::now(), test.sim.steps, Instant::now());
+    let mut progress = Progress::new(quiet);
+    // Steps per second over the last second or so.
+    let (mut rate, mut window) = (0.0, (test.sim.steps, Instant::now()));
     let mut last_phase = test.phase;
     // The model re-based on the built specimen (its particles and its time step).
     let cost = RunCost::with_timestep(&test.spec, test.sim.particles.len(), test.sim.dt);
@@ -207,6 +209,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
             Ok(p) => p,
             Err(e) => {
                 // A NaN or a refused step: keep what was measured before it.
+                progress.finish();
                 print_figures(&write_results(&test, &mut outputs, dir)?);
                 return Err(anyhow::Error::new(e).context(format!(
                     "the run stopped at {:.3} mm of shear (step {}); results so far are in {}",
@@ -220,6 +223,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
         last_phase = phase;
         outputs.observe(&test)?;
         if shearbox::stop::requested() {
+            progress.finish();
             let ck = write_checkpoint(&test, dir)?;
             print_figures(&write_results(&test, &mut outputs, dir)?);
             eprintln!(
@@ -233,9 +237,12 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
             write_checkpoint(&test, dir)?;
             next_ckpt += every_ckpt;
         }
-        if !quiet && (last_print.elapsed().as_secs_f64() >= 2.0 || phase_changed) {
-            let rate =
-                (test.sim.steps - last_steps) as f64 / last_t.elapsed().as_secs_f64().max(1e-9);
+        let since = window.1.elapsed().as_secs_f64();
+        if since >= 1.0 || phase_changed {
+            rate = (test.sim.steps - window.0) as f64 / since.max(1e-9);
+            window = (test.sim.steps, Instant::now());
+        }
+        if progress.due(phase_changed) {
             let done = test.progress();
             // Each phase's own remaining steps at the rate just measured: the shear's
             // exactly, the consolidation's by its model (`labs::cost`).
@@ -245,9 +252,8 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
                 f64::NAN
             };
             let r = test.history.last().copied().unwrap_or_default();
-            eprintln!(
-                "  {:>5.1}%  {:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
-                100.0 * done,
+            let text = format!(
+                "{:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
                 test.phase,
                 r.shear_disp_mm,
                 r.shear_stress_mpa,
@@ -262,14 +268,13 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
                     "—".into()
                 }
             );
-            last_print = Instant::now();
-            last_steps = test.sim.steps;
-            last_t = Instant::now();
+            progress.update(done, &text);
         }
         if phase == Phase::Finished {
             break;
         }
     }
+    progress.finish();
     print_figures(&write_results(&test, &mut outputs, dir)?);
     if every_ckpt > 0.0 {
         write_checkpoint(&test, dir)?;
