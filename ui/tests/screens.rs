@@ -401,3 +401,30 @@ fn the_form_asks_what_its_run_costs_and_shows_it_before_start() {
     );
     assert_snapshot("params_cost_100x30", &screen);
 }
+
+/// A run saved on quit is listed first with what enter does to it (the binary formats
+/// "(interrupted: enter continues)" after its date, `src/app/tui/past.rs`), and enter
+/// opens it, for the binary to resume paused at its checkpoint.
+#[test]
+fn home_lists_an_interrupted_run_that_enter_continues() {
+    let mut app = sample_app();
+    app.home.recent_runs.insert(
+        0,
+        shearbox_ui::RecentRun {
+            out_dir: std::path::PathBuf::from("out/default"),
+            date: "2026-12-17 10:02 (interrupted: enter continues)".into(),
+            result: Some("peak τ 1.21 MPa so far".into()),
+        },
+    );
+    let screen = text(&render(&app, 100, 30));
+    assert!(
+        screen.contains("out/default  2026-12-17 10:02 (interrupted: enter continues)"),
+        "{screen}"
+    );
+    assert_snapshot("home_interrupted_100x30", &screen);
+    let commands = press(&mut app, &[KeyCode::Tab, KeyCode::Tab, KeyCode::Enter]);
+    assert_eq!(
+        commands,
+        vec![shearbox_ui::Command::OpenRun("out/default".into())]
+    );
+}
