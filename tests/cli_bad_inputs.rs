@@ -197,3 +197,53 @@ fn a_folder_holding_another_run_is_refused_before_the_genesis() {
     );
     refused(&["resume", o], &["checkpoint.json"]);
 }
+
+/// A scene's profile file is found beside the scene, whatever the working directory, and
+/// the run's scene.toml keeps the path that was found; a missing one is refused naming the
+/// path that was tried.
+#[test]
+fn a_scene_profile_resolves_beside_the_scene_and_a_missing_one_names_the_path_tried() {
+    let d = temp_dir("profile-beside");
+    std::fs::write(
+        d.join("bump.csv"),
+        "x_mm,y_mm\n0,0\n10,0.5\n20,0\n30,0.5\n40,0\n",
+    )
+    .unwrap();
+    let scene = |profile: &str| {
+        format!(
+            "name = \"beside\"\nquality = \"draft\"\n[specimen]\nlength_mm = 20.0\nheight_mm = 8.0\n\
+             dmin_mm = 0.5\ndmax_mm = 0.75\n[joint]\nprofile = \"{profile}\"\nmethod = \"smooth-joint\"\n\
+             [test]\nmax_shear_mm = 0.05\n"
+        )
+    };
+    std::fs::write(d.join("missing.toml"), scene("nothere.csv")).unwrap();
+    std::fs::write(d.join("found.toml"), scene("bump.csv")).unwrap();
+    let tried = d.join("nothere.csv");
+    refused(
+        &[
+            "run",
+            d.join("missing.toml").to_str().unwrap(),
+            "--batch",
+            "--out",
+            d.join("o1").to_str().unwrap(),
+        ],
+        &["joint.profile", tried.to_str().unwrap()],
+    );
+    // Run from another directory: the profile beside the scene is the one used.
+    let out = d.join("o2");
+    let o = Command::new(BIN)
+        .current_dir(std::env::temp_dir())
+        .args(["--threads", "1", "run"])
+        .arg(d.join("found.toml"))
+        .args(["--batch", "--quiet", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let written = std::fs::read_to_string(out.join("scene.toml")).unwrap();
+    let found = d.join("bump.csv");
+    assert!(
+        written.contains(found.to_str().unwrap()),
+        "the run's scene names the profile it used: {written}"
+    );
+}

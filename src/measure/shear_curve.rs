@@ -191,7 +191,17 @@ pub fn measure_with(c: &[CurvePoint], w: &Windows) -> CurveMetrics {
     let (Some(first), Some(last)) = (c.first(), c.last()) else {
         return m;
     };
-    let f = filtered(c, w.peak_filter_mm);
+    // A record shorter than the filter: every window would cover all of it and the "peak"
+    // would be the record's mean, below its own residual on a rising curve (0.05 mm of a
+    // draft planar joint read 0.45 MPa against a residual of 0.87); half the record then,
+    // and the peak-at-end warning says the strength was not reached.
+    let record = last.shear_mm - first.shear_mm;
+    let peak_width = if record < w.peak_filter_mm {
+        0.5 * record.max(0.0)
+    } else {
+        w.peak_filter_mm
+    };
+    let f = filtered(c, peak_width);
     let (k, &(peak, sigma_at_peak)) = f
         .iter()
         .enumerate()
@@ -211,7 +221,7 @@ pub fn measure_with(c: &[CurvePoint], w: &Windows) -> CurveMetrics {
     m.peak_index = k;
     let up = c[k].shear_mm;
     m.shear_disp_at_peak_mm = up;
-    m.peak_at_end = last.shear_mm - up < 0.5 * w.peak_filter_mm;
+    m.peak_at_end = last.shear_mm - up < 0.5 * peak_width.max(1e-12);
     // Centred on the peak where the record allows; near either end the window keeps its
     // width and slides inside the record (a peak 0.2 mm into the shear is measured over
     // the first window's width, not over half of it).
@@ -350,6 +360,22 @@ mod tests {
         let c = curve(101, 0.02, |u| (u, 0.0));
         assert!(measure(&c).peak_at_end);
         assert_eq!(measure(&[]), CurveMetrics::default());
+    }
+
+    #[test]
+    fn a_record_shorter_than_the_peak_filter_keeps_its_peak_above_its_residual() {
+        // 0.05 mm of a rising curve, a record every 0.005 mm: the filter is cut to half the
+        // record, so the peak is read near the end, flagged, and not below the residual
+        // (the mean of the second half), as the whole record's mean was.
+        let c = curve(11, 0.005, |u| (20.0 * u, 0.0));
+        let m = measure(&c);
+        assert!(m.peak_at_end);
+        assert!(
+            m.peak_shear_stress_mpa >= m.residual_shear_stress_mpa,
+            "{m:?}"
+        );
+        // The mean of τ = 20u over [0.0375, 0.05], the last half-window: 0.875 MPa.
+        assert!((m.peak_shear_stress_mpa - 0.875).abs() < 1e-9, "{m:?}");
     }
 
     #[test]

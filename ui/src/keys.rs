@@ -294,7 +294,7 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
             } else {
                 app.run.status = RunStatus::Paused;
                 app.notice = Some(if single_step {
-                    "paused: s steps once (a number first: that many), r to the next record, space resumes".into()
+                    "paused: [N] s takes N steps (one), r to the next record, space resumes".into()
                 } else {
                     "paused: space resumes".into()
                 });

@@ -125,7 +125,7 @@ fn run_hints(app: &App) -> String {
         keys.push("space pause/resume");
         if !app.run.status.is_preparing() {
             if layout.single_step && app.run.status == RunStatus::Paused {
-                keys.push("[N] s step");
+                keys.push("s step");
                 keys.push("r record");
             }
             if layout.export {
