@@ -428,3 +428,17 @@ fn home_lists_an_interrupted_run_that_enter_continues() {
         vec![shearbox_ui::Command::OpenRun("out/default".into())]
     );
 }
+
+/// A notice wider than the screen (here a checkpoint's path and the command that resumes
+/// it) wraps onto the lines above the bottom instead of being cut at 80 columns.
+#[test]
+fn a_long_notice_wraps_instead_of_being_cut() {
+    let mut app = app_mid_run();
+    let notice = "checkpoint written: out/sawtooth35-genesis-2mpa/checkpoint.json (continue with `shearbox resume out/sawtooth35-genesis-2mpa`)";
+    app.notice = Some(notice.into());
+    let screen = text(&render(&app, 80, 24));
+    let bottom: Vec<&str> = screen.lines().rev().take(2).collect();
+    // Wrapped at a word: the line break stands for the space.
+    let joined = format!("{} {}", bottom[1].trim(), bottom[0].trim());
+    assert_eq!(joined.trim_end(), notice, "{screen}");
+}

@@ -33,10 +33,16 @@ impl Widget for &App {
             too_small(area, buf);
             return;
         }
+        // A notice longer than the screen is wide (a checkpoint's path, a refusal's reason)
+        // wraps onto up to three lines instead of being cut.
+        let footer_rows = self.notice.as_ref().map_or(1, |n| {
+            let chars = n.chars().count() as u16 + 1;
+            chars.div_ceil(area.width.max(1)).clamp(1, 3)
+        });
         let [header, body, footer] = Layout::vertical([
             Constraint::Length(1),
             Constraint::Min(0),
-            Constraint::Length(1),
+            Constraint::Length(footer_rows),
         ])
         .areas(area);
         header_line(self, header.width).render(header, buf);
@@ -45,7 +51,9 @@ impl Widget for &App {
             Mode::Params => self.params.render(body, buf),
             Mode::Run => self.run.render(body, buf),
         }
-        footer_line(self).render(footer, buf);
+        Paragraph::new(footer_line(self))
+            .wrap(Wrap { trim: false })
+            .render(footer, buf);
         match self.overlay {
             Some(Overlay::Help) => help::render(self.mode, &self.run.layout, area, buf),
             Some(Overlay::ConfirmQuit) => quit::render(&self.run, area, buf),
