@@ -2,12 +2,12 @@
 //! `--batch`) its run screen on that scene.
 //!
 //! The ui crate draws and handles keys; this module only sets it up, runs it and restores
-//! the terminal. The engine runs in its own thread (`engine`), talking to the interface
+//! the terminal. The controller runs the tests in its own worker thread (`controller`), talking to the interface
 //! through two channels: telemetry at a fixed tick one way (`telemetry`), commands the
 //! other. Past runs come from `out/` (`past`); the form maps onto a scene in `scene_form`,
 //! and the laboratory tests' forms onto their specs in `lab_form` (run by `lab`).
 
-mod engine;
+mod controller;
 mod estimate;
 #[cfg(test)]
 mod harness;
@@ -17,6 +17,7 @@ mod past;
 mod saved;
 mod scene_form;
 mod telemetry;
+mod threads;
 
 use std::path::Path;
 use std::sync::mpsc;
@@ -30,7 +31,8 @@ use shearbox_ui::{
     restore_terminal, run_app,
 };
 
-use self::engine::{ENGINE_TICK, Launch, THREAD_PREFIX, panic_message};
+use self::controller::{ENGINE_TICK, Launch};
+use self::threads::{THREAD_PREFIX, panic_message};
 use super::cli::RunArgs;
 use super::run::{load_scene, out_dir};
 
@@ -95,7 +97,7 @@ fn open(launch: Option<Launch>) -> Result<()> {
         )?;
         filter_engine_panics();
         restore_on_interrupt();
-        let engine = engine::spawn(
+        let engine = controller::spawn(
             threads,
             launch,
             OUT_ROOT.into(),

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use shearbox_ui::{Command, RunLayout, RunView, Telemetry};
 
-use super::engine::{Launch, spawn};
+use super::controller::{Launch, spawn};
 
 /// A fresh folder under the system's temporary one (not created).
 pub fn temp_dir(name: &str) -> PathBuf {

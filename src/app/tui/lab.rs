@@ -24,9 +24,9 @@ use shearbox::state::Crack;
 use shearbox_render::ModelFrame;
 use shearbox_ui::{HistoryPoint, ParticlePicture, Readout, RunLayout, RunStatus, Telemetry};
 
-use super::engine::{THREAD_PREFIX, panic_message};
 use super::lab_form::{LabKind, LabLaunch, LabSpec};
 use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, Pace, PictureSource, Window, picture};
+use super::threads::{THREAD_PREFIX, panic_message};
 
 const PERCENT: f64 = 100.0;
 

@@ -1,0 +1,179 @@
+//! Advancing the live shear test: chunks sized to the measured cost of a step, single
+//! or counted steps while paused, periodic and asked-for checkpoints, saving on quit.
+
+use super::*;
+
+impl Controller {
+    /// On quit, a shear test still under way is saved (checkpoint and results so far), so
+    /// quitting never loses it: the home screen continues it.
+    pub(super) fn save_on_quit(&mut self) {
+        if let State::Live(l) = &mut self.state
+            && l.failed.is_none()
+        {
+            let _ = saved::save_unfinished(&l.test, &mut l.outputs, &l.dir);
+        }
+    }
+
+    /// One chunk of steps, the chunk resized so the next takes about `CHUNK_TARGET`.
+    pub(super) fn advance_chunk(&mut self) {
+        let State::Live(live) = &mut self.state else {
+            return;
+        };
+        // Towards a record, small chunks: it stops just past the record, not a chunk later;
+        // towards a step count, exactly the steps left.
+        let chunk = match self.until {
+            Some(StepTarget::Record(_)) => live.chunk.min(200),
+            Some(StepTarget::Step(n)) => live.chunk.min(n.saturating_sub(live.test.sim.steps)),
+            None => live.chunk,
+        };
+        let steps = self.step_live(chunk);
+        let State::Live(live) = &mut self.state else {
+            return;
+        };
+        let reached = match self.until {
+            Some(StepTarget::Record(n)) => live.test.history.len() >= n,
+            Some(StepTarget::Step(n)) => live.test.sim.steps >= n,
+            None => false,
+        };
+        if self.until.is_some()
+            && (reached || live.failed.is_some() || live.test.phase == Phase::Finished)
+        {
+            self.until = None;
+            self.picture_now = true;
+            self.dirty = true;
+        }
+        if let Some((done, spent)) = steps
+            && done > 0
+        {
+            let per_step = spent.as_secs_f64() / done as f64;
+            let want = (CHUNK_TARGET.as_secs_f64() / per_step.max(1e-9)) as u64;
+            // Grow gently (the first steps pay for the neighbour grid), shrink at once.
+            live.chunk = want.min(live.chunk.saturating_mul(4)).clamp(1, MAX_CHUNK);
+        }
+    }
+
+    /// Advances the live test by at most `max_steps`, noting phase changes; returns the
+    /// steps done and the time they took.
+    pub(super) fn step_live(&mut self, max_steps: u64) -> Option<(u64, Duration)> {
+        let State::Live(live) = &mut self.state else {
+            return None;
+        };
+        let (before, phase_before) = (live.test.sim.steps, live.test.phase);
+        let t0 = Instant::now();
+        let test = &mut live.test;
+        let result = self.pool.install(|| test.advance(max_steps));
+        let spent = t0.elapsed();
+        let result = result.map_err(|e| e.to_string()).and_then(|phase| {
+            live.outputs
+                .observe(&live.test)
+                .map(|()| phase)
+                .map_err(|e| format!("{e:#}"))
+        });
+        match result {
+            Err(why) => {
+                let written = write_results(&live.test, &mut live.outputs, &live.dir);
+                self.notice = Some(match written {
+                    Ok(_) => format!("partial results written to {}", live.dir.display()),
+                    Err(e) => format!("the partial results could not be written: {e:#}"),
+                });
+                live.failed = Some(why);
+                self.dirty = true;
+                self.picture_now = true;
+            }
+            Ok(Phase::Shearing) if phase_before == Phase::Consolidating => {
+                let s = &live.test.spec;
+                self.notice = Some(format!(
+                    "consolidated at σn = {:.3} MPa (step {}); shearing at {} m/s to {} mm",
+                    live.test.normal_stress_mpa(),
+                    live.test.sim.steps,
+                    s.shear_velocity_m_s,
+                    s.max_shear_mm
+                ));
+                self.picture_now = true;
+            }
+            Ok(Phase::Finished) if phase_before != Phase::Finished => {
+                let written = write_results(&live.test, &mut live.outputs, &live.dir);
+                let s = live.test.summary();
+                // A warning leads: it says what the numbers cannot be trusted for.
+                let warned = match s.warnings.as_slice() {
+                    [] => String::new(),
+                    [w] => format!("warning: {w}; "),
+                    [w, rest @ ..] => {
+                        format!("warning: {w} (+{} more in summary.json); ", rest.len())
+                    }
+                };
+                self.notice = Some(match written {
+                    Ok(_) => format!(
+                        "{warned}finished: peak τ {:.3} MPa at {:.3} mm, {} T / {} S cracks; results in {}",
+                        s.peak_shear_stress_mpa,
+                        s.shear_disp_at_peak_mm,
+                        s.cracks_tensile,
+                        s.cracks_shear,
+                        live.dir.display()
+                    ),
+                    Err(e) => format!("finished, but the results could not be written: {e:#}"),
+                });
+                self.dirty = true;
+                self.picture_now = true;
+            }
+            Ok(_) => {}
+        }
+        // The scene's periodic checkpoints, and one at the end, as a batch run writes them.
+        let every = live.scene.output.checkpoint_every_mm;
+        let u = live.test.shear_disp_mm();
+        let just_finished = live.test.phase == Phase::Finished && phase_before != Phase::Finished;
+        let due = live.test.phase != Phase::Consolidating && u >= live.next_checkpoint_mm;
+        if every > 0.0 && live.failed.is_none() && (due || just_finished) {
+            while live.next_checkpoint_mm <= u {
+                live.next_checkpoint_mm += every;
+            }
+            if let Err(e) = write_checkpoint(&live.test, &live.dir) {
+                self.notice = Some(format!("checkpoint failed: {e:#}"));
+            }
+        }
+        Some((live.test.sim.steps - before, spent))
+    }
+
+    /// `n` steps of a paused shear test: one at once, more in chunks like a running test
+    /// (commands and telemetry keep flowing), then paused again.
+    pub(super) fn step_paused(&mut self, n: u64) {
+        match &self.state {
+            State::Live(l) if l.failed.is_none() && l.test.phase != Phase::Finished => {
+                if !self.paused {
+                    self.notice = Some("single step works when paused (space)".into());
+                } else if n <= 1 {
+                    self.step_live(1);
+                    self.picture_now = true;
+                } else {
+                    self.until = Some(StepTarget::Step(l.test.sim.steps + n));
+                }
+            }
+            State::Preparing(_) => {
+                self.notice = Some("the specimen is still being prepared: nothing to step".into())
+            }
+            State::Lab(_) => {
+                self.notice =
+                    Some("a laboratory test reports once per record: no single steps".into())
+            }
+            _ => self.notice = Some("no run in progress to step".into()),
+        }
+    }
+
+    pub(super) fn checkpoint(&mut self) {
+        self.notice = Some(match &self.state {
+            State::Live(l) => match write_checkpoint(&l.test, &l.dir) {
+                Ok(path) => format!(
+                    "checkpoint written: {} (continue with `shearbox resume {}`)",
+                    path.display(),
+                    l.dir.display()
+                ),
+                Err(e) => format!("checkpoint failed: {e:#}"),
+            },
+            State::Preparing(_) => {
+                "the specimen is still being prepared: no state to save yet".into()
+            }
+            State::Lab(_) => "a laboratory test has no checkpoints: it runs in one go".into(),
+            _ => "no run in progress to save".into(),
+        });
+    }
+}
