@@ -247,3 +247,33 @@ fn a_scene_profile_resolves_beside_the_scene_and_a_missing_one_names_the_path_tr
         "the run's scene names the profile it used: {written}"
     );
 }
+
+/// The joint flags are refused naming the flag, the value and what is allowed.
+#[test]
+fn run_profile_and_method_flags_refuse_nonsense() {
+    let d = temp_dir("joint-flags");
+    let out = d.join("o");
+    let out = out.to_str().unwrap();
+    refused(
+        &[
+            "run", "default", "--batch", "--method", "glue", "--out", out,
+        ],
+        &["--method glue", "bond-removal", "smooth-joint", "genesis"],
+    );
+    refused(
+        &[
+            "run",
+            "default",
+            "--batch",
+            "--profile",
+            "nope",
+            "--out",
+            out,
+        ],
+        &["joint.profile", "nope", "sawtooth15"],
+    );
+    refused(
+        &["presets", "--show", "nothere"],
+        &["nothere", "not an embedded preset"],
+    );
+}

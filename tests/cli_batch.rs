@@ -322,3 +322,63 @@ fn ctrl_c_checkpoints_and_resume_matches_an_uninterrupted_run() {
         read(&cut.join("cracks.csv"))
     );
 }
+
+/// `presets --show NAME` prints the preset as a complete scene that parses back to the
+/// same scene; a scene file comes out with every default filled in.
+#[test]
+fn presets_show_prints_a_scene_to_start_from() {
+    let o = Command::new(BIN)
+        .args(["presets", "--show", "default"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let shown = shearbox::scene::Scene::parse(&text, "shown").unwrap();
+    assert_eq!(shown, shearbox::scene::presets::preset("default").unwrap());
+    let d = temp_dir("show");
+    let o = Command::new(BIN)
+        .args(["presets", "--show"])
+        .arg(scene(&d))
+        .output()
+        .unwrap();
+    let text = String::from_utf8(o.stdout).unwrap();
+    // Defaults the file left out are written out.
+    for key in [
+        "timestep_safety = 0.8",
+        "damping = 0.7",
+        "loading = \"cnl\"",
+    ] {
+        assert!(text.contains(key), "{key} missing from:\n{text}");
+    }
+}
+
+/// `run --profile NAME --method METHOD` is what the run ran: its scene.toml says so.
+#[test]
+fn run_profile_and_method_flags_set_the_joint() {
+    let d = temp_dir("profile-flag");
+    let out = d.join("out");
+    let o = Command::new(BIN)
+        .args(["--threads", "1", "run"])
+        .arg(scene(&d))
+        .args([
+            "--batch",
+            "--quiet",
+            "--profile",
+            "planar",
+            "--method",
+            "smooth-joint",
+            "--max-shear-mm",
+            "0.05",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let ran = shearbox::scene::Scene::parse(&read(&out.join("scene.toml")), "ran").unwrap();
+    assert_eq!(ran.joint.profile, "planar");
+    assert_eq!(
+        ran.joint.method,
+        shearbox::scene::schema::Method::SmoothJoint
+    );
+}

@@ -21,8 +21,9 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// List the embedded scenes, one per line, the name first.
-    Presets,
+    /// List the embedded scenes, one per line, the name first; `--show NAME` prints one
+    /// (or a scene file, with every default filled in) as TOML to start a scene from.
+    Presets(PresetsArgs),
     /// Run a direct shear test: an embedded preset by name or a TOML scene file, live in
     /// the terminal workbench (or headless with --batch).
     Run(RunArgs),
@@ -197,6 +198,14 @@ pub struct RunArgs {
     /// Write a checkpoint every this many mm of shear.
     #[arg(long)]
     pub checkpoint_every: Option<f64>,
+    /// The joint's profile: an embedded name (`shearbox profiles`) or a CSV file (the same
+    /// as `--set joint.profile=...`).
+    #[arg(long)]
+    pub profile: Option<String>,
+    /// The joint method: bond-removal, smooth-joint or genesis (the same as `--set
+    /// joint.method=...`).
+    #[arg(long)]
+    pub method: Option<String>,
     /// Set any scene field by its TOML path, e.g. `--set test.shear_velocity_m_s=0.1
     /// --set joint.profile=jrc8-10` (repeatable; applied before the flags above and checked
     /// like the file).
@@ -209,6 +218,13 @@ pub struct RunArgs {
     /// Batch: no progress lines, only warnings, errors and the final result line
     #[arg(long)]
     pub quiet: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct PresetsArgs {
+    /// Print this preset (or scene file) as a complete scene TOML instead of the list.
+    #[arg(long, value_name = "SCENE")]
+    pub show: Option<String>,
 }
 
 #[derive(Args, Debug)]

@@ -63,7 +63,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         signals::install()?;
     }
     match command {
-        Command::Presets => presets::run(),
+        Command::Presets(args) => presets::run(args),
         Command::Run(args) => {
             if args.batch {
                 run::batch(args)

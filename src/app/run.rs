@@ -28,6 +28,18 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
         })?;
         scene.set(path.trim(), value)?;
     }
+    // The common cases of --set, with their own names in the messages.
+    for (flag, path, value) in [
+        ("--profile", "joint.profile", &args.profile),
+        ("--method", "joint.method", &args.method),
+    ] {
+        if let Some(v) = value {
+            scene.set(path, v).map_err(|e| {
+                let why = e.to_string();
+                anyhow::anyhow!("{flag} {v}: {}", why.trim_start_matches("--set: "))
+            })?;
+        }
+    }
     let quality = match &args.quality {
         None => None,
         Some(q) => Some(
