@@ -332,6 +332,8 @@ mod tests {
             figures: false,
             no_figures: false,
             checkpoint_every: None,
+            profile: None,
+            method: None,
             set: set.iter().map(|s| s.to_string()).collect(),
             replace: false,
             quiet: false,
