@@ -76,3 +76,36 @@ impl Progress {
         }
     }
 }
+
+/// Steps per second over the last half second or so, for the batch's progress and the
+/// workbench's telemetry alike (the ETA divides the cost model's remaining steps by it).
+#[derive(Debug, Clone)]
+pub struct Pace {
+    window_start: (Instant, u64),
+    rate: f64,
+}
+
+impl Pace {
+    pub fn new(steps: u64) -> Self {
+        Pace {
+            window_start: (Instant::now(), steps),
+            rate: 0.0,
+        }
+    }
+
+    /// Steps per second, refreshed once at least half a second has passed.
+    pub fn rate(&mut self, steps: u64, running: bool) -> f64 {
+        if !running {
+            self.window_start = (Instant::now(), steps);
+            self.rate = 0.0;
+            return 0.0;
+        }
+        let (t0, s0) = self.window_start;
+        let dt = t0.elapsed().as_secs_f64();
+        if dt >= 0.5 {
+            self.rate = steps.saturating_sub(s0) as f64 / dt;
+            self.window_start = (Instant::now(), steps);
+        }
+        self.rate
+    }
+}

@@ -14,7 +14,7 @@ use shearbox::scene::{Overrides, Quality, Scene};
 
 use super::cli::{ResumeArgs, RunArgs};
 use super::flags;
-use super::progress::Progress;
+use super::progress::{Pace, Progress};
 use super::run_outputs::{Outputs, write_results};
 
 /// A scene with the command line's overrides applied, and the lab spec it resolves to (the
@@ -34,10 +34,7 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
         ("--method", "joint.method", &args.method),
     ] {
         if let Some(v) = value {
-            scene.set(path, v).map_err(|e| {
-                let why = e.to_string();
-                anyhow::anyhow!("{flag} {v}: {}", why.trim_start_matches("--set: "))
-            })?;
+            scene.set_from(&format!("{flag} {v}"), path, v)?;
         }
     }
     let quality = match &args.quality {
@@ -164,7 +161,7 @@ pub fn batch(args: RunArgs) -> Result<()> {
         test.sim.particles.len(),
         test.sim.dt
     );
-    drive(test, &scene, &dir, args.quiet)
+    drive(test, &scene, &dir, quiet)
 }
 
 pub fn resume(args: ResumeArgs) -> Result<()> {
@@ -186,7 +183,7 @@ pub fn resume(args: ResumeArgs) -> Result<()> {
         test.shear_disp_mm(),
         test.sim.steps
     );
-    drive(test, &scene, &dir, args.quiet)
+    drive(test, &scene, &dir, quiet)
 }
 
 /// A checkpoint file read and checked (format, checksum, every array and range), of
@@ -205,14 +202,10 @@ pub fn write_checkpoint(test: &DirectShear, dir: &Path) -> Result<PathBuf> {
 fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()> {
     let mut outputs = Outputs::new(scene, dir);
     let every_ckpt = scene.output.checkpoint_every_mm;
-    let mut next_ckpt = if every_ckpt > 0.0 {
-        (test.shear_disp_mm() / every_ckpt).floor() * every_ckpt + every_ckpt
-    } else {
-        f64::INFINITY
-    };
+    let mut next_ckpt =
+        shearbox::labs::direct_shear::next_checkpoint_mm(test.shear_disp_mm(), every_ckpt);
     let mut progress = Progress::new(quiet);
-    // Steps per second over the last second or so.
-    let (mut rate, mut window) = (0.0, (test.sim.steps, Instant::now()));
+    let mut pace = Pace::new(test.sim.steps);
     let mut last_phase = test.phase;
     // The model re-based on the built specimen (its particles and its time step).
     let cost = RunCost::with_timestep(&test.spec, test.sim.particles.len(), test.sim.dt);
@@ -249,11 +242,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
             write_checkpoint(&test, dir)?;
             next_ckpt += every_ckpt;
         }
-        let since = window.1.elapsed().as_secs_f64();
-        if since >= 1.0 || phase_changed {
-            rate = (test.sim.steps - window.0) as f64 / since.max(1e-9);
-            window = (test.sim.steps, Instant::now());
-        }
+        let rate = pace.rate(test.sim.steps, true);
         if progress.due(phase_changed) {
             let done = test.progress();
             // Each phase's own remaining steps at the rate just measured: the shear's

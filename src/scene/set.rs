@@ -56,8 +56,14 @@ impl Scene {
     /// unknown path is refused with the list of valid ones; a value of the wrong kind as a
     /// scene file's would be. Ranges are `resolve`'s.
     pub fn set(&mut self, path: &str, value: &str) -> Result<(), SceneError> {
+        self.set_from("--set", path, value)
+    }
+
+    /// `set`, its refusals naming `source` (the flag that asked, `--method glue`) as the
+    /// place the value came from.
+    pub fn set_from(&mut self, source: &str, path: &str, value: &str) -> Result<(), SceneError> {
         let bad = |why: String| SceneError::Field {
-            file: "--set".into(),
+            file: source.into(),
             field: path.to_string(),
             value: crate::labs::limits::tidy(value.to_string()),
             why,

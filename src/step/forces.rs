@@ -234,7 +234,8 @@ pub fn side_laws(
             )
         };
         let (ri, rj) = (p.radius[i], p.radius[j]);
-        let before = e.state;
+        // The state before the step, for the ledger's booking of a fade still under way.
+        let before = (inp.energy && e.state.formation < 1.0).then_some(e.state);
         laws::smooth_joint::advance_formation(
             props,
             ri,
@@ -251,6 +252,8 @@ pub fn side_laws(
         }
         if inp.energy {
             sums.strain += laws::smooth_joint::strain_energy(props, ri, rj, &e.state);
+        }
+        if let Some(before) = before {
             let k = props.kn_per_area * props.area(ri, rj);
             sums.joint_formation += laws::smooth_joint::formation_energy(k, &before, &e.state);
         }

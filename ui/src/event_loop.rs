@@ -16,7 +16,7 @@ use crate::app::App;
 use crate::command::Command;
 use crate::error::UiError;
 use crate::keys::handle_event;
-use crate::screens::{MIN_HEIGHT, MIN_WIDTH, draw};
+use crate::screens::{draw, is_too_small};
 use crate::telemetry::Telemetry;
 
 /// Where input events come from: the real terminal, or a script in tests.
@@ -78,8 +78,7 @@ pub fn run_app_with<B: Backend, E: EventSource>(
         if dirty {
             terminal
                 .draw(|frame| {
-                    let a = frame.area();
-                    app.too_small = a.width < MIN_WIDTH || a.height < MIN_HEIGHT;
+                    app.too_small = is_too_small(frame.area());
                     draw(app, frame)
                 })
                 .map_err(|e| UiError::Draw(e.to_string()))?;

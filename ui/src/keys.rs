@@ -233,6 +233,10 @@ fn run_title(preset: Option<&str>, form: &crate::form::Form) -> String {
 /// shear; beyond it `r` (to the next record) or resuming is the way on.
 pub const MAX_STEP_COUNT: u64 = 1_000_000;
 
+fn count_notice(n: u64) -> String {
+    format!("{n} steps: s takes them, esc forgets the count")
+}
+
 fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
     let status = app.run.status.clone();
     let live = status.in_progress() && !app.engine_gone;
@@ -254,15 +258,12 @@ fn run_key(app: &mut App, key: KeyEvent) -> Option<Command> {
                 ));
             } else if n > 0 {
                 app.run.step_count = Some(n);
-                app.notice = Some(format!("{n} steps: s takes them, esc forgets the count"));
+                app.notice = Some(count_notice(n));
             }
         }
         KeyCode::Backspace if app.run.step_count.is_some() => {
             app.run.step_count = app.run.step_count.map(|n| n / 10).filter(|&n| n > 0);
-            app.notice = app
-                .run
-                .step_count
-                .map(|n| format!("{n} steps: s takes them, esc forgets the count"));
+            app.notice = app.run.step_count.map(count_notice);
         }
         KeyCode::Esc if app.run.step_count.is_some() => {
             app.run.step_count = None;

@@ -25,8 +25,9 @@ use shearbox_render::ModelFrame;
 use shearbox_ui::{HistoryPoint, ParticlePicture, Readout, RunLayout, RunStatus, Telemetry};
 
 use super::lab_form::{LabKind, LabLaunch, LabSpec};
-use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, Pace, PictureSource, Window, picture};
+use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, PictureSource, Window, picture};
 use super::threads::{THREAD_PREFIX, panic_message};
+use crate::app::progress::Pace;
 
 const PERCENT: f64 = 100.0;
 
@@ -62,7 +63,6 @@ impl LabOutcome {
         (t, s)
     }
 
-    /// (tensile, shear) cracks of the loading, and the steps.
     /// Simulated time at the end (s).
     fn sim_time_s(&self) -> f64 {
         match self {
@@ -72,6 +72,7 @@ impl LabOutcome {
         }
     }
 
+    /// (tensile, shear) cracks of the loading, and the steps.
     fn counts(&self) -> (u64, u64, u64) {
         match self {
             LabOutcome::Uniaxial(r) => (r.cracks_tensile, r.cracks_shear, r.steps),

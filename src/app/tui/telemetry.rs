@@ -7,6 +7,7 @@
 
 use std::time::{Duration, Instant};
 
+use crate::app::progress::Pace;
 use shearbox::labs::cost::{self, RunCost};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
 use shearbox::specimens::UPPER;
@@ -214,39 +215,6 @@ pub fn energy_balance(e: &EnergyLedger) -> Option<EnergyBalance> {
         joint_formation_j: e.joint_formation,
         relative_error: e.relative_error(),
     })
-}
-
-/// Steps per second over the last second or so (the ETA divides the cost model's
-/// remaining steps by it: `Reporter`).
-#[derive(Debug, Clone)]
-pub struct Pace {
-    window_start: (Instant, u64),
-    rate: f64,
-}
-
-impl Pace {
-    pub fn new(steps: u64) -> Self {
-        Pace {
-            window_start: (Instant::now(), steps),
-            rate: 0.0,
-        }
-    }
-
-    /// Steps per second, refreshed once at least half a second has passed.
-    pub fn rate(&mut self, steps: u64, running: bool) -> f64 {
-        if !running {
-            self.window_start = (Instant::now(), steps);
-            self.rate = 0.0;
-            return 0.0;
-        }
-        let (t0, s0) = self.window_start;
-        let dt = t0.elapsed().as_secs_f64();
-        if dt >= 0.5 {
-            self.rate = steps.saturating_sub(s0) as f64 / dt;
-            self.window_start = (Instant::now(), steps);
-        }
-        self.rate
-    }
 }
 
 /// Builds the messages of one live run.

@@ -80,11 +80,12 @@ pub(super) fn render(mode: Mode, layout: &RunLayout, area: Rect, buf: &mut Buffe
     };
     let first = sections.remove(current);
     sections.insert(0, first);
-    if mode == Mode::Run && layout.energy {
+    let energy = mode == Mode::Run && layout.energy;
+    if energy {
         sections.insert(1, ("Energy balance", ENERGY));
     }
     // The current screen's sections always; the other screens' only where they fit.
-    let own = if sections.len() > 3 { 2 } else { 1 };
+    let own = 1 + usize::from(energy);
     let height_of = |s: &[(&str, &[(&str, &str)])]| -> usize {
         s.iter().map(|(_, k)| k.len() + 1).sum::<usize>() + EVERYWHERE.len() + 1 + 2
     };

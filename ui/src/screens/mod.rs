@@ -22,6 +22,12 @@ use crate::telemetry::RunStatus;
 pub const MIN_WIDTH: u16 = 80;
 pub const MIN_HEIGHT: u16 = 24;
 
+/// Below the smallest size: only the "too small" message is drawn (and, `App::too_small`,
+/// no key but Ctrl-C acts).
+pub fn is_too_small(area: Rect) -> bool {
+    area.width < MIN_WIDTH || area.height < MIN_HEIGHT
+}
+
 /// Draws the whole interface into a frame.
 pub fn draw(app: &App, frame: &mut Frame) {
     frame.render_widget(app, frame.area());
@@ -29,7 +35,7 @@ pub fn draw(app: &App, frame: &mut Frame) {
 
 impl Widget for &App {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        if is_too_small(area) {
             too_small(area, buf);
             return;
         }

@@ -141,11 +141,9 @@ impl Controller {
             State::Live(l) if l.failed.is_none() && l.test.phase != Phase::Finished => {
                 if !self.paused {
                     self.notice = Some("single step works when paused (space)".into());
-                } else if n <= 1 {
-                    self.step_live(1);
-                    self.picture_now = true;
                 } else {
-                    self.until = Some(StepTarget::Step(l.test.sim.steps + n));
+                    // The loop steps to the target and refreshes the picture there.
+                    self.until = Some(StepTarget::Step(l.test.sim.steps + n.max(1)));
                 }
             }
             State::Preparing(_) => {
