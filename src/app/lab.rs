@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use shearbox::labs::calibrate::{self, CalibrationTargets, MacroProperties};
 use shearbox::labs::common::SampleSpec;
 use shearbox::labs::{Progress, biaxial, brazilian, uniaxial};
-use shearbox::output;
+use shearbox::output::{self, OutputError};
 
 use super::cli::{CalibrateArgs, LabArgs, LabKind};
 
@@ -39,6 +39,32 @@ impl Printer {
     }
 }
 
+/// Version of a laboratory test's `summary.json` keys (docs/outputs.md, "Schema
+/// versions"): raised when a key is renamed or removed or its meaning changes. A summary
+/// without the key predates it and has the keys of version 1.
+pub const LAB_SUMMARY_SCHEMA_VERSION: u32 = 1;
+
+/// A laboratory test's `summary.json`: `schema_version`, then the result's own keys. The
+/// one writer of lab summaries, for `shearbox lab` and the workbench alike.
+pub fn write_summary<T: serde::Serialize>(
+    path: &std::path::Path,
+    result: &T,
+) -> Result<(), OutputError> {
+    #[derive(serde::Serialize)]
+    struct SummaryFile<'a, T> {
+        schema_version: u32,
+        #[serde(flatten)]
+        result: &'a T,
+    }
+    output::write_json(
+        path,
+        &SummaryFile {
+            schema_version: LAB_SUMMARY_SCHEMA_VERSION,
+            result,
+        },
+    )
+}
+
 fn sample(args: &LabArgs, default_w: f64, default_h: f64) -> SampleSpec {
     SampleSpec {
         width_mm: args.width_mm.unwrap_or(default_w),
@@ -63,7 +89,7 @@ pub fn run(args: LabArgs) -> Result<()> {
             output::write_csv(&out.join("curve.csv"), &r.records)?;
             let mut summary = r.clone();
             summary.records.clear();
-            output::write_json(&out.join("summary.json"), &summary)?;
+            write_summary(&out.join("summary.json"), &summary)?;
             outln!(
                 "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}; cracks {} tensile, {} shear; {} particles, {:.0} s",
                 r.ucs_mpa,
@@ -86,7 +112,7 @@ pub fn run(args: LabArgs) -> Result<()> {
             output::write_csv(&out.join("curve.csv"), &r.records)?;
             let mut summary = r.clone();
             summary.records.clear();
-            output::write_json(&out.join("summary.json"), &summary)?;
+            write_summary(&out.join("summary.json"), &summary)?;
             outln!(
                 "σt {:.3} MPa (peak load {:.2} kN/m); cracks {} tensile, {} shear; {:.0} s",
                 r.tensile_strength_mpa,
@@ -107,7 +133,7 @@ pub fn run(args: LabArgs) -> Result<()> {
             output::write_csv(&out.join("curve.csv"), &r.records)?;
             let mut summary = r.clone();
             summary.records.clear();
-            output::write_json(&out.join("summary.json"), &summary)?;
+            write_summary(&out.join("summary.json"), &summary)?;
             outln!(
                 "σ1 peak {:.2} MPa at σ3 = {} MPa; cracks {} tensile, {} shear; {:.0} s",
                 r.peak_axial_stress_mpa,

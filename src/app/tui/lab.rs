@@ -577,7 +577,7 @@ pub fn write_outputs(dir: &Path, spec: &LabSpec, outcome: &LabOutcome) -> Result
                 records: Vec::new(),
                 ..r.clone()
             };
-            output::write_json(&dir.join("summary.json"), &summary).map_err(e)?;
+            crate::app::lab::write_summary(&dir.join("summary.json"), &summary).map_err(e)?;
         }
         LabOutcome::Brazilian(r) => {
             output::write_csv(&curve, &r.records).map_err(e)?;
@@ -585,7 +585,7 @@ pub fn write_outputs(dir: &Path, spec: &LabSpec, outcome: &LabOutcome) -> Result
                 records: Vec::new(),
                 ..r.clone()
             };
-            output::write_json(&dir.join("summary.json"), &summary).map_err(e)?;
+            crate::app::lab::write_summary(&dir.join("summary.json"), &summary).map_err(e)?;
         }
         LabOutcome::Biaxial(r) => {
             output::write_csv(&curve, &r.records).map_err(e)?;
@@ -593,7 +593,7 @@ pub fn write_outputs(dir: &Path, spec: &LabSpec, outcome: &LabOutcome) -> Result
                 records: Vec::new(),
                 ..r.clone()
             };
-            output::write_json(&dir.join("summary.json"), &summary).map_err(e)?;
+            crate::app::lab::write_summary(&dir.join("summary.json"), &summary).map_err(e)?;
         }
     }
     Ok(())
