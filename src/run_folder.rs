@@ -112,6 +112,15 @@ fn run_files_in(dir: &Path) -> Vec<PathBuf> {
         .filter(|e| e.path().is_file() && is_run_file(&e.file_name().to_string_lossy()))
         .map(|e| e.path())
         .collect();
+    // A run's VTK series (docs/run-folders.md) is its own too, in its subfolder.
+    if let Ok(entries) = std::fs::read_dir(dir.join(crate::vtk::FOLDER)) {
+        files.extend(
+            entries
+                .filter_map(|e| e.ok())
+                .map(|e| e.path())
+                .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "vtp" || x == "pvd")),
+        );
+    }
     files.sort();
     files
 }
@@ -340,4 +349,34 @@ pub fn write_shear_results(
         genesis: &test.genesis,
     };
     Ok(output::write_json(&dir.join(SUMMARY), &summary)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_runs_vtk_series_is_its_own_and_other_files_are_not() {
+        let d = std::env::temp_dir().join(format!("shearbox-runfiles-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(d.join(crate::vtk::FOLDER)).unwrap();
+        for f in [
+            "scene.toml",
+            "notes.txt",
+            "vtk/particles_0.000mm.vtp",
+            "vtk/particles.pvd",
+            "vtk/readme.txt",
+        ] {
+            std::fs::write(d.join(f), "x").unwrap();
+        }
+        let names: Vec<String> = run_files_in(&d)
+            .iter()
+            .map(|p| p.strip_prefix(&d).unwrap().display().to_string())
+            .collect();
+        assert_eq!(
+            names,
+            ["scene.toml", "vtk/particles.pvd", "vtk/particles_0.000mm.vtp"]
+        );
+        std::fs::remove_dir_all(&d).unwrap();
+    }
 }

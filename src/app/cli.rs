@@ -198,6 +198,11 @@ pub struct RunArgs {
     /// Write a checkpoint every this many mm of shear.
     #[arg(long)]
     pub checkpoint_every: Option<f64>,
+    /// Write VTK files for ParaView (the output folder's vtk/: particles, bonds, contacts,
+    /// smooth joints, cracks, walls, and a .pvd time series of each) every this many mm of
+    /// shear (0: none).
+    #[arg(long, value_name = "MM")]
+    pub vtk_every: Option<f64>,
     /// The joint's profile: an embedded name (`shearbox profiles`) or a CSV file (the same
     /// as `--set joint.profile=...`).
     #[arg(long)]

@@ -57,6 +57,7 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
         args.checkpoint_every,
         limits::CHECKPOINT_EVERY_MM,
     )?;
+    flags::opt("--vtk-every", args.vtk_every, limits::FRAME_EVERY_MM)?;
     scene.apply(&Overrides {
         normal_stress_mpa: args.normal_stress,
         max_shear_mm: args.max_shear_mm,
@@ -68,6 +69,7 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
             args.figures.then_some(true)
         },
         checkpoint_every_mm: args.checkpoint_every,
+        vtk_every_mm: args.vtk_every,
     });
     let spec = scene.resolve(&args.scene)?;
     // A description written for the file's own σn, profile or method would mislabel the
@@ -201,6 +203,7 @@ pub fn write_checkpoint(test: &DirectShear, dir: &Path) -> Result<PathBuf> {
 /// scene asks, then the results.
 fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()> {
     let mut outputs = Outputs::new(scene, dir);
+    outputs.pick_up(&test)?;
     let every_ckpt = scene.output.checkpoint_every_mm;
     let mut next_ckpt =
         shearbox::labs::direct_shear::next_checkpoint_mm(test.shear_disp_mm(), every_ckpt);
@@ -321,6 +324,7 @@ mod tests {
             figures: false,
             no_figures: false,
             checkpoint_every: None,
+            vtk_every: None,
             profile: None,
             method: None,
             set: set.iter().map(|s| s.to_string()).collect(),
@@ -341,6 +345,19 @@ mod tests {
         assert_eq!(spec.shear_velocity_m_s, 0.05);
         assert_eq!(scene.joint.profile, "jrc8-10");
         assert_eq!(scene.seed, 4, "--seed is applied after --set");
+    }
+
+    #[test]
+    fn the_vtk_interval_reaches_the_scene_and_a_negative_one_names_the_flag() {
+        let mut a = args(&[]);
+        a.vtk_every = Some(0.25);
+        assert_eq!(load_scene(&a).unwrap().0.output.vtk_every_mm, 0.25);
+        a.vtk_every = Some(-1.0);
+        let e = load_scene(&a).unwrap_err().to_string();
+        assert!(
+            e.contains("--vtk-every -1") && e.contains("[0, ∞) mm"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -1,15 +1,16 @@
 //! What a run writes: history.csv, cracks.csv, summary.json, and the figures the scene
 //! asks for (shear curves, a Fig. 22-like figure, model frames at the peak, the end and
-//! any displacement asked, an animation).
+//! any displacement asked, an animation), and VTK files for ParaView as it goes.
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use shearbox::figures::{self, FigureOptions, Snapshot};
-use shearbox::labs::direct_shear::{DirectShear, Phase};
+use shearbox::labs::direct_shear::{DirectShear, Phase, next_checkpoint_mm};
 use shearbox::run_folder;
 use shearbox::scene::Scene;
 use shearbox::snapshot::{self, FrameOptions, FrameView};
+use shearbox::vtk;
 use shearbox_render::ModelFrame;
 
 /// Half-height of the joint-band view of frames, mm (the study's Figs. 5 and 10 show a few
@@ -29,10 +30,16 @@ pub struct Outputs {
     series: Vec<ModelFrame>,
     opts: FigureOptions,
     frame_opts: FrameOptions,
+    dir: PathBuf,
+    /// VTK frames every this many mm of shear (0: none), the displacement the next is
+    /// due at, and the series they join.
+    vtk_every: f64,
+    next_vtk: f64,
+    vtk: Option<vtk::Series>,
 }
 
 impl Outputs {
-    pub fn new(scene: &Scene, _dir: &Path) -> Self {
+    pub fn new(scene: &Scene, dir: &Path) -> Self {
         let o = &scene.output;
         let mut frames_at = o.frames_at_mm.clone();
         frames_at.sort_by(|a, b| b.total_cmp(a));
@@ -70,7 +77,40 @@ impl Outputs {
                 },
                 ..FrameOptions::default()
             },
+            dir: dir.to_path_buf(),
+            vtk_every: o.vtk_every_mm.max(0.0),
+            next_vtk: 0.0,
+            vtk: (o.vtk_every_mm > 0.0).then(|| vtk::Series::new(dir)),
         }
+    }
+
+    /// A run continued from a checkpoint taken in its shear: the VTK frames written up to
+    /// there stay in the series, and the next is due at the next multiple of the interval.
+    pub fn pick_up(&mut self, test: &DirectShear) -> Result<()> {
+        if self.vtk.is_none() || test.phase == Phase::Consolidating {
+            return Ok(());
+        }
+        let u = test.shear_disp_mm();
+        self.vtk = Some(vtk::Series::resume(&self.dir, u)?);
+        self.next_vtk = next_checkpoint_mm(u, self.vtk_every);
+        Ok(())
+    }
+
+    /// A VTK frame once the shear passes the next multiple of the interval (one frame per
+    /// call: an interval shorter than a block of steps writes at every block).
+    fn write_vtk(&mut self, test: &DirectShear) -> Result<()> {
+        let Some(series) = self.vtk.as_mut() else {
+            return Ok(());
+        };
+        let u = test.shear_disp_mm();
+        if test.phase == Phase::Consolidating || u < self.next_vtk {
+            return Ok(());
+        }
+        series
+            .write(&test.sim, u.max(0.0))
+            .with_context(|| format!("the VTK frame at {u:.3} mm of shear"))?;
+        self.next_vtk = next_checkpoint_mm(u, self.vtk_every);
+        Ok(())
     }
 
     fn snap(&self, test: &DirectShear) -> Snapshot {
@@ -82,6 +122,7 @@ impl Outputs {
 
     /// Called after every `advance`: captures the frames asked for as the test passes them.
     pub fn observe(&mut self, test: &DirectShear) -> Result<()> {
+        self.write_vtk(test)?;
         if !self.figures || test.phase != Phase::Shearing {
             return Ok(());
         }

@@ -233,9 +233,17 @@ pub struct OutputSection {
     pub energy: bool,
     /// Write a checkpoint every this many mm of shear (0: never).
     pub checkpoint_every_mm: f64,
+    /// VTK files for ParaView (`vtk/`, docs/run-folders.md) every this many mm of shear
+    /// (0: none). Left out of the file when 0, so a scene without it keeps its run id.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub vtk_every_mm: f64,
     /// Pixel size of model frames.
     pub frame_width_px: u32,
     pub frame_height_px: u32,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 impl Default for OutputSection {
@@ -247,6 +255,7 @@ impl Default for OutputSection {
             animation: false,
             energy: false,
             checkpoint_every_mm: 0.0,
+            vtk_every_mm: 0.0,
             frame_width_px: 2400,
             frame_height_px: 1000,
         }
@@ -275,6 +284,7 @@ pub struct Overrides {
     pub quality: Option<Quality>,
     pub figures: Option<bool>,
     pub checkpoint_every_mm: Option<f64>,
+    pub vtk_every_mm: Option<f64>,
 }
 
 impl Scene {
@@ -324,6 +334,9 @@ impl Scene {
         }
         if let Some(c) = o.checkpoint_every_mm {
             self.output.checkpoint_every_mm = c;
+        }
+        if let Some(v) = o.vtk_every_mm {
+            self.output.vtk_every_mm = v;
         }
     }
 
@@ -523,6 +536,7 @@ impl Scene {
         let o = &self.output;
         ck.num("output.frame_every_mm", o.frame_every_mm)?;
         ck.num("output.checkpoint_every_mm", o.checkpoint_every_mm)?;
+        ck.num("output.vtk_every_mm", o.vtk_every_mm)?;
         for &x in &o.frames_at_mm {
             ck.num_in("output.frames_at_mm", x, limits::FRAME_EVERY_MM)?;
         }

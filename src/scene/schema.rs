@@ -140,6 +140,11 @@ pub const NUMBERS: &[NumberField] = &[
         limits::FRAME_EVERY_MM,
     ),
     number(
+        "output.vtk_every_mm",
+        "VTK interval",
+        limits::FRAME_EVERY_MM,
+    ),
+    number(
         "output.checkpoint_every_mm",
         "checkpoint interval",
         limits::CHECKPOINT_EVERY_MM,

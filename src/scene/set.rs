@@ -24,6 +24,8 @@ fn template() -> Scene {
     s.test.shear_velocity_m_s = Some(0.0);
     s.test.record_every_mm = Some(0.0);
     s.test.timestep_s = Some(0.0);
+    // Left out of a file while 0 (it keeps old scenes' run ids), so set to be listed.
+    s.output.vtk_every_mm = 1.0;
     s
 }
 
@@ -124,6 +126,14 @@ mod tests {
         assert_eq!(s.output.frames_at_mm, vec![0.5, 1.0]);
         assert!(s.output.figures);
         assert_eq!(s.seed, 7);
+    }
+
+    #[test]
+    fn a_field_left_out_of_files_while_zero_is_still_settable() {
+        assert!(paths().contains(&"output.vtk_every_mm".to_string()));
+        let mut s = scene();
+        s.set("output.vtk_every_mm", "0.25").unwrap();
+        assert_eq!(s.output.vtk_every_mm, 0.25);
     }
 
     #[test]
