@@ -176,33 +176,13 @@ impl Profile {
         if n < 2 || !(x_mm >= self.points[0].0 && x_mm <= self.points[n - 1].0) {
             return None;
         }
-        let right = self.points.partition_point(|p| p.0 <= x_mm);
-        Some(right.saturating_sub(1).min(n - 2))
+        Some(crate::polyline::segment_index(&self.points, x_mm))
     }
 
     /// Height y(x) by linear interpolation; the end heights beyond the ends; NaN for NaN
-    /// or for a profile without points.
+    /// or for a profile without points (`crate::polyline`, shared with the smooth joints).
     pub fn height_at(&self, x_mm: f64) -> f64 {
-        let (Some(&first), Some(&last)) = (self.points.first(), self.points.last()) else {
-            return f64::NAN;
-        };
-        if x_mm.is_nan() {
-            return f64::NAN;
-        }
-        if x_mm <= first.0 {
-            return first.1;
-        }
-        if x_mm >= last.0 {
-            return last.1;
-        }
-        match self.segment_at(x_mm) {
-            Some(i) => {
-                let (x0, y0) = self.points[i];
-                let (x1, y1) = self.points[i + 1];
-                y0 + (y1 - y0) * (x_mm - x0) / (x1 - x0)
-            }
-            None => first.1,
-        }
+        crate::polyline::height_at(&self.points, x_mm)
     }
 
     /// dy/dx of the local segment; 0 beyond the ends (the horizontal continuation).

@@ -319,24 +319,13 @@ impl JointRule {
     }
 }
 
-/// Height of the profile at `x` (linear between points, flat beyond the ends).
+/// Height of the profile at `x` (linear between points, flat beyond the ends; 0 for no
+/// profile, a plane through the origin), by the crate's one polyline (`crate::polyline`).
 pub fn profile_height(profile: &[[f64; 2]], x: f64) -> f64 {
-    match profile.len() {
-        0 => 0.0,
-        1 => profile[0][1],
-        n => {
-            if x <= profile[0][0] {
-                return profile[0][1];
-            }
-            if x >= profile[n - 1][0] {
-                return profile[n - 1][1];
-            }
-            let k = profile.partition_point(|p| p[0] <= x).clamp(1, n - 1);
-            let (a, b) = (profile[k - 1], profile[k]);
-            let t = (x - a[0]) / (b[0] - a[0]);
-            a[1] + t * (b[1] - a[1])
-        }
+    if profile.is_empty() {
+        return 0.0;
     }
+    crate::polyline::height_at(profile, x)
 }
 
 /// Upward unit normal of the joint under abscissa `x`: of the profile segment under `x`
@@ -370,20 +359,7 @@ pub fn profile_orientation(profile: &[[f64; 2]], x: f64, window: f64) -> [f64; 2
 /// Upward unit normal of the profile segment under abscissa `x` (the end segments extend
 /// beyond the profile's ends).
 pub fn profile_normal(profile: &[[f64; 2]], x: f64) -> [f64; 2] {
-    if profile.len() < 2 {
-        return [0.0, 1.0];
-    }
-    let k = profile
-        .partition_point(|p| p[0] <= x)
-        .clamp(1, profile.len() - 1);
-    let a = profile[k - 1];
-    let b = profile[k];
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len = (dx * dx + dy * dy).sqrt();
-    if len == 0.0 {
-        return [0.0, 1.0];
-    }
-    [-dy / len, dx / len]
+    crate::polyline::segment_normal(profile, x)
 }
 
 #[cfg(test)]
