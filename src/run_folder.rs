@@ -375,7 +375,11 @@ mod tests {
             .collect();
         assert_eq!(
             names,
-            ["scene.toml", "vtk/particles.pvd", "vtk/particles_0.000mm.vtp"]
+            [
+                "scene.toml",
+                "vtk/particles.pvd",
+                "vtk/particles_0.000mm.vtp"
+            ]
         );
         std::fs::remove_dir_all(&d).unwrap();
     }
