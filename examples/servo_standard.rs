@@ -3,9 +3,11 @@
 //! servo (in steps; 0 = proportional only), and prints how far σn and the normal
 //! displacement swing once shearing (past 0.05 mm) and the mean τ.
 //!
-//! `cargo run --release --example servo_standard -- PRESET QUALITY SEED MAX_MM TI...`
-//! e.g. `-- planar-genesis standard 1 0.3 2000 8000 0` (docs/studies/long-runs.md: at
-//! standard the 2 000-step servo of a shear box genesis joint swings σn 0.72-1.34 MPa).
+//! `cargo run --release --example servo_standard -- PRESET QUALITY SEED MAX_MM SAFETY TI...`
+//! e.g. `-- planar-genesis draft 1 0.3 0.28 2000 8000 0`: SAFETY is the time step's share
+//! of the critical step (0.8 by default; standard particles' step is 0.28 of draft's). With
+//! the upper block's vertical damping measured from the servo-driven platen that swung σn
+//! 0.50-4.3 MPa for 1 MPa (docs/model.md, "Local damping").
 use shearbox::labs::direct_shear::{DirectShear, Phase};
 use shearbox::scene::{Quality, presets};
 
@@ -15,7 +17,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let quality = Quality::parse(a.get(1).map_or("standard", String::as_str)).ok_or("quality")?;
     let seed: u64 = a.get(2).map_or(Ok(1), |s| s.parse())?;
     let max_mm: f64 = a.get(3).map_or(Ok(0.3), |s| s.parse())?;
-    let tis: Vec<f64> = a[4.min(a.len())..]
+    let safety: f64 = a.get(4).map_or(Ok(0.8), |s| s.parse())?;
+    let tis: Vec<f64> = a[5.min(a.len())..]
         .iter()
         .map(|s| s.parse())
         .collect::<Result<_, _>>()?;
@@ -23,6 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     scene.quality = quality;
     scene.seed = seed;
     scene.test.max_shear_mm = max_mm;
+    scene.test.timestep_safety = safety;
     let spec = scene.resolve(preset)?;
     let t0 = std::time::Instant::now();
     let built = serde_json::to_value(DirectShear::prepare(spec)?)?;

@@ -4,10 +4,12 @@
 //! those such coarse particles allow, and each is justified where it is asserted; the
 //! full-size runs are documented commands in the README.
 
+use shearbox::labs::direct_shear::ShearSpec;
 use shearbox::labs::direct_shear::{DirectShear, NormalLoading, Phase, ShearRecord, ShearSummary};
 use shearbox::measure::joint_load::joint_load;
 use shearbox::scene::{Quality, SJ_FRICTION, presets};
-use shearbox::specimens::{LOWER, UPPER};
+use shearbox::specimens::{LOWER, Specimen, UPPER};
+use std::sync::{Arc, Mutex, OnceLock};
 
 fn run(
     preset: &str,
@@ -23,10 +25,33 @@ fn run(
     s.test.max_shear_mm = max_shear;
     tweak(&mut s);
     let spec = s.resolve(preset).unwrap();
-    let mut t = DirectShear::prepare(spec).unwrap();
+    let mut t = DirectShear::mount(spec.clone(), specimen(&spec)).unwrap();
     while t.advance(1_000_000).unwrap() != Phase::Finished {}
     let summary = t.summary();
     (t.history, summary)
+}
+
+/// One genesis per specimen, shared by the tests that shear it (the three saw-tooth tests
+/// differ only in their loading, which the genesis does not see): a mounted copy gives the
+/// numbers of a fresh genesis to the bit (`determinism::one_genesis_serves_several_tests_exactly_as_fresh_ones`).
+fn specimen(spec: &ShearSpec) -> Specimen {
+    // Keyed by the whole specimen spec, so a test that changes the specimen gets its own.
+    let key = serde_json::to_string(&spec.specimen).unwrap();
+    static BUILT: Mutex<Vec<(String, Arc<OnceLock<Specimen>>)>> = Mutex::new(Vec::new());
+    let cell = {
+        let mut built = BUILT.lock().unwrap();
+        match built.iter().find(|(k, _)| *k == key) {
+            Some((_, c)) => c.clone(),
+            None => {
+                let c = Arc::new(OnceLock::new());
+                built.push((key, c.clone()));
+                c
+            }
+        }
+    };
+    // Built outside the list's lock, so tests of other presets build theirs meanwhile.
+    cell.get_or_init(|| shearbox::specimens::build(&spec.specimen).unwrap())
+        .clone()
 }
 
 fn mean(rs: &[ShearRecord], from: f64, to: f64, f: fn(&ShearRecord) -> f64) -> f64 {
@@ -38,10 +63,17 @@ fn mean(rs: &[ShearRecord], from: f64, to: f64, f: fn(&ShearRecord) -> f64) -> f
     v.iter().sum::<f64>() / v.len() as f64
 }
 
+/// Standard quality's shear velocity, at which the local damping's drag on a rising upper
+/// block has gone: draft's 0.5 m/s puts a saw-tooth's plateau 7.5% above Patton, 0.2 m/s
+/// on it to 0.0% (docs/model.md, "Local damping").
+const QUASI_STATIC_M_S: f64 = 0.2;
+
 #[test]
 fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
-    let (h, s) = run("planar-genesis", 1.0, 1.5, |_| {});
-    let plateau = mean(&h, 0.5, 1.5, |r| r.shear_stress_mpa);
+    let (h, s) = run("planar-genesis", 1.0, 1.2, |s| {
+        s.test.shear_velocity_m_s = Some(QUASI_STATIC_M_S)
+    });
+    let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     eprintln!(
         "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
         s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
@@ -50,14 +82,15 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
     // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
     // unloaded, so it ripples by a few per cent: asserted within 7% of μ_j (measured
-    // 1.00 μ_j here).
+    // 0.95 μ_j here, at 0.5 m/s as at 0.2 m/s).
     assert!(
         (plateau / SJ_FRICTION - 1.0).abs() < 0.07,
         "plateau τ/σn = {plateau}"
     );
-    // A flat plateau: the residual within 5% of the peak (issue 4; measured 3.7%). The box
-    // reaches its velocity along a ramp: started at full speed it kicked the upper block
-    // and the peak overshot the plateau by 20% at 1 MPa.
+    // A flat plateau: the residual within 5% of the peak (issue 4; measured 2.3% at
+    // 0.2 m/s, 5.0% at draft's 0.5 m/s). The box reaches its velocity along a ramp:
+    // started at full speed it kicked the upper block and the peak overshot the plateau by
+    // 20% at 1 MPa.
     assert!(
         s.residual_shear_stress_mpa > 0.95 * s.peak_shear_stress_mpa,
         "peak {} vs residual {}",
@@ -167,15 +200,15 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
 
 #[test]
 fn sawtooth15_slides_near_patton_at_low_normal_stress() {
-    let (h, s) = run("sawtooth15-genesis", 1.0, 1.5, |_| {});
-    // Patton: τ = σn tan(φμ + i) with the joint's own basic friction. The planar test above
-    // asserts a plateau within 7% of μ_j (measured 1.00 μ_j); this one takes the low end of
-    // that band, 0.93 μ_j: φμ = atan(0.93 × 0.8063) = 36.86°, i = 15°:
-    // τ = tan(51.86°) = 1.274 MPa (with 1.00 μ_j, tan(53.88°) = 1.370 MPa, inside the band
-    // below). Coarse teeth of three disks' height and the ripple allow 15%.
-    let patton = (0.93 * SJ_FRICTION).atan().to_degrees() + 15.0;
-    let patton = patton.to_radians().tan();
-    let plateau = mean(&h, 0.5, 1.5, |r| r.shear_stress_mpa);
+    let (h, s) = run("sawtooth15-genesis", 1.0, 1.2, |s| {
+        s.test.shear_velocity_m_s = Some(QUASI_STATIC_M_S)
+    });
+    // Patton: τ = σn tan(φμ + i) with the joint's basic friction μ_j = SJ_FRICTION:
+    // φμ = atan(0.8063) = 38.88°, i = 15°: τ = tan(53.88°) = 1.370 MPa at 1 MPa; measured
+    // 1.370 at 0.2 m/s. The planar joint's plateau ripples within 7% of μ_j (above) and
+    // the teeth are three disks high: 7% here.
+    let patton = (SJ_FRICTION.atan().to_degrees() + 15.0).to_radians().tan();
+    let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     // Sliding up the teeth: dilation at the asperity angle, within 4° (disk-scale bumps).
     let dil = ((h.last().unwrap().normal_disp_mm - mean(&h, 0.45, 0.55, |r| r.normal_disp_mm))
         / (h.last().unwrap().shear_disp_mm - 0.5))
@@ -185,7 +218,7 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
         "saw-tooth 15° at 1 MPa: plateau {plateau:.3} vs Patton {patton:.3}, dilation angle {dil:.1}°, cracks {}/{}",
         s.cracks_tensile, s.cracks_shear
     );
-    assert!((plateau / patton - 1.0).abs() < 0.15);
+    assert!((plateau / patton - 1.0).abs() < 0.07);
     assert!((dil - 15.0).abs() < 4.0);
     assert!(
         s.cracks_tensile + s.cracks_shear < 20,
@@ -259,4 +292,45 @@ fn the_energy_ledger_balances_through_a_shear_test() {
         "balance error {}",
         e.relative_error()
     );
+}
+
+#[test]
+fn the_platen_servo_settles_at_a_small_time_step() {
+    // At 0.28 of the critical step (the step of standard-quality particles) the platen
+    // servo once swung σn between 0.50 and 4.3 MPa for 1 MPa and never settled: the upper
+    // block's vertical damping was measured from the servo-driven platen (docs/model.md,
+    // "Local damping"). Measured from rest, this specimen settles to 1.0000 MPa in about
+    // 15 000 steps; 60 000 leaves room for another packing, against 200 000 spent swinging.
+    let mut s = presets::preset("planar-genesis").unwrap();
+    s.quality = Quality::Draft;
+    s.specimen.length_mm = 60.0;
+    s.specimen.height_mm = 24.0;
+    s.test.normal_stress_mpa = 1.0;
+    s.test.max_shear_mm = 0.1;
+    s.test.timestep_safety = 0.28;
+    let spec = s.resolve("servo").unwrap();
+    let mut t = DirectShear::mount(spec.clone(), specimen(&spec)).unwrap();
+    while t.phase == Phase::Consolidating {
+        t.advance(1_000).unwrap();
+    }
+    let steps = t.consolidation_steps();
+    let settled = t.normal_stress_mpa();
+    eprintln!("servo at 0.28 of critical: settled in {steps} steps at {settled:.4} MPa");
+    assert!(steps < 60_000, "consolidation took {steps} steps");
+    // The settling test itself asks for 1%.
+    assert!(
+        (settled - 1.0).abs() < 0.01,
+        "σn {settled} after consolidation"
+    );
+    while t.advance(100_000).unwrap() != Phase::Finished {}
+    // While the box starts shearing a flat joint, σn holds: measured within 0.05%; the
+    // swing was ±60%. 2% is the servo's lag while the first contacts slip.
+    for r in &t.history {
+        assert!(
+            (r.normal_stress_mpa - 1.0).abs() < 0.02,
+            "σn {} at {} mm",
+            r.normal_stress_mpa,
+            r.shear_disp_mm
+        );
+    }
 }

@@ -521,21 +521,25 @@ impl DirectShear {
         w[self.walls.upper_right].velocity = side;
     }
 
-    /// Local damping measured from each block's rigid motion (see `StepConfig`): the
-    /// upper block moves with the upper box's shear and the platen's normal motion, the
-    /// lower block is at rest. Set once; also on a run resumed from a checkpoint written
-    /// before the frames referred to walls.
+    /// Local damping measured from each block's imposed motion (see `StepConfig`): the
+    /// upper block's horizontal damping from the upper box's shear, everything else from
+    /// rest. Not from the platen's normal motion: the platen's velocity is the servo's
+    /// output, and damping measured from it pushes the upper block along with whatever the
+    /// servo does, an actuator instead of a loss. At 0.28 of the critical step (the step of
+    /// standard quality) that loop grew into a σn swing of 0.50-4.3 MPa for 1 MPa that
+    /// never settled; measured from rest the same specimen settles to 1.0000 MPa in 15 000
+    /// steps (docs/model.md, "Local damping"; `tests/direct_shear.rs`, `the_platen_servo_settles_at_a_small_time_step`).
+    ///
+    /// Always written, so a run resumed from a checkpoint of an older build continues with
+    /// these frames.
     fn use_block_damping_frames(&mut self) {
         let frames = &mut self.sim.config.damping_frame_walls;
-        if frames.len() == 2 {
-            return;
-        }
+        frames.clear();
         frames.resize(2, DampingFrame::default());
         frames[specimens::UPPER as usize] = DampingFrame {
             x_from_wall: Some(self.walls.upper_left),
-            y_from_wall: Some(self.walls.top),
+            y_from_wall: None,
         };
-        frames[specimens::LOWER as usize] = DampingFrame::default();
     }
 
     fn consolidate_step(&mut self) -> Result<(), LabError> {

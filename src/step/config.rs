@@ -35,9 +35,11 @@ pub struct StepConfig {
     pub joint_rules: Vec<JointRule>,
     /// Reference velocity of local damping per particle group (missing groups: at rest),
     /// each component taken from a wall's velocity at every step. Local damping opposes
-    /// a particle's velocity; measured from its block's rigid motion it removes vibration
-    /// without dragging a block that is being moved (PFC measures from rest, which makes
-    /// a sheared block pay a drag of α|F| per particle). Older checkpoints stored a
+    /// a particle's velocity; measured from a motion the rig imposes on its block it
+    /// removes vibration without dragging the block (PFC measures from rest, which makes
+    /// a sheared block pay a drag of α|F| per particle). Never from a servo-controlled
+    /// wall: damping measured from a servo's output becomes part of its loop and pumps the
+    /// motion it should remove (docs/model.md, "Local damping"). Older checkpoints stored a
     /// per-step `damping_frames` velocity instead; it is ignored and the lab sets these.
     #[serde(default)]
     pub damping_frame_walls: Vec<DampingFrame>,
