@@ -233,17 +233,18 @@ fn shear(normal_stress: f64, velocity: f64, max_shear: f64) -> (ShearSummary, Ve
 
 #[test]
 fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
-    // A hundredth of a megapascal, sheared slowly enough to be quasi-static (I ≈ 5e-3):
-    // nothing breaks and the joint slides up its 15° teeth, so the friction angle is the
-    // basic one plus the teeth's (Patton: about 37° + 15°, measured 54°, still rising at
-    // the end of the record); ±8° covers a 674-disk specimen's scatter at this stress.
+    // A hundredth of a megapascal, sheared slowly enough to be quasi-static by the
+    // inertial number (I ≈ 5e-3): nothing breaks and the joint slides up its 15° teeth, so
+    // the friction angle is the basic one plus the teeth's (Patton: atan(μ_j) + 15° =
+    // 38.9° + 15°). At this stress the local damping's drag on the rising upper block
+    // weighs: measured 60.2° at 0.05 m/s and 56.8° at 0.02 m/s (roughly linear in the
+    // velocity, so about 54.5° in the limit; docs/model.md, "Local damping"), still rising
+    // at the end of the record. ±8° covers that drag and a 674-disk specimen's scatter.
     let (low, h) = shear(0.01, 0.05, 0.3);
     assert!(low.quasi_static, "{low:?}");
     assert_eq!(low.cracks_tensile + low.cracks_shear, 0, "{low:?}");
-    assert!(
-        (low.peak_friction_deg - (37.0 + 15.0)).abs() < 8.0,
-        "{low:?}"
-    );
+    let patton = shearbox::scene::SJ_FRICTION.atan().to_degrees() + 15.0;
+    assert!((low.peak_friction_deg - patton).abs() < 8.0, "{low:?}");
     assert!(
         low.mean_dilation_to_peak_deg > 7.5,
         "climbing the teeth: {low:?}"
