@@ -2,14 +2,22 @@
 //! unfinished runs over the cores with a line per finished run and an ETA, then writes
 //! the tables, figures and REPORT.md. Rerunning the same command continues a killed or
 //! interrupted study; Ctrl-C checkpoints the runs in flight first.
+//!
+//! On a cluster (issue 17; docs/studies/cluster.md): `--list` prints one command per run,
+//! `--shard I/N` runs one part of the plan without the report, and `--merge DIR…` gathers
+//! the parts' runs and writes the report as a run in one go does.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use shearbox::scene::Quality;
-use shearbox::study::{Plan, RunnerOptions, StudyEvent, presets, report, run_files, run_plan};
+use shearbox::study::lock::StudyLock;
+use shearbox::study::shard::{self, Shard};
+use shearbox::study::{
+    Plan, RunnerOptions, StudyEvent, merge, presets, report, run_files, run_plan,
+};
 
 #[derive(Args, Debug)]
 pub struct StudyArgs {
@@ -19,29 +27,40 @@ pub struct StudyArgs {
     /// Default: out/study-<name>.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// List the embedded studies and exit.
-    #[arg(long)]
+    /// Without a study: list the embedded studies. With one: print one shell command per
+    /// run, in plan order (run k of n is `--shard k/n`), for a job array, GNU parallel or
+    /// xargs; each writes its run's folder under --out.
+    #[arg(long, conflicts_with_all = ["plan", "report_only", "shard", "merge"])]
     pub list: bool,
     /// Override the study's quality: draft, standard or paper.
     #[arg(long)]
     pub quality: Option<String>,
-    /// Print the runs and which are finished, and exit without running.
+    /// Print the runs (of the part, with --shard) and which are finished, and exit.
     #[arg(long)]
     pub plan: bool,
     /// Only rewrite the tables, figures and report from the finished runs.
     #[arg(long)]
     pub report_only: bool,
+    /// Run only part I of N (1 ≤ I ≤ N): the I-th of N contiguous blocks of the plan, into
+    /// --out, without the report. Parts may share a folder or each have their own.
+    #[arg(long, value_name = "I/N", value_parser = Shard::parse,
+          conflicts_with_all = ["report_only", "merge"])]
+    pub shard: Option<Shard>,
+    /// Gather the finished runs of these study folders (the --out of each part) into
+    /// --out, then write the tables, figures and REPORT.md from them.
+    #[arg(long, value_name = "DIR", num_args = 1.., conflicts_with_all = ["report_only", "plan"])]
+    pub merge: Vec<PathBuf>,
 }
 
 pub fn run(args: StudyArgs) -> Result<()> {
-    if args.list {
-        for name in presets::names() {
-            let s = presets::preset(name).expect("listed study")?;
-            outln!("{name}\t{} runs\t{}", s.run_count(), s.description);
-        }
-        return Ok(());
-    }
     let Some(name) = &args.spec else {
+        if args.list {
+            for name in presets::names() {
+                let s = presets::preset(name).expect("listed study")?;
+                outln!("{name}\t{} runs\t{}", s.run_count(), s.description);
+            }
+            return Ok(());
+        }
         bail!("give a study (an embedded name or a TOML file), or --list to see the embedded ones");
     };
     let (mut spec, file) = presets::load(name)?;
@@ -56,26 +75,48 @@ pub fn run(args: StudyArgs) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("study-{}", plan.spec.name)));
+    if args.list {
+        return list_commands(&plan, name, &out);
+    }
     if args.plan {
-        for run in &plan.runs {
+        let part = args
+            .shard
+            .map_or(0..plan.runs.len(), |s| s.runs(plan.runs.len()));
+        for run in &plan.runs[part] {
             let done = run_files::read_summary(&plan.run_dir(&out, run)).is_some();
             outln!("{}\t{}", run.name, if done { "finished" } else { "to run" });
         }
         return Ok(());
     }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let lock = shearbox::study::lock::StudyLock::take(&out)?;
-    if let Some(pid) = lock.took_over {
+    // The parts of a study share its folder: each holds the runs it runs instead
+    // (`runner`), and the report is the merge's.
+    let lock = match args.shard {
+        Some(_) => None,
+        None => Some(StudyLock::take(&out)?),
+    };
+    if let Some(pid) = lock.as_ref().and_then(|l| l.took_over) {
         eprintln!("notice: took over the lock of process {pid}, which no longer runs");
     }
-    // The study as it was run, beside its results (the scene of each run is in its folder).
-    let text = toml::to_string(&plan.spec).context("cannot encode the study as TOML")?;
-    shearbox::output::atomic_write(&out.join("study.toml"), text.as_bytes())?;
+    if !args.merge.is_empty() {
+        return merged(&plan, name, &args.merge, &out);
+    }
+    write_study_file(&plan, &out)?;
     let mut interrupted = false;
     if !args.report_only {
         let stop = shearbox::stop::flag();
+        let part = match args.shard {
+            Some(s) => {
+                let r = s.runs(plan.runs.len());
+                match r.len() {
+                    0 => format!("part {s}: no run of "),
+                    _ => format!("part {s}: runs {}–{} of ", r.start + 1, r.end),
+                }
+            }
+            None => String::new(),
+        };
         eprintln!(
-            "study {} ({}): {} runs, {} quality → {}",
+            "study {} ({}): {part}{} runs, {} quality → {}",
             plan.spec.name,
             file,
             plan.runs.len(),
@@ -84,6 +125,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
         );
         let opts = RunnerOptions {
             threads: rayon::current_num_threads(),
+            shard: args.shard,
         };
         let rep = run_plan(&plan, &out, &opts, stop, &print_event)?;
         eprintln!(
@@ -104,7 +146,23 @@ pub fn run(args: StudyArgs) -> Result<()> {
             eprintln!("  run again: {run}: {why}");
         }
         interrupted = stop.load(Ordering::SeqCst);
-        if !rep.failed.is_empty() && !interrupted {
+        if let Some(s) = args.shard {
+            if !rep.failed.is_empty() && !interrupted {
+                bail!(
+                    "{} run(s) of part {s} failed (see above); the same command runs them again",
+                    rep.failed.len()
+                );
+            }
+            if !interrupted {
+                outln!(
+                    "part {s}: {} of its {} run(s) finished in {}; once every part has: shearbox study {} --merge DIR… --out DIR",
+                    rep.ran + rep.already_finished,
+                    rep.total,
+                    out.display(),
+                    shard::shell_word(name)
+                );
+            }
+        } else if !rep.failed.is_empty() && !interrupted {
             write(&plan, &out)?;
             bail!(
                 "{} run(s) failed (see above); the report covers the others",
@@ -112,13 +170,71 @@ pub fn run(args: StudyArgs) -> Result<()> {
             );
         }
     }
-    write(&plan, &out)?;
+    if args.shard.is_none() {
+        write(&plan, &out)?;
+    }
     if interrupted {
         drop(lock); // exit skips destructors
         eprintln!(
             "interrupted: runs in flight were checkpointed; run the same command again to continue"
         );
         std::process::exit(130);
+    }
+    Ok(())
+}
+
+/// The study as it was run, beside its results (the scene of each run is in its folder).
+fn write_study_file(plan: &Plan, out: &Path) -> Result<()> {
+    let text = toml::to_string(&plan.spec).context("cannot encode the study as TOML")?;
+    shearbox::output::atomic_write(&out.join("study.toml"), text.as_bytes())?;
+    Ok(())
+}
+
+/// `study SPEC --list`: run k of n as `--shard k/n`, with absolute paths and this very
+/// executable, so a line runs the same from any folder or node that sees them.
+fn list_commands(plan: &Plan, name: &str, out: &Path) -> Result<()> {
+    let exe = std::env::current_exe().map_or("shearbox".into(), |p| p.display().to_string());
+    let spec = match presets::preset(name) {
+        Some(_) => name.to_string(),
+        None => std::path::absolute(name)?.display().to_string(),
+    };
+    let out = std::path::absolute(out)?.display().to_string();
+    for line in shard::commands(&exe, &spec, &plan.spec.quality, &out, plan.runs.len()) {
+        outln!("{line}");
+    }
+    Ok(())
+}
+
+/// `--merge`: the parts' runs into `out`, then the report as after a run in one go.
+fn merged(plan: &Plan, name: &str, sources: &[PathBuf], out: &Path) -> Result<()> {
+    let m = merge::merge(plan, sources, out)?;
+    write_study_file(plan, out)?;
+    for (dir, why) in &m.passed_over {
+        eprintln!("  not taken: {}: {why}", dir.display());
+    }
+    eprintln!(
+        "merged {} run(s) into {} ({} there already); {} of {} runs finished",
+        m.copied.len(),
+        out.display(),
+        m.kept,
+        m.copied.len() + m.kept,
+        plan.runs.len()
+    );
+    write(plan, out)?;
+    if !m.missing.is_empty() {
+        let first: Vec<&str> = m.missing.iter().take(6).map(String::as_str).collect();
+        let more = m.missing.len() - first.len();
+        bail!(
+            "{} run(s) are finished in none of the folders: {}{}; the report covers the others. Run the parts that hold them again (`shearbox study {} --plan --shard I/N` lists a part's runs), then merge again",
+            m.missing.len(),
+            first.join(", "),
+            if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            },
+            shard::shell_word(name)
+        );
     }
     Ok(())
 }

@@ -6,7 +6,9 @@
 //!
 //! The pieces, each usable alone: [`StudySpec`] (the TOML file) → [`Plan`] (the runs and
 //! their folders under `DIR/runs/`) → [`runner::run_plan`] (executes what is not finished)
-//! → [`report::write_report`] (reads the run folders back and writes the results).
+//! → [`report::write_report`] (reads the run folders back and writes the results). On a
+//! cluster, [`shard`] cuts the plan into parts run apart and [`merge`] gathers their run
+//! folders into one before the report (docs/studies/cluster.md).
 
 pub mod analysis;
 pub mod clash;
@@ -16,6 +18,7 @@ pub mod figures;
 pub mod findings;
 pub mod joint_calibration;
 pub mod lock;
+pub mod merge;
 pub mod mode;
 pub mod plan;
 pub mod presets;
@@ -24,6 +27,7 @@ pub mod results;
 pub mod run_files;
 mod run_one;
 pub mod runner;
+pub mod shard;
 pub mod spec;
 pub mod specimens;
 pub mod tables;

@@ -7,6 +7,13 @@
 //! run again. An unfinished run continues from its `checkpoint.json` when it has one of
 //! the same lab spec (written every `checkpoint_every_mm` and when the stop flag is set),
 //! and otherwise starts from scratch.
+//!
+//! Several processes may run parts of one plan in one folder (`RunnerOptions::shard`,
+//! docs/studies/cluster.md): each run is run under its own lock (`lock::StudyLock::
+//! take_run`) and looked at again once held, a specimen is shared through the folder's
+//! store (written atomically, so two processes building one at once both write the same
+//! whole file), and a stored specimen is deleted only once every run of the plan that
+//! mounts it has finished, when no process can still want it.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
@@ -14,9 +21,11 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
+use super::lock::StudyLock;
 use super::plan::{Plan, PlannedRun};
 use super::run_files::{self, RunStatus};
 use super::run_one::{Outcome, Progress, execute};
+use super::shard::Shard;
 use super::specimens::{self, SpecimenStore};
 use super::{StudyError, io_error};
 use crate::labs::direct_shear::ShearSummary;
@@ -28,6 +37,8 @@ const HEARTBEAT_S: f64 = 60.0;
 pub struct RunnerOptions {
     /// Threads in all (0: every core).
     pub threads: usize,
+    /// Only this part of the plan (`shard::Shard::runs`); `None`: every run.
+    pub shard: Option<Shard>,
 }
 
 /// What the runner tells its caller as it goes (from the worker threads).
@@ -146,7 +157,11 @@ pub fn run_plan(
     std::fs::create_dir_all(&runs_dir).map_err(|e| io_error(&runs_dir, e))?;
     let mut pending: Vec<&PlannedRun> = Vec::new();
     let mut reran = Vec::new();
-    for run in &plan.runs {
+    let selected = match opts.shard {
+        Some(shard) => &plan.runs[shard.runs(plan.runs.len())],
+        None => &plan.runs[..],
+    };
+    for run in selected {
         match run_files::status(&plan.run_dir(out, run), &run.scene)? {
             RunStatus::Finished(_) => {}
             RunStatus::Pending => pending.push(run),
@@ -160,7 +175,7 @@ pub fn run_plan(
             }
         }
     }
-    let total = plan.runs.len();
+    let total = selected.len();
     let already = total - pending.len();
     // The first run of every specimen goes first, so the workers build different
     // specimens side by side and the other runs find theirs ready.
@@ -230,6 +245,40 @@ pub fn run_plan(
                     };
                     shared.lock().unwrap().not_started -= 1;
                     let dir = plan.run_dir(out, run);
+                    let held = StudyLock::take_run(&dir).and_then(|lock| {
+                        // Another process may have finished it since the plan was read.
+                        let status = run_files::status(&dir, &run.scene)?;
+                        Ok((lock, matches!(status, RunStatus::Finished(_))))
+                    });
+                    let _lock = match held {
+                        Ok((lock, finished_elsewhere)) => {
+                            if finished_elsewhere {
+                                report.lock().unwrap().already_finished += 1;
+                                shared.lock().unwrap().done += 1;
+                                continue;
+                            }
+                            if let Some(pid) = lock.took_over {
+                                on_event(&StudyEvent::Notice {
+                                    run,
+                                    message: format!(
+                                        "took over its {} of process {pid}, which no longer runs",
+                                        super::lock::RUN_LOCK
+                                    ),
+                                });
+                            }
+                            lock
+                        }
+                        Err(e) => {
+                            let error = e.to_string();
+                            report
+                                .lock()
+                                .unwrap()
+                                .failed
+                                .push((run.name.clone(), error.clone()));
+                            on_event(&StudyEvent::Failed { run, error });
+                            continue;
+                        }
+                    };
                     let started = Instant::now();
                     let mut resumed = false;
                     let result = pool.install(|| {
@@ -295,14 +344,34 @@ pub fn run_plan(
     });
     let mut report = report.into_inner().unwrap();
     (report.specimens_built, report.specimens_loaded) = store.counts();
-    // Every run has its results: the specimens have served.
-    if report.failed.is_empty() && report.stopped == 0 && !stop.load(Ordering::SeqCst) {
-        store
-            .clear()
-            .map_err(|e| io_error(&out.join(specimens::DIR), e))?;
+    if !stop.load(Ordering::SeqCst) {
+        release_specimens(plan, out, &store).map_err(|e| io_error(&out.join(specimens::DIR), e))?;
     }
     report.seconds = t0.elapsed().as_secs_f64();
     Ok(report)
+}
+
+/// Deletes each stored specimen whose runs all have their results in `out` (from this
+/// process or another), and the store once every run has. Whoever still builds or
+/// mounts a specimen has an unfinished run of it, so nothing deleted is still wanted,
+/// and the folder goes only when no process can be writing into it.
+fn release_specimens(plan: &Plan, out: &Path, store: &SpecimenStore) -> std::io::Result<()> {
+    // Per specimen: a run that mounts it, and whether all that do have finished.
+    let mut served: std::collections::HashMap<String, (&PlannedRun, bool)> = Default::default();
+    for run in &plan.runs {
+        let finished = run_files::read_summary(&plan.run_dir(out, run)).is_some();
+        served
+            .entry(specimens::key(&run.spec.specimen))
+            .or_insert((run, true))
+            .1 &= finished;
+    }
+    if served.values().all(|s| s.1) {
+        return store.clear();
+    }
+    for (run, _) in served.values().filter(|s| s.1) {
+        store.remove(&run.spec.specimen)?;
+    }
+    Ok(())
 }
 
 fn progress(

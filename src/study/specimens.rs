@@ -176,6 +176,18 @@ impl SpecimenStore {
         )
     }
 
+    /// Deletes the stored copy of the specimen of `spec` (once every run that mounts it
+    /// has finished); none stored is not an error.
+    pub fn remove(&self, spec: &SpecimenSpec) -> std::io::Result<()> {
+        let path = self
+            .dir
+            .join(format!("{}.json", key(&self.canonical(spec))));
+        match std::fs::remove_file(&path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+            _ => Ok(()),
+        }
+    }
+
     /// Deletes the stored specimens (once every run that needs them has finished).
     pub fn clear(&self) -> std::io::Result<()> {
         match std::fs::remove_dir_all(&self.dir) {
