@@ -4,10 +4,13 @@
 //! one shear-displacement axis with model snapshots, single frames, an animation; and for a
 //! study of several runs, the curves per normal stress, the peak-strength envelope against
 //! the criteria (Figs. 16/20) and the peak dilation against Barton–Choubey's (Fig. 21).
+//! Figures made of plots alone are also written as SVG beside their PNG (`write_*_svg`),
+//! for journals and LaTeX; anything showing the model stays PNG.
 //!
 //! Builders return `render` values (a `Plot` or a `Figure`), so the binary and the TUI can
 //! show or compose them; the `write_*` functions render them and return the path written.
-//! Every file is written atomically (render's writer), so a reader never sees half a PNG.
+//! Every file is written atomically (`output::atomic_write`), so a reader never sees half
+//! a file.
 
 mod curves;
 mod fig22;
@@ -77,6 +80,8 @@ impl Default for FigureOptions {
 }
 
 pub const SHEAR_CURVES_PNG: &str = crate::run_folder::SHEAR_CURVES_PNG;
+/// The vector copy of `shear_curves.png`.
+pub const SHEAR_CURVES_SVG: &str = crate::run_folder::SHEAR_CURVES_SVG;
 pub const FIG22_PNG: &str = crate::run_folder::FIG22_PNG;
 pub const ANIMATION_GIF: &str = crate::run_folder::ANIMATION_GIF;
 
@@ -88,6 +93,13 @@ pub fn frame_file_name(label: &str) -> Result<String> {
     let name = format!("frame_{label}.png");
     check_name(&name)?;
     Ok(name)
+}
+
+/// The name of the SVG beside a PNG: `curves_x.png` → `curves_x.svg` (any other name gets
+/// `.svg` appended).
+pub fn svg_name(png_name: &str) -> String {
+    let stem = png_name.strip_suffix(".png").unwrap_or(png_name);
+    format!("{stem}.svg")
 }
 
 /// The label of a frame taken at a shear displacement: `u0.50mm`.
@@ -131,6 +143,48 @@ pub fn write_plot(dir: &Path, name: &str, plot: &Plot, opts: &FigureOptions) -> 
     Ok(path)
 }
 
+/// Writes a composed figure of plots as SVG into `dir/name` (a figure with a model frame
+/// or an image in it is an error: those stay PNG).
+pub fn write_figure_svg(dir: &Path, name: &str, figure: &Figure) -> Result<PathBuf> {
+    let path = target(dir, name)?;
+    output::atomic_write(&path, figure.render_svg()?.as_bytes())?;
+    Ok(path)
+}
+
+/// Writes a plot at the options' plot size as SVG into `dir/name`.
+pub fn write_plot_svg(
+    dir: &Path,
+    name: &str,
+    plot: &Plot,
+    opts: &FigureOptions,
+) -> Result<PathBuf> {
+    let path = target(dir, name)?;
+    let svg = plot.render_svg(opts.width_px, opts.plot_height_px)?;
+    output::atomic_write(&path, svg.as_bytes())?;
+    Ok(path)
+}
+
+/// `dir/name` as PNG and, beside it, as SVG (`svg_name`): both paths, the PNG first.
+pub fn write_figure_png_svg(dir: &Path, name: &str, figure: &Figure) -> Result<[PathBuf; 2]> {
+    Ok([
+        write_figure(dir, name, figure)?,
+        write_figure_svg(dir, &svg_name(name), figure)?,
+    ])
+}
+
+/// `dir/name` as PNG and, beside it, as SVG (`svg_name`): both paths, the PNG first.
+pub fn write_plot_png_svg(
+    dir: &Path,
+    name: &str,
+    plot: &Plot,
+    opts: &FigureOptions,
+) -> Result<[PathBuf; 2]> {
+    Ok([
+        write_plot(dir, name, plot, opts)?,
+        write_plot_svg(dir, &svg_name(name), plot, opts)?,
+    ])
+}
+
 /// `shear_curves.png` of one run.
 pub fn write_shear_curves(
     dir: &Path,
@@ -140,9 +194,24 @@ pub fn write_shear_curves(
     write_figure(dir, SHEAR_CURVES_PNG, &shear_curves(history, opts)?)
 }
 
+/// The vector copies of a run's plots, written beside the PNGs of `write_run_figures`:
+/// `shear_curves.svg` (Fig. 22 and the frames show the model and stay PNG). An empty
+/// history is an error and writes nothing.
+pub fn write_run_figures_svg(
+    dir: &Path,
+    history: &[ShearRecord],
+    opts: &FigureOptions,
+) -> Result<Vec<PathBuf>> {
+    Ok(vec![write_figure_svg(
+        dir,
+        SHEAR_CURVES_SVG,
+        &shear_curves(history, opts)?,
+    )?])
+}
+
 /// The curves and Fig. 22 of an export made while a run goes (the workbench's `e`):
-/// named by the shear displacement, `shear_curves_u0.42mm.png` and `fig22_u0.42mm.png`,
-/// so an export is never taken for the run's final figures.
+/// named by the shear displacement, `shear_curves_u0.42mm.png` (and `.svg`) and
+/// `fig22_u0.42mm.png`, so an export is never taken for the run's final figures.
 pub fn write_exported_curves(
     dir: &Path,
     history: &[ShearRecord],
@@ -151,18 +220,14 @@ pub fn write_exported_curves(
     opts: &FigureOptions,
 ) -> Result<Vec<PathBuf>> {
     let label = shear_label(shear_disp_mm);
-    Ok(vec![
-        write_figure(
-            dir,
-            &format!("shear_curves_{label}.png"),
-            &shear_curves(history, opts)?,
-        )?,
-        write_figure(
-            dir,
-            &format!("fig22_{label}.png"),
-            &fig22(history, snapshots, opts)?,
-        )?,
-    ])
+    let curves = shear_curves(history, opts)?;
+    let written = write_figure_png_svg(dir, &format!("shear_curves_{label}.png"), &curves)?;
+    let fig22 = write_figure(
+        dir,
+        &format!("fig22_{label}.png"),
+        &fig22(history, snapshots, opts)?,
+    )?;
+    Ok(written.into_iter().chain([fig22]).collect())
 }
 
 /// `fig22.png` of one run.
@@ -226,8 +291,8 @@ pub fn write_animation(dir: &Path, frames: &[ModelFrame], opts: &FigureOptions) 
 }
 
 /// Every figure of one run: `shear_curves.png`, `fig22.png`, one `frame_u<..>mm.png` per
-/// snapshot and `animation.gif` when `animation` has frames. An empty history is an error
-/// and writes nothing.
+/// snapshot and `animation.gif` when `animation` has frames (the SVG copies of the plots
+/// come from `write_run_figures_svg`). An empty history is an error and writes nothing.
 pub fn write_run_figures(
     dir: &Path,
     history: &[ShearRecord],
@@ -272,6 +337,12 @@ mod tests {
         assert!(check_name("a/b.png").is_err());
         assert_eq!(shear_label(0.5), "u0.50mm");
         assert_eq!(shear_label(-1e-9), "u0.00mm");
+        assert_eq!(
+            svg_name("curves_planar-genesis.png"),
+            "curves_planar-genesis.svg"
+        );
+        assert_eq!(svg_name(SHEAR_CURVES_PNG), SHEAR_CURVES_SVG);
+        assert_eq!(svg_name("plot"), "plot.svg");
     }
 
     #[test]
@@ -281,6 +352,7 @@ mod tests {
         let err = write_run_figures(&dir, &[], &[], &[], &opts).unwrap_err();
         assert!(err.to_string().contains("shear history"), "{err}");
         assert!(write_animation(&dir, &[], &opts).is_err());
+        assert!(write_run_figures_svg(&dir, &[], &opts).is_err());
         assert!(!dir.exists());
     }
 }

@@ -23,6 +23,7 @@ pub const CRACKS: &str = "cracks.csv";
 pub const SUMMARY: &str = "summary.json";
 pub const CHECKPOINT: &str = "checkpoint.json";
 pub const SHEAR_CURVES_PNG: &str = "shear_curves.png";
+pub const SHEAR_CURVES_SVG: &str = "shear_curves.svg";
 pub const FIG22_PNG: &str = "fig22.png";
 pub const ANIMATION_GIF: &str = "animation.gif";
 
@@ -93,6 +94,7 @@ pub fn is_run_file(name: &str) -> bool {
         SUMMARY,
         CHECKPOINT,
         SHEAR_CURVES_PNG,
+        SHEAR_CURVES_SVG,
         FIG22_PNG,
         ANIMATION_GIF,
     ]
@@ -101,6 +103,7 @@ pub fn is_run_file(name: &str) -> bool {
             || name.starts_with("shear_curves_u")
             || name.starts_with("fig22_u"))
             && name.ends_with(".png"))
+        || (name.starts_with("shear_curves_u") && name.ends_with(".svg"))
 }
 
 fn run_files_in(dir: &Path) -> Vec<PathBuf> {
@@ -362,6 +365,8 @@ mod tests {
         std::fs::create_dir_all(d.join(crate::vtk::FOLDER)).unwrap();
         for f in [
             "scene.toml",
+            "shear_curves.svg",
+            "shear_curves_u0.50mm.svg",
             "notes.txt",
             "vtk/particles_0.000mm.vtp",
             "vtk/particles.pvd",
@@ -377,6 +382,8 @@ mod tests {
             names,
             [
                 "scene.toml",
+                "shear_curves.svg",
+                "shear_curves_u0.50mm.svg",
                 "vtk/particles.pvd",
                 "vtk/particles_0.000mm.vtp"
             ]

@@ -382,3 +382,37 @@ fn run_profile_and_method_flags_set_the_joint() {
         shearbox::scene::schema::Method::SmoothJoint
     );
 }
+
+#[test]
+fn the_animation_flag_writes_a_gif_and_no_figures_means_none() {
+    let d = temp_dir("animation");
+    let st = small_planar(&["--animation"], &d.join("gif"));
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let gif = std::fs::read(d.join("gif").join("animation.gif")).unwrap();
+    assert!(gif.starts_with(b"GIF89a"), "not a GIF");
+    // One graphic control block per frame: more than one frame, at most the 40 intervals'
+    // 41 (a frame is taken at most once per block of steps).
+    let frames = gif.windows(3).filter(|w| *w == [0x21, 0xF9, 0x04]).count();
+    assert!((2..=41).contains(&frames), "{frames} frames");
+    // The scene asking for an animation, the flag asking for no figures: none at all.
+    let st = small_planar(
+        &["--set", "output.animation=true", "--no-figures"],
+        &d.join("none"),
+    );
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let pictures: Vec<_> = std::fs::read_dir(d.join("none"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .filter(|n| n.ends_with(".png") || n.ends_with(".gif") || n.ends_with(".svg"))
+        .collect();
+    assert!(pictures.is_empty(), "--no-figures wrote {pictures:?}");
+}

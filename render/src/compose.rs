@@ -1,6 +1,6 @@
 //! Figures composed of panels: rows of plots, model snapshots or finished images with
 //! relative widths, panel letters and a wrapped caption, as the study's Fig. 22 puts a plot
-//! above snapshots of the joint band.
+//! above snapshots of the joint band. A figure of plots alone is also drawn as SVG.
 
 use serde::{Deserialize, Serialize};
 
@@ -9,7 +9,9 @@ use crate::error::{RenderError, Result, check_font, check_size};
 use crate::frame::ModelFrame;
 use crate::image::Image;
 use crate::plot::Plot;
-use crate::raster::Canvas;
+use crate::raster::{Canvas, Raster};
+use crate::surface::{Surface, TextStyle};
+use crate::svg::SvgWriter;
 use crate::text::{self, HAlign, VAlign};
 
 /// A figure `width` pixels wide; its height follows from the rows and the caption.
@@ -147,8 +149,8 @@ impl Figure {
         }
     }
 
-    /// Renders all panels and the caption.
-    pub fn render(&self) -> Result<Image> {
+    /// Where the panels, their letters and the caption lines go, and the figure's height.
+    fn arrange(&self) -> Result<Arrangement<'_>> {
         check_size(self.width, 1)?;
         let em = self.font()?;
         let gap = (0.6 * em).round() as u32;
@@ -177,9 +179,9 @@ impl Figure {
         height += u64::from(caption_h);
         let height = u32::try_from(height).unwrap_or(u32::MAX);
         check_size(self.width, height)?;
-        let mut canvas = Canvas::new(self.width, height, Color::WHITE)?;
+        let mut cells = Vec::new();
         let mut y = gap;
-        let mut letter = 0u8;
+        let mut letter = 0usize;
         for row in &self.rows {
             let total: f32 = row.panels.iter().map(|p| weight_of(p.weight)).sum();
             let n = row.panels.len() as u32;
@@ -187,46 +189,140 @@ impl Figure {
             let mut x = gap as f32;
             for panel in &row.panels {
                 let w = (avail * weight_of(panel.weight) / total).floor().max(1.0) as u32;
-                if let Some(img) = render_panel(&panel.content, w, row.height, em)? {
-                    blit_centred(&mut canvas, &img, x as i32, y as i32, w, row.height);
-                }
-                if self.panel_labels && !matches!(panel.content, PanelContent::Empty) {
-                    let label = format!("({})", (b'a' + letter % 26) as char);
-                    let at = (x + 0.4 * em, y as f32 + 0.4 * em);
-                    text::draw_text(
-                        &mut canvas,
-                        &label,
-                        at,
-                        em,
-                        Color::INK,
-                        HAlign::Left,
-                        VAlign::Top,
-                        false,
-                    );
+                let lettered = self.panel_labels && !matches!(panel.content, PanelContent::Empty);
+                let label = lettered.then(|| {
                     letter += 1;
-                }
+                    format!("({})", (b'a' + ((letter - 1) % 26) as u8) as char)
+                });
+                cells.push(Cell {
+                    content: &panel.content,
+                    x,
+                    y,
+                    width: w,
+                    height: row.height,
+                    label,
+                });
                 x += w as f32 + gap as f32;
             }
             y += row.height + gap;
         }
-        for (k, line) in caption_lines.iter().enumerate() {
-            let baseline = y as f32 + k as f32 * line_h as f32 + text::measure("A", em).ascent;
-            text::draw_text(
-                &mut canvas,
-                line,
-                (gap as f32, baseline),
-                em,
-                Color::INK,
-                HAlign::Left,
-                VAlign::Baseline,
-                false,
-            );
+        let ascent = text::measure("A", em).ascent;
+        let caption = caption_lines
+            .into_iter()
+            .enumerate()
+            .map(|(k, line)| {
+                let baseline = y as f32 + k as f32 * line_h as f32 + ascent;
+                (line, (gap as f32, baseline))
+            })
+            .collect();
+        Ok(Arrangement {
+            em,
+            height,
+            cells,
+            caption,
+        })
+    }
+
+    /// Renders all panels and the caption.
+    pub fn render(&self) -> Result<Image> {
+        let plan = self.arrange()?;
+        let mut canvas = Canvas::new(self.width, plan.height, Color::WHITE)?;
+        for cell in &plan.cells {
+            if let Some(img) = render_panel(cell.content, cell.width, cell.height, plan.em)? {
+                let (x, y) = (cell.x as i32, cell.y as i32);
+                blit_centred(&mut canvas, &img, x, y, cell.width, cell.height);
+            }
+            if let Some(label) = &cell.label {
+                let mut surface = Raster::new(&mut canvas);
+                surface.text(label, cell.label_at(plan.em), plan.letter_style());
+            }
+        }
+        let mut surface = Raster::new(&mut canvas);
+        for (line, at) in &plan.caption {
+            surface.text(line, *at, plan.caption_style());
         }
         Ok(canvas.into_image())
     }
 
     pub fn render_png(&self) -> Result<Vec<u8>> {
         self.render()?.to_png()
+    }
+
+    /// Whether every panel is a plot or blank, so that [`Figure::render_svg`] can draw it.
+    pub fn is_vector(&self) -> bool {
+        self.rows
+            .iter()
+            .flat_map(|r| &r.panels)
+            .all(|p| matches!(p.content, PanelContent::Plot(_) | PanelContent::Empty))
+    }
+
+    /// The figure as an SVG document, laid out as [`Figure::render`] lays it out, each plot
+    /// in a viewport of its cell. Model frames and images have no vector form: a figure
+    /// holding one is an error (render it as PNG).
+    pub fn render_svg(&self) -> Result<String> {
+        let plan = self.arrange()?;
+        let mut svg = SvgWriter::new(self.width, plan.height, Color::WHITE);
+        for (k, cell) in plan.cells.iter().enumerate() {
+            match cell.content {
+                PanelContent::Plot(p) => {
+                    let plot = plot_for_panel(p, plan.em);
+                    let layout = plot.layout(cell.width, cell.height)?;
+                    svg.push_viewport(cell.x, cell.y as f32, cell.width, cell.height);
+                    plot.draw_into(&layout, &mut svg);
+                    svg.pop_viewport();
+                }
+                PanelContent::Empty => {}
+                PanelContent::Frame(_) | PanelContent::Image(_) => {
+                    return Err(RenderError::InvalidParameter {
+                        field: "rows[].panels[].content",
+                        value: format!("a model frame or image (panel {})", k + 1),
+                        reason: "has no vector form: render the figure as PNG",
+                    });
+                }
+            }
+            if let Some(label) = &cell.label {
+                svg.text(label, cell.label_at(plan.em), plan.letter_style());
+            }
+        }
+        for (line, at) in &plan.caption {
+            svg.text(line, *at, plan.caption_style());
+        }
+        Ok(svg.finish())
+    }
+}
+
+/// A figure laid out: its font, its height, its cells in reading order and the caption's
+/// lines with their baselines' starts.
+struct Arrangement<'a> {
+    em: f32,
+    height: u32,
+    cells: Vec<Cell<'a>>,
+    caption: Vec<(String, (f32, f32))>,
+}
+
+impl Arrangement<'_> {
+    fn letter_style(&self) -> TextStyle {
+        TextStyle::new(self.em, Color::INK, HAlign::Left, VAlign::Top)
+    }
+
+    fn caption_style(&self) -> TextStyle {
+        TextStyle::new(self.em, Color::INK, HAlign::Left, VAlign::Baseline)
+    }
+}
+
+/// One panel's cell: top-left corner and size in pixels, and its letter.
+struct Cell<'a> {
+    content: &'a PanelContent,
+    x: f32,
+    y: u32,
+    width: u32,
+    height: u32,
+    label: Option<String>,
+}
+
+impl Cell<'_> {
+    fn label_at(&self, em: f32) -> (f32, f32) {
+        (self.x + 0.4 * em, self.y as f32 + 0.4 * em)
     }
 }
 
@@ -245,15 +341,20 @@ fn render_panel(content: &PanelContent, w: u32, h: u32, em: f32) -> Result<Optio
             Some(f.render(w, h)?)
         }
         PanelContent::Frame(f) => Some(f.render(w, h)?),
-        PanelContent::Plot(p) if p.font_px.is_none() => {
-            let mut p = p.as_ref().clone();
-            p.font_px = Some(em);
-            Some(p.render(w, h)?)
-        }
-        PanelContent::Plot(p) => Some(p.render(w, h)?),
+        PanelContent::Plot(p) => Some(plot_for_panel(p, em).render(w, h)?),
         PanelContent::Image(img) => Some(shrink_to_fit(img, w, h)),
         PanelContent::Empty => None,
     })
+}
+
+/// The plot of a panel, with the figure's font unless it sets its own.
+fn plot_for_panel(p: &Plot, em: f32) -> std::borrow::Cow<'_, Plot> {
+    if p.font_px.is_some() {
+        return std::borrow::Cow::Borrowed(p);
+    }
+    let mut p = p.clone();
+    p.font_px = Some(em);
+    std::borrow::Cow::Owned(p)
 }
 
 /// Area-averaged downscale so that `img` fits in `w` × `h`; unchanged if it already fits.

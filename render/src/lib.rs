@@ -1,7 +1,8 @@
 //! Turns plain draw lists (disks, segments, plot series, text) into PNG images and GIF
-//! animations. It knows nothing of the DEM engine: the engine's snapshot layer builds a
-//! [`ModelFrame`] or a [`Plot`], this crate draws it (docs/model.md, "Study findings and
-//! figures", lists the figures).
+//! animations, and plots (alone or composed into a [`Figure`]) also into SVG documents. It
+//! knows nothing of the DEM engine: the engine's snapshot layer builds a [`ModelFrame`] or
+//! a [`Plot`], this crate draws it (docs/model.md, "Study findings and figures", lists the
+//! figures).
 //!
 //! Everything is deterministic (same input, same bytes), non-finite primitives are skipped
 //! rather than fatal, and sizes are checked with errors that name the field.
@@ -25,6 +26,8 @@
 //!     .with_series(Series::line("σ_{n} = 2 MPa", vec![[0.0, 0.0], [1.0, 2.1], [4.0, 1.4]]));
 //! let image = plot.render(1200, 800)?;
 //! assert_eq!((image.width, image.height), (1200, 800));
+//! let svg: String = plot.render_svg(1200, 800)?;
+//! assert!(svg.contains("<text") && svg.ends_with("</svg>\n"));
 //! # Ok::<(), shearbox_render::RenderError>(())
 //! ```
 
@@ -38,6 +41,8 @@ mod image;
 mod plot;
 mod png;
 mod raster;
+mod surface;
+mod svg;
 mod text;
 
 pub use anim::{GifOptions, encode_gif, write_gif};

@@ -195,6 +195,11 @@ pub struct RunArgs {
     /// Write no figures, even where the scene asks for them (the `default` preset does).
     #[arg(long)]
     pub no_figures: bool,
+    /// Write `animation.gif` of the model through the shear: 40 frames, or one every
+    /// `output.frame_every_mm` when the scene sets it (the same as `--set
+    /// output.animation=true`).
+    #[arg(long, conflicts_with = "no_figures")]
+    pub animation: bool,
     /// Write a checkpoint every this many mm of shear.
     #[arg(long)]
     pub checkpoint_every: Option<f64>,

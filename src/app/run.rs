@@ -68,6 +68,7 @@ pub fn load_scene(args: &RunArgs) -> Result<(Scene, ShearSpec)> {
         } else {
             args.figures.then_some(true)
         },
+        animation: args.animation.then_some(true),
         checkpoint_every_mm: args.checkpoint_every,
         vtk_every_mm: args.vtk_every,
     });
@@ -323,6 +324,7 @@ mod tests {
             quality: None,
             figures: false,
             no_figures: false,
+            animation: false,
             checkpoint_every: None,
             vtk_every: None,
             profile: None,

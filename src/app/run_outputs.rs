@@ -1,6 +1,6 @@
 //! What a run writes: history.csv, cracks.csv, summary.json, and the figures the scene
-//! asks for (shear curves, a Fig. 22-like figure, model frames at the peak, the end and
-//! any displacement asked, an animation), and VTK files for ParaView as it goes.
+//! asks for (shear curves, also as SVG, a Fig. 22-like figure, model frames at the peak,
+//! the end and any displacement asked, an animation), and VTK files for ParaView as it goes.
 
 use std::path::{Path, PathBuf};
 
@@ -38,6 +38,22 @@ pub struct Outputs {
     vtk: Option<vtk::Series>,
 }
 
+/// Frames an animation gets when the scene asks for one without an interval.
+pub const ANIMATION_FRAMES: f64 = 40.0;
+
+/// The shear between two frames of `animation.gif` (0: no animation): the scene's
+/// `frame_every_mm`, or with `animation` alone a fortieth of the shear.
+pub fn animation_interval_mm(scene: &Scene) -> f64 {
+    let o = &scene.output;
+    if o.frame_every_mm > 0.0 {
+        o.frame_every_mm
+    } else if o.animation {
+        scene.test.max_shear_mm / ANIMATION_FRAMES
+    } else {
+        0.0
+    }
+}
+
 impl Outputs {
     pub fn new(scene: &Scene, dir: &Path) -> Self {
         let o = &scene.output;
@@ -57,15 +73,14 @@ impl Outputs {
             ..FigureOptions::default()
         };
         Outputs {
-            figures: o.figures || !o.frames_at_mm.is_empty() || o.frame_every_mm > 0.0,
+            figures: o.figures
+                || !o.frames_at_mm.is_empty()
+                || o.frame_every_mm > 0.0
+                || o.animation,
             scene: scene.name.clone(),
             quality: scene.quality.name(),
             frames_at,
-            frame_every: if o.animation || o.frame_every_mm > 0.0 {
-                o.frame_every_mm.max(0.0)
-            } else {
-                0.0
-            },
+            frame_every: animation_interval_mm(scene),
             next_series: 0.0,
             peak: None,
             extra: Vec::new(),
@@ -169,6 +184,11 @@ impl Outputs {
         snaps.dedup_by(|a, b| (a.shear_disp_mm - b.shear_disp_mm).abs() < 1e-9);
         let mut written =
             figures::write_run_figures(dir, &test.history, &snaps, &self.series, &self.opts)?;
+        written.extend(figures::write_run_figures_svg(
+            dir,
+            &test.history,
+            &self.opts,
+        )?);
         let whole = snapshot::shear_frame(test, &FrameOptions::default());
         written.push(figures::write_frame(dir, "whole", &whole, &self.opts)?);
         Ok(written)

@@ -226,7 +226,8 @@ pub struct OutputSection {
     pub figures: bool,
     /// Extra model frames at these shear displacements (mm).
     pub frames_at_mm: Vec<f64>,
-    /// A model frame every this many mm (0: none), and an animation of them.
+    /// A model frame every this many mm (0: none), and an animation of them; `animation`
+    /// alone asks for one of 40 frames over the shear.
     pub frame_every_mm: f64,
     pub animation: bool,
     /// Track the energy ledger (kinetic, strain, friction, damping, boundary work).
@@ -283,6 +284,7 @@ pub struct Overrides {
     pub seed: Option<u64>,
     pub quality: Option<Quality>,
     pub figures: Option<bool>,
+    pub animation: Option<bool>,
     pub checkpoint_every_mm: Option<f64>,
     pub vtk_every_mm: Option<f64>,
 }
@@ -329,8 +331,17 @@ impl Scene {
         if let Some(q) = o.quality {
             self.quality = q;
         }
+        if let Some(a) = o.animation {
+            self.output.animation = a;
+        }
+        // No figures means none: not the frames or the animation the file asks for either.
         if let Some(f) = o.figures {
             self.output.figures = f;
+            if !f {
+                self.output.frames_at_mm.clear();
+                self.output.frame_every_mm = 0.0;
+                self.output.animation = false;
+            }
         }
         if let Some(c) = o.checkpoint_every_mm {
             self.output.checkpoint_every_mm = c;

@@ -3,9 +3,10 @@
 //! the shear stress and normal displacement curves per normal stress (Figs. 14/18), the
 //! peak strength against σn with the criteria and the fitted envelope (Figs. 16/20) and the
 //! peak dilation angle against Barton–Choubey's (Fig. 21); with several groups, the
-//! envelopes and dilations side by side in one grid each, as the paper sets them.
+//! envelopes and dilations side by side in one grid each, as the paper sets them. Each is
+//! a figure of plots, so each PNG has its SVG beside it (`curves_<group>.svg`, ...).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use shearbox_render::{Figure, Panel};
 
@@ -15,7 +16,7 @@ use super::results::RunResult;
 use super::spec::CriteriaInputs;
 use crate::figures::{
     FigureOptions, Result, peak_dilation, peak_envelope, shear_curves_by_normal_stress,
-    write_figure, write_plot,
+    write_figure_png_svg, write_plot_png_svg,
 };
 
 pub const FOLDER: &str = "figures";
@@ -27,6 +28,8 @@ pub struct GroupFigures {
     pub curves: Option<String>,
     pub envelope: Option<String>,
     pub dilation: Option<String>,
+    /// The SVG copies of the three, in that order.
+    pub svg: Vec<String>,
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -34,10 +37,18 @@ pub struct StudyFigures {
     pub groups: Vec<GroupFigures>,
     pub envelope_grid: Option<String>,
     pub dilation_grid: Option<String>,
+    /// The SVG copies of the two grids.
+    pub svg: Vec<String>,
 }
 
 fn rel(name: &str) -> String {
     format!("{FOLDER}/{name}")
+}
+
+/// The (PNG, SVG) pair just written, relative to the study folder.
+fn rel_pair(written: &[PathBuf; 2]) -> (String, String) {
+    let name = |p: &PathBuf| rel(&p.file_name().unwrap_or_default().to_string_lossy());
+    (name(&written[0]), name(&written[1]))
 }
 
 /// The fitted envelope as one curve: the two lines to where they cross when that lies
@@ -90,13 +101,14 @@ fn group_plots(
         .map(|r| (r.run.normal_stress_mpa, r.history.as_slice()))
         .collect();
     by_sn.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let name = format!("curves_{g}.png");
-    write_figure(
+    let curves_fig = shear_curves_by_normal_stress(&by_sn, &opts)?;
+    let (png, svg) = rel_pair(&write_figure_png_svg(
         &fig_dir,
-        &name,
-        &shear_curves_by_normal_stress(&by_sn, &opts)?,
-    )?;
-    files.curves = Some(rel(&name));
+        &format!("curves_{g}.png"),
+        &curves_fig,
+    )?);
+    files.curves = Some(png);
+    files.svg.push(svg);
 
     let max_sn = rows.iter().map(|r| r.normal_stress_mpa).fold(0.0, f64::max) * 1.05;
     let kind = profile_kind(&env.profile);
@@ -108,8 +120,9 @@ fn group_plots(
         .collect();
     let envelope = peak_envelope(&points, &curves, &opts)?;
     let name = format!("envelope_{g}.png");
-    write_plot(&fig_dir, &name, &envelope, &opts)?;
-    files.envelope = Some(rel(&name));
+    let (png, svg) = rel_pair(&write_plot_png_svg(&fig_dir, &name, &envelope, &opts)?);
+    files.envelope = Some(png);
+    files.svg.push(svg);
 
     // The model's dilation as the mean per σn (seeds), B–C's at the same stresses.
     let mut sns: Vec<f64> = rows.iter().map(|r| r.normal_stress_mpa).collect();
@@ -136,8 +149,9 @@ fn group_plots(
         .collect();
     let dilation = peak_dilation(&measured, &predicted, &opts)?;
     let name = format!("dilation_{g}.png");
-    write_plot(&fig_dir, &name, &dilation, &opts)?;
-    files.dilation = Some(rel(&name));
+    let (png, svg) = rel_pair(&write_plot_png_svg(&fig_dir, &name, &dilation, &opts)?);
+    files.dilation = Some(png);
+    files.svg.push(svg);
     Ok(GroupPlots {
         files,
         envelope: Some(envelope),
@@ -174,10 +188,20 @@ pub fn write_study_figures(
         let columns = env_panels.len().min(3);
         // Cells of 800 × 640 px leave each plot its legend below and readable ticks.
         let grid = |panels| Figure::grid(800 * columns as u32, columns, 640, panels);
-        write_figure(&fig_dir, "envelopes.png", &grid(env_panels))?;
-        write_figure(&fig_dir, "dilations.png", &grid(dil_panels))?;
-        out.envelope_grid = Some(rel("envelopes.png"));
-        out.dilation_grid = Some(rel("dilations.png"));
+        let (png, svg) = rel_pair(&write_figure_png_svg(
+            &fig_dir,
+            "envelopes.png",
+            &grid(env_panels),
+        )?);
+        out.envelope_grid = Some(png);
+        out.svg.push(svg);
+        let (png, svg) = rel_pair(&write_figure_png_svg(
+            &fig_dir,
+            "dilations.png",
+            &grid(dil_panels),
+        )?);
+        out.dilation_grid = Some(png);
+        out.svg.push(svg);
     }
     Ok(out)
 }

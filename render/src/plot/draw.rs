@@ -1,16 +1,15 @@
-//! Rasterising a plot with tiny-skia: a few long anti-aliased paths with joins and dashes,
-//! clipped to the data area by a mask; text through `text`.
-
-use tiny_skia::{FillRule, LineCap, Mask, Paint, PathBuilder, Pixmap, Stroke, Transform};
+//! Drawing a plot on a surface (the raster or the SVG writer): a few long paths with joins
+//! and dashes, the series clipped to the data area; text through the surface.
 
 use super::layout::PlotLayout;
 use super::marks::{clipped_runs, draw_marker_set, line_width_px, marker_size_px, stroke_polyline};
 use super::{LegendPlacement, Plot, Series, legend};
 use crate::color::{Color, series_color};
 use crate::error::Result;
-use crate::frame::PixelRect;
 use crate::image::Image;
-use crate::raster::Canvas;
+use crate::raster::{Canvas, Raster};
+use crate::surface::{Cap, Shape, StrokeStyle, Surface, TextStyle};
+use crate::svg::SvgWriter;
 use crate::text::{self, HAlign, VAlign};
 
 impl Plot {
@@ -18,12 +17,22 @@ impl Plot {
     pub fn render(&self, width: u32, height: u32) -> Result<Image> {
         let layout = self.layout(width, height)?;
         let mut canvas = Canvas::new(width, height, Color::WHITE)?;
-        self.draw_into(&layout, &mut canvas);
+        self.draw_into(&layout, &mut Raster::new(&mut canvas));
         Ok(canvas.into_image())
     }
 
     pub fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>> {
         self.render(width, height)?.to_png()
+    }
+
+    /// The plot as an SVG document of `width` × `height` pixels: the same layout, colours
+    /// and line styles as [`Plot::render`], with text as `<text>` so that it stays text in a
+    /// journal's or LaTeX's hands. Same input, same bytes.
+    pub fn render_svg(&self, width: u32, height: u32) -> Result<String> {
+        let layout = self.layout(width, height)?;
+        let mut svg = SvgWriter::new(width, height, Color::WHITE);
+        self.draw_into(&layout, &mut svg);
+        Ok(svg.finish())
     }
 
     /// The y axis a series is drawn against (axis 0 if its index names no axis).
@@ -35,20 +44,24 @@ impl Plot {
         }
     }
 
-    fn draw_into(&self, layout: &PlotLayout, canvas: &mut Canvas) {
+    /// Draws the plot laid out as `layout` (the surface's size) on `surface`.
+    pub(crate) fn draw_into(&self, layout: &PlotLayout, surface: &mut dyn Surface) {
         let pt = layout.font_px / 10.0;
         let area = layout.area;
-        let mask = area_mask(canvas.width(), canvas.height(), area);
         if self.grid {
-            draw_grid(layout, &mut canvas.pixmap, pt);
+            draw_grid(layout, surface, pt);
         }
+        surface.clip(Some(area));
         for (i, s) in self.series.iter().enumerate() {
-            self.draw_series(i, s, layout, &mut canvas.pixmap, pt, mask.as_ref());
+            surface.begin_group("series", &s.label);
+            self.draw_series(i, s, layout, surface, pt);
+            surface.end_group();
         }
-        draw_axes(self, layout, canvas, pt);
+        surface.clip(None);
+        draw_axes(self, layout, surface, pt);
         let boxed = !matches!(self.legend, LegendPlacement::Below)
             && layout.legend.is_some_and(|r| r.bottom() <= area.bottom());
-        legend::draw(self, layout, canvas, boxed);
+        legend::draw(self, layout, surface, boxed);
     }
 
     fn draw_series(
@@ -56,9 +69,8 @@ impl Plot {
         i: usize,
         s: &Series,
         layout: &PlotLayout,
-        pixmap: &mut Pixmap,
+        surface: &mut dyn Surface,
         pt: f32,
-        mask: Option<&Mask>,
     ) {
         let color = series_color_of(self, i);
         let axis = self.axis_of(s);
@@ -73,7 +85,7 @@ impl Plot {
         if let Some(line) = s.line {
             let margin = f64::from(4.0 * line_width_px(line, pt).unwrap_or(1.0) + 2.0);
             let runs = clipped_runs(&px, layout.area, margin);
-            stroke_polyline(pixmap, &runs, color, line, pt, mask);
+            stroke_polyline(surface, &runs, color, line, pt);
         }
         if let Some(marker) = s.marker {
             let r = f64::from(marker_size_px(marker, pt).unwrap_or(2.0));
@@ -90,7 +102,7 @@ impl Plot {
                 .filter(|q| near(q))
                 .map(|q| (q[0] as f32, q[1] as f32))
                 .collect();
-            draw_marker_set(pixmap, &pts, color, marker, pt, mask);
+            draw_marker_set(surface, &pts, color, marker, pt);
         }
     }
 }
@@ -103,47 +115,15 @@ pub(super) fn series_color_of(plot: &Plot, i: usize) -> Color {
         .unwrap_or_else(|| series_color(i))
 }
 
-pub(super) fn paint(color: Color) -> Paint<'static> {
-    let mut p = Paint {
-        anti_alias: true,
-        ..Paint::default()
-    };
-    p.set_color(color.to_skia());
-    p
-}
-
-fn area_mask(width: u32, height: u32, area: PixelRect) -> Option<Mask> {
-    let mut mask = Mask::new(width, height)?;
-    let rect = tiny_skia::Rect::from_xywh(area.x, area.y, area.width, area.height)?;
-    mask.fill_path(
-        &PathBuilder::from_rect(rect),
-        FillRule::Winding,
-        false,
-        Transform::identity(),
-    );
-    Some(mask)
-}
-
 /// A straight line between two pixel positions.
 type PxLine = ((f32, f32), (f32, f32));
 
-fn stroke_lines(pixmap: &mut Pixmap, lines: &[PxLine], color: Color, width: f32) {
-    let mut pb = PathBuilder::new();
-    for &((x0, y0), (x1, y1)) in lines {
-        pb.move_to(x0, y0);
-        pb.line_to(x1, y1);
-    }
-    if let Some(path) = pb.finish() {
-        let stroke = Stroke {
-            width,
-            line_cap: LineCap::Square,
-            ..Stroke::default()
-        };
-        pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);
-    }
+fn stroke_lines(surface: &mut dyn Surface, lines: &[PxLine], color: Color, width: f32) {
+    let style = StrokeStyle::new(width).cap(Cap::Square);
+    surface.stroke(&Shape::lines(lines), color, &style);
 }
 
-fn draw_grid(layout: &PlotLayout, pixmap: &mut Pixmap, pt: f32) {
+fn draw_grid(layout: &PlotLayout, surface: &mut dyn Surface, pt: f32) {
     let a = layout.area;
     let inside_x = |v: f64| v > f64::from(a.x) + 1.0 && v < f64::from(a.right()) - 1.0;
     let inside_y = |v: f64| v > f64::from(a.y) + 1.0 && v < f64::from(a.bottom()) - 1.0;
@@ -162,27 +142,11 @@ fn draw_grid(layout: &PlotLayout, pixmap: &mut Pixmap, pt: f32) {
             }
         }
     }
-    let mut pb = PathBuilder::new();
-    for &((x0, y0), (x1, y1)) in &lines {
-        pb.move_to(x0, y0);
-        pb.line_to(x1, y1);
-    }
-    if let Some(path) = pb.finish() {
-        let stroke = Stroke {
-            width: (0.5 * pt).max(1.0),
-            ..Stroke::default()
-        };
-        pixmap.stroke_path(
-            &path,
-            &paint(Color::LIGHT_GREY),
-            &stroke,
-            Transform::identity(),
-            None,
-        );
-    }
+    let style = StrokeStyle::new((0.5 * pt).max(1.0));
+    surface.stroke(&Shape::lines(&lines), Color::LIGHT_GREY, &style);
 }
 
-fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
+fn draw_axes(plot: &Plot, layout: &PlotLayout, surface: &mut dyn Surface, pt: f32) {
     let a = layout.area;
     let em = layout.font_px;
     let width = (0.8 * pt).max(1.0);
@@ -192,20 +156,7 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
     let text_h = m.ascent + m.descent;
 
     // The box: the x axis and the first two y axes.
-    if let Some(rect) = tiny_skia::Rect::from_xywh(a.x, a.y, a.width, a.height) {
-        let stroke = Stroke {
-            width,
-            ..Stroke::default()
-        };
-        let path = PathBuilder::from_rect(rect);
-        canvas.pixmap.stroke_path(
-            &path,
-            &paint(Color::INK),
-            &stroke,
-            Transform::identity(),
-            None,
-        );
-    }
+    surface.stroke(&Shape::rect(a), Color::INK, &StrokeStyle::new(width));
 
     // x ticks and labels.
     let xt: Vec<_> = layout
@@ -218,33 +169,17 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
         .iter()
         .map(|&(_, x)| ((x, a.bottom()), (x, a.bottom() + tick_len)))
         .collect();
-    stroke_lines(&mut canvas.pixmap, &ticks, Color::INK, width);
+    stroke_lines(surface, &ticks, Color::INK, width);
     for &(t, x) in &xt {
         let at = (x, a.bottom() + tick_len + gap);
-        text::draw_text(
-            canvas,
-            &layout.x.label(t),
-            at,
-            em,
-            Color::INK,
-            HAlign::Center,
-            VAlign::Top,
-            false,
-        );
+        let style = TextStyle::new(em, Color::INK, HAlign::Center, VAlign::Top);
+        surface.text(&layout.x.label(t), at, style);
     }
     if !plot.x_axis.label.is_empty() {
         let at = (a.x + 0.5 * a.width, layout.x_label_y);
         let color = plot.x_axis.color.unwrap_or(Color::INK);
-        text::draw_text(
-            canvas,
-            &plot.x_axis.label,
-            at,
-            em,
-            color,
-            HAlign::Center,
-            VAlign::Baseline,
-            false,
-        );
+        let style = TextStyle::new(em, color, HAlign::Center, VAlign::Baseline);
+        surface.text(&plot.x_axis.label, at, style);
     }
 
     // y axes: the left one, then the right ones outward.
@@ -255,7 +190,7 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
         let dir = if i == 0 { -1.0 } else { 1.0 };
         if i >= 2 {
             stroke_lines(
-                &mut canvas.pixmap,
+                surface,
                 &[((spine, a.y), (spine, a.bottom()))],
                 color,
                 width,
@@ -271,43 +206,27 @@ fn draw_axes(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, pt: f32) {
             .iter()
             .map(|&(_, y)| ((spine, y), (spine + dir * tick_len, y)))
             .collect();
-        stroke_lines(&mut canvas.pixmap, &ticks, tick_color, width);
+        stroke_lines(surface, &ticks, tick_color, width);
         let h = if i == 0 { HAlign::Right } else { HAlign::Left };
         let mut widest = 0.0f32;
         for &(t, y) in &yt {
             let label = map.label(t);
             widest = widest.max(text::measure(&label, em).width);
             let at = (spine + dir * (tick_len + gap), y);
-            text::draw_text(canvas, &label, at, em, color, h, VAlign::Middle, false);
+            surface.text(&label, at, TextStyle::new(em, color, h, VAlign::Middle));
         }
         if let Some(ax) = axis.filter(|ax| !ax.label.is_empty()) {
             let x = spine + dir * (tick_len + gap + widest + 0.5 * em);
             let x = if i == 0 { x - text_h } else { x };
             let at = (x, a.y + 0.5 * a.height);
-            text::draw_text(
-                canvas,
-                &ax.label,
-                at,
-                em,
-                color,
-                HAlign::Center,
-                VAlign::Top,
-                true,
-            );
+            let style = TextStyle::new(em, color, HAlign::Center, VAlign::Top).vertical();
+            surface.text(&ax.label, at, style);
         }
     }
 
     if let (Some(title), Some(y)) = (plot.title.as_deref(), layout.title_y) {
         let at = (a.x + 0.5 * a.width, y);
-        text::draw_text(
-            canvas,
-            title,
-            at,
-            1.15 * em,
-            Color::INK,
-            HAlign::Center,
-            VAlign::Baseline,
-            false,
-        );
+        let style = TextStyle::new(1.15 * em, Color::INK, HAlign::Center, VAlign::Baseline);
+        surface.text(title, at, style);
     }
 }

@@ -1,15 +1,13 @@
 //! The plot legend: a box of (sample, label) rows placed in the data area's emptiest corner,
 //! or a strip of entries below the x axis label when every corner would hide data.
 
-use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
-
 use super::draw::series_color_of;
 use super::layout::{Metrics, PlotLayout};
 use super::marks::{draw_marker_set, stroke_polyline};
 use super::{LegendPlacement, Plot};
 use crate::color::Color;
 use crate::frame::PixelRect;
-use crate::raster::Canvas;
+use crate::surface::{Shape, StrokeStyle, Surface, TextStyle};
 use crate::text::{self, HAlign, VAlign};
 
 /// Legend sizes, relative to the plot font.
@@ -217,22 +215,21 @@ pub(super) fn below_rect(
 }
 
 /// Draws the legend into its rectangle.
-pub(super) fn draw(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, boxed: bool) {
+pub(super) fn draw(plot: &Plot, layout: &PlotLayout, surface: &mut dyn Surface, boxed: bool) {
     let Some(rect) = layout.legend else {
         return;
     };
     let s = Sizes::new(layout.font_px);
     let pt = layout.font_px / 10.0;
+    surface.begin_group("legend", "");
     let (origin, places) = if boxed {
-        if let Some(r) = tiny_skia::Rect::from_xywh(rect.x, rect.y, rect.width, rect.height) {
-            fill_and_frame(&mut canvas.pixmap, r, pt);
-        }
+        fill_and_frame(surface, rect, pt);
         let places = (0..entries(plot).len())
             .map(|k| (k, 0.0))
             .collect::<Vec<_>>();
         ((rect.x + s.inner, rect.y + s.inner), places)
     } else {
-        let avail = canvas.width() as f32 - 2.0 * Metrics::new(layout.font_px).pad;
+        let avail = surface.width() as f32 - 2.0 * Metrics::new(layout.font_px).pad;
         let (places, _) = below_places(plot, avail, &s);
         ((rect.x, rect.y), places)
     };
@@ -243,52 +240,23 @@ pub(super) fn draw(plot: &Plot, layout: &PlotLayout, canvas: &mut Canvas, boxed:
         let x0 = origin.0 + dx;
         if let Some(line) = series.line {
             let pts = [vec![(x0, y), (x0 + s.sample_w, y)]];
-            stroke_polyline(&mut canvas.pixmap, &pts, color, line, pt, None);
+            stroke_polyline(surface, &pts, color, line, pt);
         }
         if let Some(marker) = series.marker {
-            draw_marker_set(
-                &mut canvas.pixmap,
-                &[(x0 + 0.5 * s.sample_w, y)],
-                color,
-                marker,
-                pt,
-                None,
-            );
+            draw_marker_set(surface, &[(x0 + 0.5 * s.sample_w, y)], color, marker, pt);
         }
         let at = (x0 + s.sample_w + s.label_gap, y);
-        text::draw_text(
-            canvas,
-            &series.label,
-            at,
-            s.em,
-            Color::INK,
-            HAlign::Left,
-            VAlign::Middle,
-            false,
-        );
+        let style = TextStyle::new(s.em, Color::INK, HAlign::Left, VAlign::Middle);
+        surface.text(&series.label, at, style);
     }
+    surface.end_group();
 }
 
 /// A nearly opaque white box with a thin grey frame: grid lines fade behind it, and it
 /// reads as a legend rather than as data.
-fn fill_and_frame(pixmap: &mut Pixmap, rect: tiny_skia::Rect, pt: f32) {
-    let path = PathBuilder::from_rect(rect);
-    let mut paint = Paint {
-        anti_alias: true,
-        ..Paint::default()
-    };
-    paint.set_color(Color::WHITE.with_alpha(235).to_skia());
-    pixmap.fill_path(
-        &path,
-        &paint,
-        FillRule::Winding,
-        Transform::identity(),
-        None,
-    );
-    paint.set_color(Color::rgb(190, 190, 190).to_skia());
-    let stroke = Stroke {
-        width: (0.6 * pt).max(1.0),
-        ..Stroke::default()
-    };
-    pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+fn fill_and_frame(surface: &mut dyn Surface, rect: PixelRect, pt: f32) {
+    let shape = Shape::rect(rect);
+    surface.fill(&shape, Color::WHITE.with_alpha(235));
+    let style = StrokeStyle::new((0.6 * pt).max(1.0));
+    surface.stroke(&shape, Color::rgb(190, 190, 190), &style);
 }

@@ -1,14 +1,10 @@
 //! Series marks: polylines clipped to the data area and marker symbols, shared by the data
 //! area and the legend samples.
 
-use tiny_skia::{
-    FillRule, LineCap, LineJoin, Mask, PathBuilder, Pixmap, Stroke, StrokeDash, Transform,
-};
-
-use super::draw::paint;
 use super::{Dash, LineStyle, Marker, MarkerShape};
 use crate::color::Color;
 use crate::frame::PixelRect;
+use crate::surface::{Cap, Join, Shape, StrokeStyle, Surface};
 
 /// Splits a polyline into runs of segments clipped to `area` grown by `margin` (Liang–Barsky
 /// in f64), so that points far outside the range never reach the f32 rasteriser.
@@ -96,58 +92,47 @@ pub(super) fn marker_size_px(marker: Marker, pt: f32) -> Option<f32> {
 
 /// Strokes polylines (pixel coordinates) in a series' line style.
 pub(super) fn stroke_polyline(
-    pixmap: &mut Pixmap,
+    surface: &mut dyn Surface,
     runs: &[Vec<(f32, f32)>],
     color: Color,
     line: LineStyle,
     pt: f32,
-    mask: Option<&Mask>,
 ) {
     let Some(width) = line_width_px(line, pt) else {
         return;
     };
-    let mut pb = PathBuilder::new();
+    let mut shape = Shape::new();
     for run in runs.iter().filter(|r| r.len() >= 2) {
-        pb.move_to(run[0].0, run[0].1);
+        shape.move_to(run[0].0, run[0].1);
         for &(x, y) in &run[1..] {
-            pb.line_to(x, y);
+            shape.line_to(x, y);
         }
     }
-    let Some(path) = pb.finish() else {
+    if shape.ops.is_empty() {
         return;
-    };
+    }
     // Dash lengths scale with the line width (as in matplotlib) so patterns read at any width.
     let u = width.max(pt);
     let (dash, cap) = match line.dash {
-        Dash::Solid => (None, LineCap::Round),
-        Dash::Dashed => (StrokeDash::new(vec![3.7 * u, 1.6 * u], 0.0), LineCap::Butt),
-        Dash::Dotted => (
-            StrokeDash::new(vec![0.01, 2.0 * width.max(1.0)], 0.0),
-            LineCap::Round,
-        ),
-        Dash::DashDot => (
-            StrokeDash::new(vec![3.2 * u, 1.4 * u, 0.01, 1.4 * u], 0.0),
-            LineCap::Round,
-        ),
+        Dash::Solid => (None, Cap::Round),
+        Dash::Dashed => (Some(vec![3.7 * u, 1.6 * u]), Cap::Butt),
+        Dash::Dotted => (Some(vec![0.01, 2.0 * width.max(1.0)]), Cap::Round),
+        Dash::DashDot => (Some(vec![3.2 * u, 1.4 * u, 0.01, 1.4 * u]), Cap::Round),
     };
-    let stroke = Stroke {
-        width,
-        line_cap: cap,
-        line_join: LineJoin::Round,
+    let style = StrokeStyle {
         dash,
-        ..Stroke::default()
+        ..StrokeStyle::new(width).cap(cap).join(Join::Round)
     };
-    pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), mask);
+    surface.stroke(&shape, color, &style);
 }
 
 /// Draws one marker at each pixel position.
 pub(super) fn draw_marker_set(
-    pixmap: &mut Pixmap,
+    surface: &mut dyn Surface,
     pts: &[(f32, f32)],
     color: Color,
     marker: Marker,
     pt: f32,
-    mask: Option<&Mask>,
 ) {
     let Some(size) = marker_size_px(marker, pt) else {
         return;
@@ -156,72 +141,53 @@ pub(super) fn draw_marker_set(
         return;
     }
     let r = 0.5 * size;
-    let mut outline = PathBuilder::new();
+    let mut outline = Shape::new();
     for &(x, y) in pts {
         push_marker(&mut outline, marker.shape, x, y, r);
     }
-    let Some(path) = outline.finish() else {
-        return;
-    };
-    let edge = Stroke {
-        width: (0.9 * pt).max(1.0),
-        line_join: LineJoin::Miter,
-        ..Stroke::default()
-    };
     let solid = !matches!(marker.shape, MarkerShape::Cross | MarkerShape::Plus);
     if solid {
         let fill = if marker.filled { color } else { Color::WHITE };
-        pixmap.fill_path(
-            &path,
-            &paint(fill),
-            FillRule::Winding,
-            Transform::identity(),
-            mask,
-        );
+        surface.fill(&outline, fill);
     }
-    let edge = if solid {
-        edge
-    } else {
-        Stroke {
-            width: (1.3 * pt).max(1.0),
-            ..edge
-        }
-    };
-    pixmap.stroke_path(&path, &paint(color), &edge, Transform::identity(), mask);
+    let edge = if solid { 0.9 * pt } else { 1.3 * pt };
+    surface.stroke(&outline, color, &StrokeStyle::new(edge.max(1.0)));
 }
 
-fn push_marker(pb: &mut PathBuilder, shape: MarkerShape, x: f32, y: f32, r: f32) {
-    let poly = |pb: &mut PathBuilder, pts: &[(f32, f32)]| {
-        pb.move_to(x + pts[0].0, y + pts[0].1);
+fn push_marker(shape: &mut Shape, kind: MarkerShape, x: f32, y: f32, r: f32) {
+    let poly = |shape: &mut Shape, pts: &[(f32, f32)]| {
+        shape.move_to(x + pts[0].0, y + pts[0].1);
         for &(dx, dy) in &pts[1..] {
-            pb.line_to(x + dx, y + dy);
+            shape.line_to(x + dx, y + dy);
         }
-        pb.close();
+        shape.close();
     };
-    match shape {
-        MarkerShape::Circle => pb.push_circle(x, y, r),
+    match kind {
+        MarkerShape::Circle => shape.circle(x, y, r),
         MarkerShape::Square => {
             let s = 0.88 * r; // equal visual weight with the circle
-            poly(pb, &[(-s, -s), (s, -s), (s, s), (-s, s)]);
+            poly(shape, &[(-s, -s), (s, -s), (s, s), (-s, s)]);
         }
         MarkerShape::Diamond => poly(
-            pb,
+            shape,
             &[(0.0, -1.15 * r), (r, 0.0), (0.0, 1.15 * r), (-r, 0.0)],
         ),
-        MarkerShape::TriangleUp => poly(pb, &[(0.0, -1.15 * r), (r, 0.75 * r), (-r, 0.75 * r)]),
-        MarkerShape::TriangleDown => poly(pb, &[(0.0, 1.15 * r), (r, -0.75 * r), (-r, -0.75 * r)]),
+        MarkerShape::TriangleUp => poly(shape, &[(0.0, -1.15 * r), (r, 0.75 * r), (-r, 0.75 * r)]),
+        MarkerShape::TriangleDown => {
+            poly(shape, &[(0.0, 1.15 * r), (r, -0.75 * r), (-r, -0.75 * r)])
+        }
         MarkerShape::Cross => {
             let s = 0.8 * r;
-            pb.move_to(x - s, y - s);
-            pb.line_to(x + s, y + s);
-            pb.move_to(x - s, y + s);
-            pb.line_to(x + s, y - s);
+            shape.move_to(x - s, y - s);
+            shape.line_to(x + s, y + s);
+            shape.move_to(x - s, y + s);
+            shape.line_to(x + s, y - s);
         }
         MarkerShape::Plus => {
-            pb.move_to(x - r, y);
-            pb.line_to(x + r, y);
-            pb.move_to(x, y - r);
-            pb.line_to(x, y + r);
+            shape.move_to(x - r, y);
+            shape.line_to(x + r, y);
+            shape.move_to(x, y - r);
+            shape.line_to(x, y + r);
         }
     }
 }

@@ -4,13 +4,15 @@
 //! primitive costs an allocation, an edge list and a supersampled scan each; here every disk
 //! and line is one analytic coverage pass over exactly the pixels it touches (about 20x
 //! faster, measured with `examples/bench_frame.rs`). Plots, with few long paths, dashes and
-//! joins, use tiny-skia directly on the same pixmap.
+//! joins, use tiny-skia on the same pixmap through the drawing surface (`surface.rs`).
 
 mod disk;
 mod line;
+mod surface;
 
 pub(crate) use disk::fill_disk;
 pub(crate) use line::stroke_segment;
+pub(crate) use surface::Raster;
 
 use tiny_skia::Pixmap;
 

@@ -2,7 +2,7 @@
 
 use ab_glyph::{Font, ScaleFont, point};
 
-use super::{HAlign, VAlign, cap_height, font, layout, measure, scale_for};
+use super::{HAlign, VAlign, anchor_offsets, font, layout, scale_for};
 use crate::color::Color;
 use crate::raster::Canvas;
 
@@ -80,18 +80,9 @@ pub(crate) fn draw_text(
     if text.is_empty() || !(x.is_finite() && y.is_finite() && em_px.is_finite()) || em_px <= 0.0 {
         return;
     }
-    let ext = measure(text, em_px);
-    let along = match h {
-        HAlign::Left => 0.0,
-        HAlign::Center => ext.width / 2.0,
-        HAlign::Right => ext.width,
-    };
-    // Offset of the anchor below the baseline, in the text's own frame.
-    let below = match v {
-        VAlign::Top => -ext.ascent,
-        VAlign::Middle => -cap_height(em_px) / 2.0,
-        VAlign::Baseline => 0.0,
-    };
+    // The pen's start before the anchor and the anchor's offset below the baseline, in
+    // the text's own frame.
+    let (along, below) = anchor_offsets(text, em_px, h, v);
     let src = color.premultiplied();
     let (w, h) = (canvas.width() as f32, canvas.height() as f32);
     // Canvas position of text point (u along the baseline, v below it):

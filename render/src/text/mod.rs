@@ -67,16 +67,41 @@ struct Placed {
     scale: PxScale,
 }
 
+/// A run of text in one script: its characters, its size as a fraction of the em, and how
+/// far (pixels) it sits below the baseline (negative: above).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Span {
+    pub text: String,
+    pub scale: f32,
+    pub shift: f32,
+}
+
+/// Size factor and shift below the baseline of a run in `script` at `em_px`.
+fn script_metrics(script: Script, em_px: f32) -> (f32, f32) {
+    match script {
+        Script::Normal => (1.0, 0.0),
+        Script::Sub => (SCRIPT_SCALE, SUB_SHIFT * em_px),
+        Script::Sup => (SCRIPT_SCALE, -SUP_SHIFT * em_px),
+    }
+}
+
+/// The runs of `text` (its `_{..}` and `^{..}` markup resolved) at `em_px`.
+pub(crate) fn spans(text: &str, em_px: f32) -> Vec<Span> {
+    script_runs(text)
+        .into_iter()
+        .map(|(text, script)| {
+            let (scale, shift) = script_metrics(script, em_px);
+            Span { text, scale, shift }
+        })
+        .collect()
+}
+
 /// Glyphs and pen positions of a string at `em_px`, and its advance width.
 fn layout(text: &str, em_px: f32) -> (Vec<Placed>, f32) {
     let mut glyphs = Vec::with_capacity(text.len());
     let mut x = 0.0;
     for (run, script) in script_runs(text) {
-        let (factor, dy) = match script {
-            Script::Normal => (1.0, 0.0),
-            Script::Sub => (SCRIPT_SCALE, SUB_SHIFT * em_px),
-            Script::Sup => (SCRIPT_SCALE, -SUP_SHIFT * em_px),
-        };
+        let (factor, dy) = script_metrics(script, em_px);
         let scaled = font().as_scaled(scale_for(factor * em_px));
         let mut prev: Option<GlyphId> = None;
         for ch in run.chars() {
@@ -111,6 +136,23 @@ pub(crate) fn measure(text: &str, em_px: f32) -> TextExtent {
 /// The cap height (top of "H" above the baseline) at `em_px`, for vertical centring.
 pub(crate) fn cap_height(em_px: f32) -> f32 {
     0.729 * em_px // DejaVu Sans: 1493 / 2048 units
+}
+
+/// Where a string's pen starts before its anchor along the baseline, and how far the
+/// anchor lies below the baseline (negative: above), for an alignment.
+pub(crate) fn anchor_offsets(text: &str, em_px: f32, h: HAlign, v: VAlign) -> (f32, f32) {
+    let ext = measure(text, em_px);
+    let along = match h {
+        HAlign::Left => 0.0,
+        HAlign::Center => ext.width / 2.0,
+        HAlign::Right => ext.width,
+    };
+    let below = match v {
+        VAlign::Top => -ext.ascent,
+        VAlign::Middle => -cap_height(em_px) / 2.0,
+        VAlign::Baseline => 0.0,
+    };
+    (along, below)
 }
 
 #[cfg(test)]
