@@ -684,7 +684,7 @@ pub fn past_telemetry(dir: &Path, outcome: &LabOutcome) -> Telemetry {
     }
 }
 
-/// The curve's plot for an export: `curve.png`.
+/// The curve's plot for an export: `curve.png` and `curve.svg`.
 pub fn curve_plot(kind: LabKind, points: &[HistoryPoint], title: &str) -> shearbox_render::Plot {
     let (x, y, name) = match kind {
         LabKind::Uniaxial => ("Axial strain ε (%)", "Axial stress σ (MPa)", "uniaxial"),
@@ -837,6 +837,7 @@ mod tests {
         assert!(notice.starts_with("exported to"), "{notice}");
         let dir = root.join("biaxial-5MPa-6x12mm-d0.4-seed1");
         assert!(dir.join("curve.png").exists(), "{notice}");
+        assert!(dir.join("curve.svg").exists(), "{notice}");
         assert!(
             std::fs::read_dir(&dir).unwrap().any(|e| e
                 .unwrap()

@@ -120,7 +120,9 @@ pub(super) fn write_lab_exports(
     let mut written = vec![write_frame(dir, label, frame, &opts).map_err(e)?];
     if !points.is_empty() {
         let plot = lab::curve_plot(kind, points, &title);
-        written.push(shearbox::figures::write_plot(dir, "curve.png", &plot, &opts).map_err(e)?);
+        written.extend(
+            shearbox::figures::write_plot_png_svg(dir, "curve.png", &plot, &opts).map_err(e)?,
+        );
     }
     Ok(exported(dir, &written))
 }
