@@ -123,7 +123,10 @@ fn figures(
             &g.dilation,
         );
         list.push((g.group.clone(), v));
+        // The SVG copies are the study's files too (the report links the PNGs).
+        files.extend(g.svg.iter().map(|p| out.join(p)));
     }
+    files.extend(written.svg.iter().map(|p| out.join(p)));
     let mut all = Vec::new();
     let mut add = |caption: &str, p: &Option<String>| {
         if let Some(p) = p {
