@@ -214,6 +214,13 @@ fn describe_occupant(dir: &Path, ours: bool, summary: Option<&SummaryHead>) -> S
     }
 }
 
+/// The run id a folder's `summary.json` names (none: no summary, or one without an id).
+pub fn summary_run_id(dir: &Path) -> Option<String> {
+    read_summary_head(dir)
+        .map(|h| h.run_id)
+        .filter(|id| !id.is_empty())
+}
+
 fn read_summary_head(dir: &Path) -> Option<SummaryHead> {
     let text = std::fs::read_to_string(dir.join(SUMMARY)).ok()?;
     serde_json::from_str(&text).ok()

@@ -348,10 +348,14 @@ fn smooth_joints(sim: &Simulation, keep: Keep) -> Vec<Segment> {
             .joints
             .get(usize::from(s.joint))
             .map_or(1.0, |j| j.radius_multiplier);
-        let half = lambda * p.radius[i].min(p.radius[j]);
-        let t = [-s.normal[1], s.normal[0]];
-        let a = mm([centre[0] - half * t[0], centre[1] - half * t[1]]);
-        let b = mm([centre[0] + half * t[0], centre[1] + half * t[1]]);
+        let [a, b] = crate::laws::smooth_joint::plane_segment(
+            centre,
+            p.radius[i],
+            p.radius[j],
+            s.normal,
+            lambda,
+        );
+        let (a, b) = (mm(a), mm(b));
         if keep.segment(a, b) {
             out.push(Segment { a, b });
         }

@@ -17,6 +17,19 @@ fn run(
     max_shear: f64,
     tweak: impl FnOnce(&mut shearbox::scene::Scene),
 ) -> (Vec<ShearRecord>, ShearSummary) {
+    let mut t = mounted(preset, normal_stress, max_shear, tweak);
+    while t.advance(1_000_000).unwrap() != Phase::Finished {}
+    let summary = t.summary();
+    (t.history, summary)
+}
+
+/// The 60 × 24 mm draft test of `preset`, on the shared genesis of its specimen.
+fn mounted(
+    preset: &str,
+    normal_stress: f64,
+    max_shear: f64,
+    tweak: impl FnOnce(&mut shearbox::scene::Scene),
+) -> DirectShear {
     let mut s = presets::preset(preset).unwrap();
     s.quality = Quality::Draft;
     s.specimen.length_mm = 60.0;
@@ -25,10 +38,7 @@ fn run(
     s.test.max_shear_mm = max_shear;
     tweak(&mut s);
     let spec = s.resolve(preset).unwrap();
-    let mut t = DirectShear::mount(spec.clone(), specimen(&spec)).unwrap();
-    while t.advance(1_000_000).unwrap() != Phase::Finished {}
-    let summary = t.summary();
-    (t.history, summary)
+    DirectShear::mount(spec.clone(), specimen(&spec)).unwrap()
 }
 
 /// One genesis per specimen, shared by the tests that shear it (the three saw-tooth tests
@@ -301,15 +311,9 @@ fn the_platen_servo_settles_at_a_small_time_step() {
     // block's vertical damping was measured from the servo-driven platen (docs/model.md,
     // "Local damping"). Measured from rest, this specimen settles to 1.0000 MPa in about
     // 15 000 steps; 60 000 leaves room for another packing, against 200 000 spent swinging.
-    let mut s = presets::preset("planar-genesis").unwrap();
-    s.quality = Quality::Draft;
-    s.specimen.length_mm = 60.0;
-    s.specimen.height_mm = 24.0;
-    s.test.normal_stress_mpa = 1.0;
-    s.test.max_shear_mm = 0.1;
-    s.test.timestep_safety = 0.28;
-    let spec = s.resolve("servo").unwrap();
-    let mut t = DirectShear::mount(spec.clone(), specimen(&spec)).unwrap();
+    let mut t = mounted("planar-genesis", 1.0, 0.1, |s| {
+        s.test.timestep_safety = 0.28
+    });
     while t.phase == Phase::Consolidating {
         t.advance(1_000).unwrap();
     }

@@ -83,6 +83,20 @@ impl PairKinematics {
         }
     }
 
+    /// The geometry alone (no relative motion), for what reads a state without stepping
+    /// it: pictures and exported files.
+    pub fn at_rest(pi: [f64; 2], pj: [f64; 2], ri: f64, rj: f64) -> Self {
+        Self::new(pi, pj, ri, rj, [0.0; 2], [0.0; 2], 0.0, 0.0, 0.0)
+    }
+
+    /// The contact point, mid-overlap on the centre line, from i's centre `pi`.
+    pub fn contact_point(&self, pi: [f64; 2]) -> [f64; 2] {
+        [
+            pi[0] + self.n[0] * self.arm_i,
+            pi[1] + self.n[1] * self.arm_i,
+        ]
+    }
+
     #[inline]
     pub fn du_normal(&self) -> f64 {
         self.du[0] * self.n[0] + self.du[1] * self.n[1]

@@ -319,6 +319,25 @@ impl JointRule {
     }
 }
 
+/// The drawn extent of a smooth joint of disks of radii `ri`, `rj` at contact point `c`: a
+/// segment along the plane of unit normal `normal`, as wide as the joint's cross-section
+/// 2λ·min(R_i, R_j) (docs/model.md, "Smooth joint"). For the model frames and the VTK
+/// files alike.
+pub fn plane_segment(
+    c: [f64; 2],
+    ri: f64,
+    rj: f64,
+    normal: [f64; 2],
+    radius_multiplier: f64,
+) -> [[f64; 2]; 2] {
+    let half = radius_multiplier * ri.min(rj);
+    let t = [-normal[1], normal[0]];
+    [
+        [c[0] - half * t[0], c[1] - half * t[1]],
+        [c[0] + half * t[0], c[1] + half * t[1]],
+    ]
+}
+
 /// Height of the profile at `x` (linear between points, flat beyond the ends; 0 for no
 /// profile, a plane through the origin), by the crate's one polyline (`crate::polyline`).
 pub fn profile_height(profile: &[[f64; 2]], x: f64) -> f64 {

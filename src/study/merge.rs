@@ -144,15 +144,11 @@ fn finished_run(dir: &Path, run: &PlannedRun) -> Result<Result<(), String>, Stud
         Err(e) => return Err(e),
     }
     // The summary names the scene it was written beside (`run_folder::run_id`).
-    let summary = dir.join(run_files::SUMMARY);
-    let text = std::fs::read_to_string(&summary).map_err(|e| io_error(&summary, e))?;
-    let id = serde_json::from_str::<serde_json::Value>(&text)
-        .ok()
-        .and_then(|v| v.get("run_id")?.as_str().map(str::to_string))
-        .unwrap_or_default();
-    if !id.is_empty() && id != theirs {
+    if let Some(id) = run_folder::summary_run_id(dir)
+        && id != theirs
+    {
         return Err(refused(
-            &summary,
+            &dir.join(run_files::SUMMARY),
             format!(
                 "belongs to run {id}, but the scene.toml beside it is run {theirs}: the folder mixes two runs"
             ),

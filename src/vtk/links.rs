@@ -3,6 +3,8 @@
 //! the last step: normal components positive in compression, shear components along the
 //! normal turned by +90° (the laws' convention, `laws::PairKinematics`).
 
+use crate::laws::PairKinematics;
+use crate::state::contacts::SmoothJointState;
 use crate::state::{Contact, Law, ParticleSet};
 
 use super::Frame;
@@ -29,15 +31,9 @@ fn slip_state(normal: f64, shear: f64, friction: f64) -> i32 {
     }
 }
 
-/// Unit normal from i to j (any unit vector for coincident centres, as the laws take).
-fn centre_normal(p: &ParticleSet, i: usize, j: usize) -> [f64; 2] {
-    let d = [p.pos[j][0] - p.pos[i][0], p.pos[j][1] - p.pos[i][1]];
-    let dist = d[0].hypot(d[1]);
-    if dist > 0.0 {
-        [d[0] / dist, d[1] / dist]
-    } else {
-        [1.0, 0.0]
-    }
+/// The pair's geometry (normal from i to j, overlap, contact point), as the laws take it.
+fn geometry(p: &ParticleSet, i: usize, j: usize) -> PairKinematics {
+    PairKinematics::at_rest(p.pos[i], p.pos[j], p.radius[i], p.radius[j])
 }
 
 /// Normal and shear components of `f` on the frame of unit normal `n`.
@@ -88,7 +84,7 @@ pub fn bonds(f: &Frame) -> PolyData {
     }
     for (c, force) in touching(f).filter(|(c, _)| c.law == Law::ContactBond) {
         let (i, j) = (c.i as usize, c.j as usize);
-        let (fn_, fs) = split(force, centre_normal(p, i, j));
+        let (fn_, fs) = split(force, geometry(p, i, j).n);
         pairs.push((i, j));
         kind.push(1);
         state.push(0);
@@ -124,19 +120,19 @@ pub fn contacts(f: &Frame) -> PolyData {
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (c, force) in touching(f) {
         let (i, j) = (c.i as usize, c.j as usize);
-        let n = centre_normal(p, i, j);
-        let (fn_, fs) = split(force, n);
-        let dist = (p.pos[j][0] - p.pos[i][0]).hypot(p.pos[j][1] - p.pos[i][1]);
+        let k = geometry(p, i, j);
+        let (fn_, fs) = split(force, k.n);
         pairs.push((i, j));
         law.push(c.law as i32);
-        state.push(match c.law {
-            Law::ContactBond => BONDED,
-            Law::SmoothJoint => joint_state(f, c, force),
+        state.push(match (c.law, cs.smooth_joint(c)) {
+            (Law::ContactBond, _) => BONDED,
+            (Law::SmoothJoint, Some(s)) => joint_state(f, s, force),
+            (Law::SmoothJoint, None) => UNLOADED,
             _ => slip_state(fn_, fs, cs.props(c).friction),
         });
         normal.push(fn_);
         shear.push(fs);
-        overlap.push(p.radius[i] + p.radius[j] - dist);
+        overlap.push(k.overlap);
         vector.push(force);
     }
     let mut d = PolyData::new(Cells::Lines);
@@ -159,10 +155,7 @@ pub fn contacts(f: &Frame) -> PolyData {
 }
 
 /// A smooth joint's slip state, on its own plane and friction.
-fn joint_state(f: &Frame, c: &Contact, force: [f64; 2]) -> i32 {
-    let Some(s) = f.sim.contacts.smooth_joint(c) else {
-        return UNLOADED;
-    };
+fn joint_state(f: &Frame, s: &SmoothJointState, force: [f64; 2]) -> i32 {
     let friction = f
         .sim
         .config
@@ -188,24 +181,22 @@ pub fn joints(f: &Frame) -> PolyData {
             continue;
         };
         let (i, j) = (c.i as usize, c.j as usize);
-        let n = centre_normal(p, i, j);
-        let dist = (p.pos[j][0] - p.pos[i][0]).hypot(p.pos[j][1] - p.pos[i][1]);
-        // Mid-overlap on the centre line, where the laws put the contact point.
-        let arm = p.radius[i] - 0.5 * (p.radius[i] + p.radius[j] - dist);
-        let centre = [p.pos[i][0] + n[0] * arm, p.pos[i][1] + n[1] * arm];
+        let centre = geometry(p, i, j).contact_point(p.pos[i]);
         let lambda =
             (f.sim.config.joints.get(usize::from(s.joint))).map_or(1.0, |j| j.radius_multiplier);
-        let half = lambda * p.radius[i].min(p.radius[j]);
-        let t = [-s.normal[1], s.normal[0]];
+        let ends = crate::laws::smooth_joint::plane_segment(
+            centre,
+            p.radius[i],
+            p.radius[j],
+            s.normal,
+            lambda,
+        );
         let k = d.points.len();
-        d.points
-            .push([centre[0] - half * t[0], centre[1] - half * t[1]]);
-        d.points
-            .push([centre[0] + half * t[0], centre[1] + half * t[1]]);
+        d.points.extend(ends);
         d.lines.push(vec![k, k + 1]);
         let (fn_, fs) = split(force, s.normal);
         joint.push(i32::from(s.joint));
-        state.push(joint_state(f, c, force));
+        state.push(joint_state(f, s, force));
         normal.push(fn_);
         shear.push(fs);
         un.push(s.un);
