@@ -1,5 +1,5 @@
 //! The shipped profiles, embedded so that the binary works from any directory, and the
-//! code that regenerates each file (tests/profiles_builtin.rs keeps the two identical).
+//! code that regenerates each file (tests/library/profiles_builtin.rs keeps the two identical).
 
 use super::error::ProfileError;
 use super::format::{parse_profile, to_csv};
@@ -77,7 +77,7 @@ pub fn builtin_path(name: &str) -> Option<&'static str> {
 }
 
 const REGEN_NOTE: &str = "written by shearbox::joints::builtin; regenerate with \
-     SHEARBOX_REGEN_PROFILES=1 cargo test --no-default-features --test profiles_builtin";
+     SHEARBOX_REGEN_PROFILES=1 cargo test --no-default-features --test library profiles_builtin";
 
 /// Regenerates a shipped profile and the notes of its file from the generators.
 pub fn generate_builtin(name: &str) -> Option<Result<(Profile, Vec<String>), ProfileError>> {

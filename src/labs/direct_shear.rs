@@ -528,7 +528,7 @@ impl DirectShear {
     /// servo does, an actuator instead of a loss. At 0.28 of the critical step (the step of
     /// standard quality) that loop grew into a σn swing of 0.50-4.3 MPa for 1 MPa that
     /// never settled; measured from rest the same specimen settles to 1.0000 MPa in 15 000
-    /// steps (docs/model.md, "Local damping"; `tests/direct_shear.rs`, `the_platen_servo_settles_at_a_small_time_step`).
+    /// steps (docs/model.md, "Local damping"; `tests/library/direct_shear.rs`, `the_platen_servo_settles_at_a_small_time_step`).
     ///
     /// Always written, so a run resumed from a checkpoint of an older build continues with
     /// these frames.

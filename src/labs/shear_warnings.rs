@@ -21,7 +21,7 @@ pub struct ConsolidationEnd {
 }
 
 /// A constant normal load is constant to this share of its target: a servo holds a
-/// planar joint within about 1% (tests/stability.rs), so 5% is a rig that lost the load.
+/// planar joint within about 1% (tests/library/stability.rs), so 5% is a rig that lost the load.
 pub const CNL_DRIFT: f64 = 0.05;
 
 /// Above this share of the rock's UCS the sample near the joint yields in compression:

@@ -6,7 +6,7 @@
 //!
 //! Reuse does not change a number: genesis is a pure function of its spec, a clone is
 //! exact, and the stored copy round-trips f64 exactly (serde_json `float_roundtrip`).
-//! `tests/study_resume.rs` checks a shared-specimen run against one built alone.
+//! `tests/library/study_resume.rs` checks a shared-specimen run against one built alone.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

@@ -355,7 +355,7 @@ fn a_lab_test_from_home_runs_shows_its_result_and_joins_the_recent_runs() {
 }
 
 /// `run --batch` on a terminal draws one progress bar redrawn in place (not a line every
-/// two seconds, which is what a pipe or a log gets: tests/cli_batch.rs), and clears it
+/// two seconds, which is what a pipe or a log gets: tests/cli/cli_batch.rs), and clears it
 /// before the result line.
 #[test]
 fn a_batch_run_on_a_terminal_shows_one_progress_bar_then_its_result() {

@@ -2,13 +2,9 @@
 //! PNG, the SVG is XML with the axis labels as text, and the same history gives the same
 //! bytes. Synthetic histories: the figures, not the physics, are under test.
 
-#![cfg(feature = "figures")]
-
-mod figures_common;
-
 use std::path::Path;
 
-use figures_common::{out_dir, png_size};
+use crate::common::{out_dir, png_size};
 use shearbox::figures::{
     FigureOptions, SHEAR_CURVES_SVG, peak_dilation, peak_envelope, shear_curves,
     shear_curves_by_normal_stress, write_exported_curves, write_figure_png_svg, write_figure_svg,

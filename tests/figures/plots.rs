@@ -2,11 +2,7 @@
 //! and the study plots, written as files of the asked size, with the data where the axes
 //! say, and byte for byte the same when made twice.
 
-#![cfg(feature = "figures")]
-
-mod figures_common;
-
-use figures_common::{MAX_SHEAR_MM, out_dir, png_size, prepared};
+use crate::common::{MAX_SHEAR_MM, out_dir, png_size, prepared};
 use shearbox::criteria::BartonChoubey;
 use shearbox::figures::{
     FigureError, FigureOptions, Snapshot, fig22, peak_dilation, peak_envelope, shear_curves,

@@ -1,7 +1,7 @@
 //! The shipped profiles in profiles/ are exactly what the generators write, their
 //! roughness is what the targets ask, and profiles/README.md's table matches them.
 //!
-//! `SHEARBOX_REGEN_PROFILES=1 cargo test --no-default-features --test profiles_builtin`
+//! `SHEARBOX_REGEN_PROFILES=1 cargo test --no-default-features --test library profiles_builtin`
 //! rewrites the files and the table instead of failing (then rebuild: the files are
 //! embedded with include_str!).
 

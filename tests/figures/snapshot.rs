@@ -2,13 +2,9 @@
 //! one force chain per loaded pair, cracks at their pixels in their colours, smooth joints
 //! on the joint, and a joint-band view around the trace.
 
-#![cfg(feature = "figures")]
-
-mod figures_common;
-
 use std::collections::BTreeSet;
 
-use figures_common::{MAX_SHEAR_MM, finished, out_dir};
+use crate::common::{MAX_SHEAR_MM, finished, out_dir};
 use shearbox::labs::direct_shear::DirectShear;
 use shearbox::snapshot::{
     Colouring, CrackPlacement, FrameOptions, FrameView, model_frame, shear_frame,

@@ -1,6 +1,6 @@
 //! The embedded presets written out as scene files in `assets/scenes/`, so a user can copy
 //! one and edit it. The files are generated from the presets and checked against them:
-//! `SHEARBOX_REGEN_SCENES=1 cargo test --release --test scene_files` rewrites them.
+//! `SHEARBOX_REGEN_SCENES=1 cargo test --release --test library scene_files` rewrites them.
 
 use shearbox::scene::{Scene, presets};
 
