@@ -49,13 +49,6 @@ pub enum Command {
     Measure(super::measure::MeasureArgs),
 }
 
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum LabKind {
-    Uniaxial,
-    Brazilian,
-    Biaxial,
-}
-
 /// What `shearbox bench` measures.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BenchPart {
@@ -73,7 +66,9 @@ pub enum BenchPart {
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct LabArgs {
-    pub test: LabKind,
+    /// uniaxial, brazilian or biaxial.
+    #[arg(value_parser = parse_lab_kind)]
+    pub test: shearbox::labs::lab::LabKind,
     /// Embedded material name or a TOML file.
     #[arg(long, default_value = shearbox::assets::DEFAULT_MATERIAL)]
     pub material: String,
@@ -301,4 +296,12 @@ pub struct CalibrateJointArgs {
     /// Checkpoint each planar test every this many mm of shear
     #[arg(long, default_value_t = 0.1)]
     pub checkpoint_every_mm: f64,
+}
+
+fn parse_lab_kind(s: &str) -> Result<shearbox::labs::lab::LabKind, String> {
+    use shearbox::labs::lab::LabKind;
+    LabKind::from_slug(s).ok_or_else(|| {
+        let names: Vec<&str> = LabKind::ALL.iter().map(|k| k.slug()).collect();
+        format!("unknown test {s:?}; one of {}", names.join(", "))
+    })
 }

@@ -7,9 +7,10 @@ use anyhow::{Context, Result};
 use shearbox::labs::calibrate::{self, CalibrationTargets, MacroProperties};
 use shearbox::labs::common::SampleSpec;
 use shearbox::labs::{Progress, biaxial, brazilian, uniaxial};
-use shearbox::output::{self, OutputError};
+use shearbox::output;
 
-use super::cli::{CalibrateArgs, LabArgs, LabKind};
+use super::cli::{CalibrateArgs, LabArgs};
+use shearbox::labs::lab::{LabKind, LabOutcome, LabSpec};
 
 /// Prints a progress line at most every two seconds.
 pub struct Printer {
@@ -39,32 +40,6 @@ impl Printer {
     }
 }
 
-/// Version of a laboratory test's `summary.json` keys (docs/outputs.md, "Schema
-/// versions"): raised when a key is renamed or removed or its meaning changes. A summary
-/// without the key predates it and has the keys of version 1.
-pub const LAB_SUMMARY_SCHEMA_VERSION: u32 = 1;
-
-/// A laboratory test's `summary.json`: `schema_version`, then the result's own keys. The
-/// one writer of lab summaries, for `shearbox lab` and the workbench alike.
-pub fn write_summary<T: serde::Serialize>(
-    path: &std::path::Path,
-    result: &T,
-) -> Result<(), OutputError> {
-    #[derive(serde::Serialize)]
-    struct SummaryFile<'a, T> {
-        schema_version: u32,
-        #[serde(flatten)]
-        result: &'a T,
-    }
-    output::write_json(
-        path,
-        &SummaryFile {
-            schema_version: LAB_SUMMARY_SCHEMA_VERSION,
-            result,
-        },
-    )
-}
-
 fn sample(args: &LabArgs, default_w: f64, default_h: f64) -> SampleSpec {
     SampleSpec {
         width_mm: args.width_mm.unwrap_or(default_w),
@@ -80,26 +55,11 @@ pub fn run(args: LabArgs) -> Result<()> {
     let material = shearbox::assets::material(&args.material)?;
     let mut printer = Printer::new();
     let mut obs = |_: &shearbox::Simulation, p: &Progress| printer.show(p);
-    let out = &args.out;
-    match args.test {
+    let spec = match args.test {
         LabKind::Uniaxial => {
             let mut spec = uniaxial::UniaxialSpec::study(material, args.seed);
             spec.sample = sample(&args, 42.0, 84.0);
-            let r = uniaxial::run(&spec, &mut obs)?;
-            output::write_csv(&out.join("curve.csv"), &r.records)?;
-            let mut summary = r.clone();
-            summary.records.clear();
-            write_summary(&out.join("summary.json"), &summary)?;
-            outln!(
-                "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}; cracks {} tensile, {} shear; {} particles, {:.0} s",
-                r.ucs_mpa,
-                r.youngs_modulus_gpa,
-                r.poisson_ratio,
-                r.cracks_tensile,
-                r.cracks_shear,
-                r.particles,
-                r.wall_seconds
-            );
+            LabSpec::Uniaxial(spec)
         }
         LabKind::Brazilian => {
             let mut spec = brazilian::BrazilianSpec::standard(material, args.seed);
@@ -108,44 +68,134 @@ pub fn run(args: LabArgs) -> Result<()> {
             }
             spec.dmin_mm = args.dmin_mm.unwrap_or(spec.dmin_mm);
             spec.dmax_mm = args.dmax_mm.unwrap_or(spec.dmax_mm);
-            let r = brazilian::run(&spec, &mut obs)?;
-            output::write_csv(&out.join("curve.csv"), &r.records)?;
-            let mut summary = r.clone();
-            summary.records.clear();
-            write_summary(&out.join("summary.json"), &summary)?;
-            outln!(
-                "σt {:.3} MPa (peak load {:.2} kN/m); cracks {} tensile, {} shear; {:.0} s",
-                r.tensile_strength_mpa,
-                r.peak_load_kn_per_m,
-                r.cracks_tensile,
-                r.cracks_shear,
-                r.wall_seconds
-            );
+            LabSpec::Brazilian(spec)
         }
         LabKind::Biaxial => {
             let mut base = uniaxial::UniaxialSpec::study(material, args.seed);
             base.sample = sample(&args, 42.0, 84.0);
-            let spec = biaxial::BiaxialSpec {
+            LabSpec::Biaxial(biaxial::BiaxialSpec {
                 base,
                 confining_stress_mpa: args.confining_mpa,
-            };
-            let r = biaxial::run(&spec, &mut obs)?;
-            output::write_csv(&out.join("curve.csv"), &r.records)?;
-            let mut summary = r.clone();
-            summary.records.clear();
-            write_summary(&out.join("summary.json"), &summary)?;
-            outln!(
-                "σ1 peak {:.2} MPa at σ3 = {} MPa; cracks {} tensile, {} shear; {:.0} s",
-                r.peak_axial_stress_mpa,
-                r.confining_stress_mpa,
-                r.cracks_tensile,
-                r.cracks_shear,
-                r.wall_seconds
+            })
+        }
+    };
+    let outcome = run_resumable(&spec, &args.out, &mut obs)?;
+    super::lab_folder::write(&args.out, &spec, &outcome)?;
+    match &outcome {
+        LabOutcome::Uniaxial(r) => outln!(
+            "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}; cracks {} tensile, {} shear; {} particles, {:.0} s",
+            r.ucs_mpa,
+            r.youngs_modulus_gpa,
+            r.poisson_ratio,
+            r.cracks_tensile,
+            r.cracks_shear,
+            r.particles,
+            r.wall_seconds
+        ),
+        LabOutcome::Brazilian(r) => outln!(
+            "σt {:.3} MPa (peak load {:.2} kN/m); cracks {} tensile, {} shear; {:.0} s",
+            r.tensile_strength_mpa,
+            r.peak_load_kn_per_m,
+            r.cracks_tensile,
+            r.cracks_shear,
+            r.wall_seconds
+        ),
+        LabOutcome::Biaxial(r) => outln!(
+            "σ1 peak {:.2} MPa at σ3 = {} MPa; cracks {} tensile, {} shear; {:.0} s",
+            r.peak_axial_stress_mpa,
+            r.confining_stress_mpa,
+            r.cracks_tensile,
+            r.cracks_shear,
+            r.wall_seconds
+        ),
+    }
+    outln!("wrote {}", args.out.display());
+    Ok(())
+}
+
+/// How often a lab test under way is checkpointed, besides when it is stopped (s).
+const CHECKPOINT_EVERY_S: f64 = 300.0;
+
+/// Runs a lab test, continuing it from `DIR/checkpoint.json` if an earlier run of the same
+/// spec left one. A stop (Ctrl-C, SIGTERM) writes the checkpoint and exits 130; so does
+/// every five minutes of work, so a killed test loses at most that. A checkpoint of
+/// another spec is refused, never continued into the wrong folder.
+fn run_resumable(
+    spec: &LabSpec,
+    dir: &std::path::Path,
+    obs: &mut dyn shearbox::labs::Observer,
+) -> Result<LabOutcome> {
+    use shearbox::StepError;
+    use shearbox::labs::LabError;
+    use shearbox::labs::lab::{Lab, LabTest};
+    let path = dir.join(super::lab_folder::CHECKPOINT);
+    let id = super::lab_folder::spec_id(spec);
+    let mut test = match std::fs::read_to_string(&path) {
+        Ok(text) => {
+            let loaded = shearbox::checkpoint::decode::<LabTest>(super::lab_folder::KIND, &text)
+                .map_err(|e| anyhow::anyhow!("{} {e}", path.display()))?;
+            anyhow::ensure!(
+                loaded.run_id == id && loaded.state.spec() == *spec,
+                "{} is the checkpoint of another lab test (not these arguments); \
+                 give another --out, or delete it to start this one afresh",
+                path.display()
             );
+            loaded
+                .state
+                .simulation()
+                .validate()
+                .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+            eprintln!("continuing from {}", path.display());
+            loaded.state
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => LabTest::prepare(spec)?,
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    let write = |test: &LabTest| -> Result<()> {
+        let text = shearbox::checkpoint::encode(super::lab_folder::KIND, &id, test)
+            .map_err(|e| anyhow::anyhow!("{} {e}", path.display()))?;
+        output::atomic_write(&path, text.as_bytes())?;
+        Ok(())
+    };
+    let stopped = |test: &LabTest| -> Result<()> {
+        write(test)?;
+        eprintln!(
+            "interrupted at {}: checkpoint {} written; run the same command to continue",
+            test.progress().phase,
+            path.display()
+        );
+        std::process::exit(130);
+    };
+    let mut last = Instant::now();
+    loop {
+        // A stop is seen by `Simulation::run` before a record's first step, so the test
+        // is then exactly at a record's end, where a checkpoint continues exactly.
+        let done = match test.advance(0) {
+            Ok(done) => done,
+            Err(LabError::Step(StepError::Interrupted)) => {
+                stopped(&test)?;
+                unreachable!("stopped exits")
+            }
+            Err(e) => return Err(e.into()),
+        };
+        let p = test.progress();
+        obs.progress(test.simulation(), &p);
+        if done {
+            break;
+        }
+        if shearbox::stop::requested() {
+            stopped(&test)?;
+        }
+        if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
+            write(&test)?;
+            last = Instant::now();
         }
     }
-    outln!("wrote {}", out.display());
-    Ok(())
+    let outcome = test.result();
+    if path.exists() {
+        std::fs::remove_file(&path).with_context(|| format!("cannot remove {}", path.display()))?;
+    }
+    Ok(outcome)
 }
 
 fn test_line(seed: u64, r: &uniaxial::UniaxialResult) -> String {

@@ -19,6 +19,7 @@ mod cli;
 mod flags;
 mod joint_cal;
 mod lab;
+mod lab_folder;
 mod measure;
 mod presets;
 mod profiles;
@@ -97,7 +98,7 @@ fn interruptible(r: Result<()>, what: &str) -> Result<()> {
     if r.is_err() {
         signals::exit_if_interrupted(
             what,
-            "finished iterations of a calibration are in its .in-progress.toml; a single test keeps nothing",
+            "finished iterations of a calibration are in its .in-progress.toml; a lab test stopped while its sample was being made keeps nothing (once loading, a stop writes its checkpoint)",
         );
     }
     r

@@ -7,8 +7,10 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use super::common::{self, LabError, Observer, Progress, invalid};
+use super::lab::{self, Lab};
 use super::servo::Servo;
 use super::uniaxial::UniaxialSpec;
+use crate::Simulation;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -41,117 +43,181 @@ pub struct BiaxialResult {
     pub records: Vec<BiaxialRecord>,
 }
 
+/// Generates the sample, confines it and runs the test.
 pub fn run(spec: &BiaxialSpec, obs: &mut dyn Observer) -> Result<BiaxialResult, LabError> {
-    spec.base.validate()?;
-    let s3 = spec.confining_stress_mpa;
-    if !(s3.is_finite() && s3 > 0.0 && s3 < 1000.0) {
-        return Err(invalid(
-            "confining_stress_mpa",
-            s3,
-            "must lie in (0, 1000) MPa",
-        ));
-    }
-    let t0 = Instant::now();
-    let b = &spec.base;
-    let (mut sim, _) = common::rectangular_sample(&b.sample, &b.material, b.isotropic_stress_pa)?;
-    let (w0, h0) = (b.sample.width_mm * 1e-3, b.sample.height_mm * 1e-3);
-    // The side walls must outlast the shortening of the sample: extend them beyond the
-    // platens, which close only a few per cent.
-    for (name, x, dir) in [("left", 0.0, 1.0), ("right", w0, -1.0)] {
-        let w = common::wall_mut(&mut sim, name);
-        let (ya, yb) = if dir > 0.0 {
-            (1.5 * h0, -0.5 * h0)
-        } else {
-            (-0.5 * h0, 1.5 * h0)
-        };
-        w.vertices = vec![[x, ya], [x, yb]];
-    }
-    super::uniaxial::widen_platens(&mut sim, w0);
-    sim.config.damping = 0.7;
-    sim.invalidate();
-    let mut servos: Vec<Servo> = [("left", [1.0, 0.0]), ("right", [-1.0, 0.0])]
-        .iter()
-        .map(|(name, n)| Servo {
-            wall: sim.walls.by_name(name).unwrap(),
-            into_material: *n,
-            area_m2: h0,
-            target_pa: s3 * 1e6,
-            alpha: 0.5,
-            max_speed: 0.5,
-            carry: [0.0, 0.0],
-            integral_steps: 2000.0,
-            integral_pa_s: 0.0,
-        })
-        .collect();
-    // Confine before loading.
-    for _ in 0..4000 {
-        for s in servos.iter_mut() {
-            s.update(&mut sim);
+    lab::drive(&mut BiaxialTest::prepare(spec)?, obs)
+}
+
+/// A biaxial test under way (the `Lab` interface): the confined sample, its two side
+/// servos, the records so far.
+#[derive(Serialize, Deserialize)]
+pub struct BiaxialTest {
+    pub spec: BiaxialSpec,
+    pub sim: Simulation,
+    servos: Vec<Servo>,
+    bottom: usize,
+    top: usize,
+    /// Gap between the platens when the loading began (m).
+    gap0: f64,
+    cracks_at_start: (u64, u64),
+    /// Steps per record.
+    every: u64,
+    records: Vec<BiaxialRecord>,
+    /// Peak axial stress (Pa).
+    peak: f64,
+    finished: bool,
+    /// Wall-clock seconds spent on the test, over every session of it.
+    wall_seconds: f64,
+}
+
+impl BiaxialTest {
+    /// Generates the sample and confines it at σ3, ready to load.
+    pub fn prepare(spec: &BiaxialSpec) -> Result<Self, LabError> {
+        spec.base.validate()?;
+        let s3 = spec.confining_stress_mpa;
+        if !(s3.is_finite() && s3 > 0.0 && s3 < 1000.0) {
+            return Err(invalid(
+                "confining_stress_mpa",
+                s3,
+                "must lie in (0, 1000) MPa",
+            ));
         }
-        sim.step()?;
-    }
-    let (bot, top) = (
-        sim.walls.by_name("bottom").unwrap(),
-        sim.walls.by_name("top").unwrap(),
-    );
-    let v = b.platen_velocity_m_s;
-    sim.walls.walls[bot].velocity = [0.0, v];
-    sim.walls.walls[top].velocity = [0.0, -v];
-    let y = |s: &crate::Simulation, k: usize| s.walls.walls[k].vertices[0][1];
-    let gap0 = y(&sim, top) - y(&sim, bot);
-    let every = ((2e-5 * h0 / (2.0 * v * sim.dt)).round() as u64).max(1);
-    let (c0t, c0s) = (sim.cracks.tensile, sim.cracks.shear);
-    let mut records: Vec<BiaxialRecord> = Vec::new();
-    let mut peak = 0.0f64;
-    loop {
-        for _ in 0..every {
+        let t0 = Instant::now();
+        let b = &spec.base;
+        let (mut sim, _) =
+            common::rectangular_sample(&b.sample, &b.material, b.isotropic_stress_pa)?;
+        let (w0, h0) = (b.sample.width_mm * 1e-3, b.sample.height_mm * 1e-3);
+        // The side walls must outlast the shortening of the sample: extend them beyond the
+        // platens, which close only a few per cent.
+        for (name, x, dir) in [("left", 0.0, 1.0), ("right", w0, -1.0)] {
+            let w = common::wall_mut(&mut sim, name);
+            let (ya, yb) = if dir > 0.0 {
+                (1.5 * h0, -0.5 * h0)
+            } else {
+                (-0.5 * h0, 1.5 * h0)
+            };
+            w.vertices = vec![[x, ya], [x, yb]];
+        }
+        super::uniaxial::widen_platens(&mut sim, w0);
+        sim.config.damping = 0.7;
+        sim.invalidate();
+        let mut servos: Vec<Servo> = [("left", [1.0, 0.0]), ("right", [-1.0, 0.0])]
+            .iter()
+            .map(|(name, n)| Servo {
+                wall: sim.walls.by_name(name).unwrap(),
+                into_material: *n,
+                area_m2: h0,
+                target_pa: s3 * 1e6,
+                alpha: 0.5,
+                max_speed: 0.5,
+                carry: [0.0, 0.0],
+                integral_steps: 2000.0,
+                integral_pa_s: 0.0,
+            })
+            .collect();
+        // Confine before loading.
+        for _ in 0..4000 {
             for s in servos.iter_mut() {
                 s.update(&mut sim);
             }
             sim.step()?;
         }
-        let gap = y(&sim, top) - y(&sim, bot);
-        let strain = (gap0 - gap) / gap0;
+        let (bottom, top) = (
+            sim.walls.by_name("bottom").unwrap(),
+            sim.walls.by_name("top").unwrap(),
+        );
+        let v = b.platen_velocity_m_s;
+        sim.walls.walls[bottom].velocity = [0.0, v];
+        sim.walls.walls[top].velocity = [0.0, -v];
+        let gap0 = sim.walls.walls[top].vertices[0][1] - sim.walls.walls[bottom].vertices[0][1];
+        let every = ((2e-5 * h0 / (2.0 * v * sim.dt)).round() as u64).max(1);
+        Ok(BiaxialTest {
+            spec: spec.clone(),
+            cracks_at_start: (sim.cracks.tensile, sim.cracks.shear),
+            sim,
+            servos,
+            bottom,
+            top,
+            gap0,
+            every,
+            records: Vec::new(),
+            peak: 0.0,
+            finished: false,
+            wall_seconds: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    fn record(&mut self) -> Result<(), LabError> {
+        let sim = &mut self.sim;
+        for _ in 0..self.every {
+            for s in self.servos.iter_mut() {
+                s.update(sim);
+            }
+            sim.step()?;
+        }
+        let (top, bot) = (self.top, self.bottom);
+        let gap = sim.walls.walls[top].vertices[0][1] - sim.walls.walls[bot].vertices[0][1];
+        let strain = (self.gap0 - gap) / self.gap0;
         sim.load_state = strain;
         let width =
-            common::wall(&sim, "right").vertices[0][0] - common::wall(&sim, "left").vertices[0][0];
+            common::wall(sim, "right").vertices[0][0] - common::wall(sim, "left").vertices[0][0];
         let stress = 0.5 * (sim.walls.walls[top].force[1] - sim.walls.walls[bot].force[1]) / width;
-        let conf = 0.5 * (servos[0].measured_pa(&sim) + servos[1].measured_pa(&sim));
-        peak = peak.max(stress);
+        let conf = 0.5 * (self.servos[0].measured_pa(sim) + self.servos[1].measured_pa(sim));
+        self.peak = self.peak.max(stress);
         let rec = BiaxialRecord {
             axial_strain: strain,
             axial_stress_mpa: stress / 1e6,
             confining_stress_mpa: conf / 1e6,
-            cracks_tensile: sim.cracks.tensile - c0t,
-            cracks_shear: sim.cracks.shear - c0s,
+            cracks_tensile: sim.cracks.tensile - self.cracks_at_start.0,
+            cracks_shear: sim.cracks.shear - self.cracks_at_start.1,
         };
-        records.push(rec);
-        let p = Progress {
-            fraction: (strain / b.max_axial_strain).min(1.0),
-            phase: format!("biaxial σ3 = {s3} MPa: {:.2} MPa", stress / 1e6),
-            step: sim.steps,
-            time_s: sim.time,
+        self.records.push(rec);
+        let b = &self.spec.base;
+        self.finished = (self.peak > 0.0 && stress < b.stop_fraction_of_peak * self.peak)
+            || strain >= b.max_axial_strain;
+        Ok(())
+    }
+}
+
+impl Lab for BiaxialTest {
+    type Result = BiaxialResult;
+
+    fn advance(&mut self, max_steps: u64) -> Result<bool, LabError> {
+        lab::advance_by_records!(self, max_steps)
+    }
+
+    fn progress(&self) -> Progress {
+        let rec = self.records.last().copied().unwrap_or_default();
+        Progress {
+            fraction: (rec.axial_strain / self.spec.base.max_axial_strain).min(1.0),
+            phase: format!(
+                "biaxial σ3 = {} MPa: {:.2} MPa",
+                self.spec.confining_stress_mpa, rec.axial_stress_mpa
+            ),
+            step: self.sim.steps,
+            time_s: self.sim.time,
             cracks_tensile: rec.cracks_tensile,
             cracks_shear: rec.cracks_shear,
             curve: [rec.axial_strain, rec.axial_stress_mpa],
-        };
-        if !obs.progress(&sim, &p) {
-            return Err(LabError::Stopped { at: p.phase });
-        }
-        if (peak > 0.0 && stress < b.stop_fraction_of_peak * peak) || strain >= b.max_axial_strain {
-            break;
         }
     }
-    let last = records.last().copied().unwrap_or_default();
-    Ok(BiaxialResult {
-        peak_axial_stress_mpa: peak / 1e6,
-        confining_stress_mpa: s3,
-        cracks_tensile: last.cracks_tensile,
-        cracks_shear: last.cracks_shear,
-        particles: sim.particles.len(),
-        steps: sim.steps,
-        wall_seconds: t0.elapsed().as_secs_f64(),
-        sim_time_s: sim.time,
-        records,
-    })
+
+    fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    fn result(&self) -> BiaxialResult {
+        let last = self.records.last().copied().unwrap_or_default();
+        BiaxialResult {
+            peak_axial_stress_mpa: self.peak / 1e6,
+            confining_stress_mpa: self.spec.confining_stress_mpa,
+            cracks_tensile: last.cracks_tensile,
+            cracks_shear: last.cracks_shear,
+            particles: self.sim.particles.len(),
+            steps: self.sim.steps,
+            wall_seconds: self.wall_seconds,
+            sim_time_s: self.sim.time,
+            records: self.records.clone(),
+        }
+    }
 }

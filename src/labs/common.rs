@@ -171,6 +171,7 @@ pub fn wall_mut<'a>(sim: &'a mut Simulation, name: &str) -> &'a mut Wall {
 /// middle half of its height: the least-squares slope of u_x against the starting x. Using
 /// the whole section, not the two faces, keeps a disk spalling off a face from moving it
 /// (measured on 21 × 42 mm samples, the faces' ν scattered by ±0.016 between seeds).
+#[derive(Serialize, Deserialize)]
 pub struct LateralStrain {
     ids: Vec<u32>,
     x0: Vec<f64>,

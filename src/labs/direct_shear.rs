@@ -812,3 +812,56 @@ mod tests {
         }
     }
 }
+
+/// The direct shear test behind the interface every lab shares. Its own `advance` steps
+/// at most a given count (the batch run and the workbench checkpoint between calls); this
+/// one runs on to the next record as the interface says.
+impl super::lab::Lab for DirectShear {
+    type Result = ShearSummary;
+
+    fn advance(&mut self, max_steps: u64) -> Result<bool, LabError> {
+        // A record is 0.02 mm of shear: a few thousand steps at any quality.
+        const CHUNK: u64 = 1_000;
+        let (records, start) = (self.history.len(), self.sim.steps);
+        loop {
+            if DirectShear::advance(self, CHUNK)? == Phase::Finished {
+                return Ok(true);
+            }
+            if self.history.len() > records && self.sim.steps - start >= max_steps {
+                return Ok(false);
+            }
+        }
+    }
+
+    fn progress(&self) -> super::Progress {
+        let (t0, s0) = self.cracks_at_start;
+        super::Progress {
+            fraction: DirectShear::progress(self),
+            phase: match self.phase {
+                Phase::Consolidating => format!(
+                    "consolidating: σn {:.3} MPa of {}",
+                    self.normal_stress_mpa(),
+                    self.spec.normal_stress_mpa
+                ),
+                _ => format!(
+                    "shearing: τ {:.3} MPa at {:.3} mm",
+                    self.shear_stress_mpa(),
+                    self.shear_disp_mm()
+                ),
+            },
+            step: self.sim.steps,
+            time_s: self.sim.time,
+            cracks_tensile: self.sim.cracks.tensile.saturating_sub(t0),
+            cracks_shear: self.sim.cracks.shear.saturating_sub(s0),
+            curve: [self.shear_disp_mm(), self.shear_stress_mpa()],
+        }
+    }
+
+    fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    fn result(&self) -> ShearSummary {
+        self.summary()
+    }
+}

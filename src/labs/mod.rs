@@ -9,6 +9,7 @@ pub mod common;
 pub mod cost;
 pub mod direct_shear;
 pub mod joint_calibration;
+pub mod lab;
 pub mod limits;
 pub mod normal_deformability;
 pub mod servo;
@@ -16,3 +17,4 @@ pub mod shear_warnings;
 pub mod uniaxial;
 
 pub use common::{LabError, Observer, Progress};
+pub use lab::Lab;

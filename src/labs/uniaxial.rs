@@ -7,6 +7,7 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use super::common::{self, LabError, LateralStrain, Observer, Progress, SampleSpec, invalid};
+use super::lab::{self, Lab};
 use crate::Simulation;
 use crate::genesis::GenesisReport;
 use crate::material::RockMaterial;
@@ -105,85 +106,143 @@ pub struct UniaxialResult {
 
 /// Generates the sample and runs the test.
 pub fn run(spec: &UniaxialSpec, obs: &mut dyn Observer) -> Result<UniaxialResult, LabError> {
-    spec.validate()?;
-    let t0 = Instant::now();
-    let (mut sim, genesis) =
-        common::rectangular_sample(&spec.sample, &spec.material, spec.isotropic_stress_pa)?;
-    let mut res = compress(&mut sim, spec, obs)?;
-    res.genesis = genesis;
-    res.wall_seconds = t0.elapsed().as_secs_f64();
-    res.sim_time_s = sim.time;
-    Ok(res)
+    lab::drive(&mut UniaxialTest::prepare(spec)?, obs)
 }
 
-/// Runs the test on a sample still in its vessel (walls bottom, right, top, left).
-pub fn compress(
-    sim: &mut Simulation,
-    spec: &UniaxialSpec,
-    obs: &mut dyn Observer,
-) -> Result<UniaxialResult, LabError> {
-    let w0 = spec.sample.width_mm * 1e-3;
-    common::remove_walls(sim, &["left", "right"]);
-    widen_platens(sim, w0);
-    sim.config.damping = 0.7;
-    crate::genesis::relax::settle(sim, 1e-3, 5_000)?;
-    let (bot, top) = (
-        sim.walls.by_name("bottom").unwrap(),
-        sim.walls.by_name("top").unwrap(),
-    );
-    let v = spec.platen_velocity_m_s;
-    sim.walls.walls[bot].velocity = [0.0, v];
-    sim.walls.walls[top].velocity = [0.0, -v];
-    let y = |s: &Simulation, k: usize| s.walls.walls[k].vertices[0][1];
-    let h0 = y(sim, top) - y(sim, bot);
-    let y_bot = y(sim, bot);
-    let lateral = LateralStrain::new(sim, y_bot + 0.25 * h0, y_bot + 0.75 * h0);
-    let (t0, s0) = (sim.cracks.tensile, sim.cracks.shear);
-    // A record every 2·10⁻⁵ of axial strain: about 300 points up to a typical peak.
-    let every = ((2e-5 * h0 / (2.0 * v * sim.dt)).round() as u64).max(1);
-    let mut records: Vec<UniaxialRecord> = Vec::new();
-    let mut peak = (0.0f64, 0usize);
-    loop {
-        sim.run(every)?;
-        let strain = (h0 - (y(sim, top) - y(sim, bot))) / h0;
+/// A uniaxial compression test under way (the `Lab` interface): the sample between its
+/// platens, the records so far, the peak so far.
+#[derive(Serialize, Deserialize)]
+pub struct UniaxialTest {
+    pub spec: UniaxialSpec,
+    pub sim: Simulation,
+    genesis: GenesisReport,
+    bottom: usize,
+    top: usize,
+    w0: f64,
+    h0: f64,
+    lateral: LateralStrain,
+    cracks_at_start: (u64, u64),
+    /// Steps per record.
+    every: u64,
+    records: Vec<UniaxialRecord>,
+    /// Peak stress (MPa) and its record.
+    peak: (f64, usize),
+    finished: bool,
+    /// Wall-clock seconds spent on the test, over every session of it.
+    wall_seconds: f64,
+}
+
+impl UniaxialTest {
+    /// Generates the sample and sets it between the platens, ready to load.
+    pub fn prepare(spec: &UniaxialSpec) -> Result<Self, LabError> {
+        spec.validate()?;
+        let t0 = Instant::now();
+        let (mut sim, genesis) =
+            common::rectangular_sample(&spec.sample, &spec.material, spec.isotropic_stress_pa)?;
+        let w0 = spec.sample.width_mm * 1e-3;
+        common::remove_walls(&mut sim, &["left", "right"]);
+        widen_platens(&mut sim, w0);
+        sim.config.damping = 0.7;
+        crate::genesis::relax::settle(&mut sim, 1e-3, 5_000)?;
+        let (bottom, top) = (
+            sim.walls.by_name("bottom").unwrap(),
+            sim.walls.by_name("top").unwrap(),
+        );
+        let v = spec.platen_velocity_m_s;
+        sim.walls.walls[bottom].velocity = [0.0, v];
+        sim.walls.walls[top].velocity = [0.0, -v];
+        let y_bot = sim.walls.walls[bottom].vertices[0][1];
+        let h0 = sim.walls.walls[top].vertices[0][1] - y_bot;
+        let lateral = LateralStrain::new(&sim, y_bot + 0.25 * h0, y_bot + 0.75 * h0);
+        // A record every 2·10⁻⁵ of axial strain: about 300 points up to a typical peak.
+        let every = ((2e-5 * h0 / (2.0 * v * sim.dt)).round() as u64).max(1);
+        Ok(UniaxialTest {
+            spec: spec.clone(),
+            cracks_at_start: (sim.cracks.tensile, sim.cracks.shear),
+            sim,
+            genesis,
+            bottom,
+            top,
+            w0,
+            h0,
+            lateral,
+            every,
+            records: Vec::new(),
+            peak: (0.0, 0),
+            finished: false,
+            wall_seconds: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    fn record(&mut self) -> Result<(), LabError> {
+        let sim = &mut self.sim;
+        sim.run(self.every)?;
+        let y = |s: &Simulation, k: usize| s.walls.walls[k].vertices[0][1];
+        let (top, bot) = (self.top, self.bottom);
+        let strain = (self.h0 - (y(sim, top) - y(sim, bot))) / self.h0;
         sim.load_state = strain;
-        let stress = 0.5 * (sim.walls.walls[top].force[1] - sim.walls.walls[bot].force[1]) / w0;
+        let stress =
+            0.5 * (sim.walls.walls[top].force[1] - sim.walls.walls[bot].force[1]) / self.w0;
         let ids = sim.particles.index_of_ids();
         let rec = UniaxialRecord {
             axial_strain: strain,
-            lateral_strain: lateral.strain(sim, &ids),
+            lateral_strain: self.lateral.strain(sim, &ids),
             axial_stress_mpa: stress / 1e6,
-            cracks_tensile: sim.cracks.tensile - t0,
-            cracks_shear: sim.cracks.shear - s0,
+            cracks_tensile: sim.cracks.tensile - self.cracks_at_start.0,
+            cracks_shear: sim.cracks.shear - self.cracks_at_start.1,
             step: sim.steps,
         };
-        records.push(rec);
-        if rec.axial_stress_mpa > peak.0 {
-            peak = (rec.axial_stress_mpa, records.len() - 1);
+        self.records.push(rec);
+        if rec.axial_stress_mpa > self.peak.0 {
+            self.peak = (rec.axial_stress_mpa, self.records.len() - 1);
         }
-        let post_peak = records.len() > peak.1 + 1
-            && rec.axial_stress_mpa < spec.stop_fraction_of_peak * peak.0;
-        let p = Progress {
-            fraction: (strain / spec.max_axial_strain).min(1.0),
+        let post_peak = self.records.len() > self.peak.1 + 1
+            && rec.axial_stress_mpa < self.spec.stop_fraction_of_peak * self.peak.0;
+        self.finished = (post_peak && self.peak.0 > 0.0) || strain >= self.spec.max_axial_strain;
+        Ok(())
+    }
+}
+
+impl Lab for UniaxialTest {
+    type Result = UniaxialResult;
+
+    fn advance(&mut self, max_steps: u64) -> Result<bool, LabError> {
+        lab::advance_by_records!(self, max_steps)
+    }
+
+    fn progress(&self) -> Progress {
+        let rec = self.records.last().copied().unwrap_or_default();
+        Progress {
+            fraction: (rec.axial_strain / self.spec.max_axial_strain).min(1.0),
             phase: format!(
                 "uniaxial: {:.2} MPa at ε = {:.4}%",
                 rec.axial_stress_mpa,
-                100.0 * strain
+                100.0 * rec.axial_strain
             ),
-            step: sim.steps,
-            time_s: sim.time,
+            step: self.sim.steps,
+            time_s: self.sim.time,
             cracks_tensile: rec.cracks_tensile,
             cracks_shear: rec.cracks_shear,
             curve: [rec.axial_strain, rec.axial_stress_mpa],
-        };
-        if !obs.progress(sim, &p) {
-            return Err(LabError::Stopped { at: p.phase });
-        }
-        if (post_peak && peak.0 > 0.0) || strain >= spec.max_axial_strain {
-            break;
         }
     }
-    Ok(summarise(records, peak.1, sim.particles.len(), sim.steps))
+
+    fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    fn result(&self) -> UniaxialResult {
+        let mut r = summarise(
+            self.records.clone(),
+            self.peak.1,
+            self.sim.particles.len(),
+            self.sim.steps,
+        );
+        r.genesis = self.genesis.clone();
+        r.wall_seconds = self.wall_seconds;
+        r.sim_time_s = self.sim.time;
+        r
+    }
 }
 
 /// Extends the platens to half a width beyond either side, so particles of a bulging

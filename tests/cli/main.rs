@@ -4,6 +4,7 @@
 
 mod cli_bad_inputs;
 mod cli_batch;
+mod lab_resume;
 mod outputs_documented;
 mod study_cluster;
 mod study_files;

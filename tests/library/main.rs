@@ -14,6 +14,7 @@ mod direct_shear;
 mod engine_core;
 mod engine_precision;
 mod joint_calibration_resume;
+mod lab_interface;
 mod profiles_builtin;
 mod profiles_geometry;
 mod profiles_load;

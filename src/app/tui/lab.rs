@@ -12,44 +12,37 @@ use std::thread;
 use std::time::Instant;
 
 use rayon::ThreadPool;
-use serde::Deserialize;
 use shearbox::Simulation;
-use shearbox::labs::biaxial::{self, BiaxialRecord, BiaxialResult};
-use shearbox::labs::brazilian::{self, BrazilianRecord, BrazilianResult};
+use shearbox::labs::biaxial::BiaxialRecord;
+use shearbox::labs::brazilian::BrazilianRecord;
 use shearbox::labs::common::{LabError, Observer, Progress};
-use shearbox::labs::uniaxial::{self, UniaxialRecord, UniaxialResult};
-use shearbox::output;
+use shearbox::labs::lab::{LabKind, LabOutcome, LabSpec};
+use shearbox::labs::uniaxial::UniaxialRecord;
 use shearbox::snapshot::{FrameOptions, model_frame};
 use shearbox::state::Crack;
 use shearbox_render::ModelFrame;
 use shearbox_ui::{HistoryPoint, ParticlePicture, Readout, RunLayout, RunStatus, Telemetry};
 
-use super::lab_form::{LabKind, LabLaunch, LabSpec};
+use super::lab_form::{LabLaunch, LabPreset};
 use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, PictureSource, Window, picture};
 use super::threads::{THREAD_PREFIX, panic_message};
 use crate::app::progress::Pace;
 
 const PERCENT: f64 = 100.0;
 
-/// What a lab returned.
-#[derive(Debug, Clone)]
-pub enum LabOutcome {
-    Uniaxial(UniaxialResult),
-    Brazilian(BrazilianResult),
-    Biaxial(BiaxialResult),
+/// What the workbench shows of a finished lab.
+pub trait LabView {
+    fn points(&self) -> Vec<HistoryPoint>;
+    fn cracks(&self) -> (u64, u64);
+    fn sim_time_s(&self) -> f64;
+    fn counts(&self) -> (u64, u64, u64);
+    fn readouts(&self) -> Vec<Readout>;
+    fn headline(&self) -> String;
 }
 
-impl LabOutcome {
-    pub fn kind(&self) -> LabKind {
-        match self {
-            LabOutcome::Uniaxial(_) => LabKind::Uniaxial,
-            LabOutcome::Brazilian(_) => LabKind::Brazilian,
-            LabOutcome::Biaxial(_) => LabKind::Biaxial,
-        }
-    }
-
+impl LabView for LabOutcome {
     /// The curve as the run screen plots it (strain in %).
-    pub fn points(&self) -> Vec<HistoryPoint> {
+    fn points(&self) -> Vec<HistoryPoint> {
         match self {
             LabOutcome::Uniaxial(r) => r.records.iter().map(uniaxial_point).collect(),
             LabOutcome::Brazilian(r) => r.records.iter().map(brazilian_point).collect(),
@@ -58,7 +51,7 @@ impl LabOutcome {
     }
 
     /// (tensile, shear) cracks of the loading.
-    pub fn cracks(&self) -> (u64, u64) {
+    fn cracks(&self) -> (u64, u64) {
         let (t, s, _) = self.counts();
         (t, s)
     }
@@ -82,7 +75,7 @@ impl LabOutcome {
     }
 
     /// The result panel: what the test measures.
-    pub fn readouts(&self) -> Vec<Readout> {
+    fn readouts(&self) -> Vec<Readout> {
         match self {
             LabOutcome::Uniaxial(r) => vec![
                 Readout::new("UCS", format!("{:.2} MPa", r.ucs_mpa)),
@@ -104,7 +97,7 @@ impl LabOutcome {
     }
 
     /// One line for the status bar and the recent-runs list.
-    pub fn headline(&self) -> String {
+    fn headline(&self) -> String {
         match self {
             LabOutcome::Uniaxial(r) => format!(
                 "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}",
@@ -555,103 +548,17 @@ fn lab_error(e: LabError) -> String {
 }
 
 fn run_lab(spec: &LabSpec, obs: &mut dyn Observer) -> Result<LabOutcome, String> {
-    match spec {
-        LabSpec::Uniaxial(s) => uniaxial::run(s, obs).map(LabOutcome::Uniaxial),
-        LabSpec::Brazilian(s) => brazilian::run(s, obs).map(LabOutcome::Brazilian),
-        LabSpec::Biaxial(s) => biaxial::run(s, obs).map(LabOutcome::Biaxial),
-    }
-    .map_err(lab_error)
+    spec.run(obs).map_err(lab_error)
 }
 
-/// What `shearbox lab` writes (curve.csv and summary.json, the records left out of the
-/// summary), and spec.json to say how the sample was made.
+/// The lab's folder, written as `shearbox lab` writes it.
 pub fn write_outputs(dir: &Path, spec: &LabSpec, outcome: &LabOutcome) -> Result<(), String> {
-    let e = |e: output::OutputError| e.to_string();
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    output::write_json(&dir.join("spec.json"), spec).map_err(e)?;
-    let curve = dir.join("curve.csv");
-    match outcome {
-        LabOutcome::Uniaxial(r) => {
-            output::write_csv(&curve, &r.records).map_err(e)?;
-            let summary = UniaxialResult {
-                records: Vec::new(),
-                ..r.clone()
-            };
-            crate::app::lab::write_summary(&dir.join("summary.json"), &summary).map_err(e)?;
-        }
-        LabOutcome::Brazilian(r) => {
-            output::write_csv(&curve, &r.records).map_err(e)?;
-            let summary = BrazilianResult {
-                records: Vec::new(),
-                ..r.clone()
-            };
-            crate::app::lab::write_summary(&dir.join("summary.json"), &summary).map_err(e)?;
-        }
-        LabOutcome::Biaxial(r) => {
-            output::write_csv(&curve, &r.records).map_err(e)?;
-            let summary = BiaxialResult {
-                records: Vec::new(),
-                ..r.clone()
-            };
-            crate::app::lab::write_summary(&dir.join("summary.json"), &summary).map_err(e)?;
-        }
-    }
-    Ok(())
+    crate::app::lab_folder::write(dir, spec, outcome).map_err(|e| e.to_string())
 }
 
-/// Which lab wrote a summary, from the field only it has.
-pub fn kind_of_summary(summary: &serde_json::Value) -> Option<LabKind> {
-    let has = |k: &str| summary.get(k).is_some_and(|v| v.is_number());
-    if has("ucs_mpa") {
-        Some(LabKind::Uniaxial)
-    } else if has("tensile_strength_mpa") {
-        Some(LabKind::Brazilian)
-    } else if has("peak_axial_stress_mpa") {
-        Some(LabKind::Biaxial)
-    } else {
-        None
-    }
-}
-
-fn read_records<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<Vec<T>, String> {
-    csv::Reader::from_path(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?
-        .deserialize()
-        .collect::<Result<Vec<T>, _>>()
-        .map_err(|e| format!("{} is not a lab curve: {e}", path.display()))
-}
-
-/// A lab's folder read back (summary.json and curve.csv, as the interface and `shearbox
-/// lab` write them).
-pub fn read_past(dir: &Path) -> Result<LabOutcome, String> {
-    let path = dir.join("summary.json");
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let value: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| format!("{} is not JSON: {e}", path.display()))?;
-    let kind = kind_of_summary(&value)
-        .ok_or_else(|| format!("{} is not a lab summary", path.display()))?;
-    let bad =
-        |e: serde_json::Error| format!("{} is not a {} summary: {e}", path.display(), kind.slug());
-    let curve = dir.join("curve.csv");
-    Ok(match kind {
-        LabKind::Uniaxial => {
-            let mut r: UniaxialResult = serde_json::from_value(value).map_err(bad)?;
-            r.records = read_records(&curve)?;
-            LabOutcome::Uniaxial(r)
-        }
-        LabKind::Brazilian => {
-            let mut r: BrazilianResult = serde_json::from_value(value).map_err(bad)?;
-            r.records = read_records(&curve)?;
-            LabOutcome::Brazilian(r)
-        }
-        LabKind::Biaxial => {
-            let mut r: BiaxialResult = serde_json::from_value(value).map_err(bad)?;
-            r.records = read_records(&curve)?;
-            LabOutcome::Biaxial(r)
-        }
-    })
-}
+#[cfg(test)]
+use crate::app::lab_folder::read_records;
+pub use crate::app::lab_folder::{kind_of_summary, read as read_past};
 
 /// One message holding a finished lab whole.
 pub fn past_telemetry(dir: &Path, outcome: &LabOutcome) -> Telemetry {

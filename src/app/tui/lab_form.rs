@@ -12,24 +12,23 @@ use shearbox::assets::{DEFAULT_MATERIAL, MATERIALS};
 use shearbox::labs::biaxial::BiaxialSpec;
 use shearbox::labs::brazilian::BrazilianSpec;
 use shearbox::labs::common::SampleSpec;
+use shearbox::labs::lab::{LabKind, LabSpec};
 use shearbox::labs::uniaxial::UniaxialSpec;
 use shearbox_ui::{
     ChartLabels, FieldSpec, FormSpec, OrderRule, ParamValues, Preset, RunLayout, RunRequest,
 };
 
-/// The three laboratory tests.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LabKind {
-    Uniaxial,
-    Brazilian,
-    Biaxial,
+/// What the home screen shows of a laboratory test: its preset, description, run screen.
+pub trait LabPreset: Sized {
+    fn preset_name(self) -> &'static str;
+    fn description(self) -> &'static str;
+    fn from_preset(name: &str) -> Option<Self>;
+    fn layout(self) -> RunLayout;
 }
 
-impl LabKind {
-    pub const ALL: [LabKind; 3] = [LabKind::Uniaxial, LabKind::Brazilian, LabKind::Biaxial];
-
+impl LabPreset for LabKind {
     /// The preset's name on the home screen, and so the request's.
-    pub fn preset_name(self) -> &'static str {
+    fn preset_name(self) -> &'static str {
         match self {
             LabKind::Uniaxial => "uniaxial-compression",
             LabKind::Brazilian => "brazilian-disc",
@@ -45,14 +44,14 @@ impl LabKind {
         }
     }
 
-    pub fn from_preset(name: &str) -> Option<LabKind> {
+    fn from_preset(name: &str) -> Option<LabKind> {
         LabKind::ALL.into_iter().find(|k| k.preset_name() == name)
     }
 
     /// The run screen: its curve with its axis titles, the peak named as the lab names it;
     /// no energy panel (the labs do not keep the ledger), and none of the keys a lab cannot
     /// honour (it reports once per record, and has no checkpoint format).
-    pub fn layout(self) -> RunLayout {
+    fn layout(self) -> RunLayout {
         let (title, x_title, x_unit, y_unit, peak, level) = match self {
             LabKind::Uniaxial => (
                 "axial stress (MPa)",
@@ -91,15 +90,6 @@ impl LabKind {
             single_step: false,
             checkpoints: false,
             export: true,
-        }
-    }
-
-    /// Short name of the kind in folder names and summaries.
-    pub fn slug(self) -> &'static str {
-        match self {
-            LabKind::Uniaxial => "uniaxial",
-            LabKind::Brazilian => "brazilian",
-            LabKind::Biaxial => "biaxial",
         }
     }
 }
@@ -178,26 +168,14 @@ pub fn ui_presets() -> Vec<Preset> {
         .collect()
 }
 
-/// A lab's spec, ready to run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[serde(tag = "test", rename_all = "lowercase")]
-pub enum LabSpec {
-    Uniaxial(UniaxialSpec),
-    Brazilian(BrazilianSpec),
-    Biaxial(BiaxialSpec),
+/// What the form needs to know of a spec before it runs.
+pub trait LabSpecEstimate {
+    fn particle_estimate(&self) -> usize;
 }
 
-impl LabSpec {
-    pub fn kind(&self) -> LabKind {
-        match self {
-            LabSpec::Uniaxial(_) => LabKind::Uniaxial,
-            LabSpec::Brazilian(_) => LabKind::Brazilian,
-            LabSpec::Biaxial(_) => LabKind::Biaxial,
-        }
-    }
-
+impl LabSpecEstimate for LabSpec {
     /// Particles the genesis will make, about.
-    pub fn particle_estimate(&self) -> usize {
+    fn particle_estimate(&self) -> usize {
         let (area_mm2, porosity, dmin, dmax) = match self {
             LabSpec::Uniaxial(s) => sample_area(&s.sample),
             LabSpec::Biaxial(s) => sample_area(&s.base.sample),
@@ -209,14 +187,6 @@ impl LabSpec {
             ),
         };
         shearbox::genesis::particle_count(area_mm2 * 1e-6, porosity, dmin * 1e-3, dmax * 1e-3)
-    }
-
-    pub fn platen_velocity_m_s(&self) -> f64 {
-        match self {
-            LabSpec::Uniaxial(s) => s.platen_velocity_m_s,
-            LabSpec::Biaxial(s) => s.base.platen_velocity_m_s,
-            LabSpec::Brazilian(s) => s.platen_velocity_m_s,
-        }
     }
 }
 

@@ -70,7 +70,7 @@ pub fn utc_label(t: SystemTime) -> String {
 fn headline(summary: &serde_json::Value) -> Option<String> {
     let number = |k: &str| summary.get(k).and_then(|v| v.as_f64());
     if let Some(kind) = super::lab::kind_of_summary(summary) {
-        use super::lab_form::LabKind;
+        use shearbox::labs::lab::LabKind;
         return Some(match kind {
             LabKind::Uniaxial => format!("UCS {:.2} MPa", number("ucs_mpa")?),
             LabKind::Brazilian => format!("σt {:.3} MPa", number("tensile_strength_mpa")?),

@@ -30,8 +30,9 @@ use shearbox_render::ModelFrame;
 use shearbox_ui::{Command, RunStatus, Telemetry};
 
 use super::estimate::Estimator;
+use super::lab::LabView;
 use super::lab::{self, LabNews, LabRun};
-use super::lab_form::{LabKind, LabLaunch, lab_request};
+use super::lab_form::{LabLaunch, LabSpecEstimate, lab_request};
 use super::past::{self, PastRun};
 use super::saved;
 use super::scene_form::scene_from_request;
@@ -39,6 +40,7 @@ use super::telemetry::Reporter;
 use super::threads::{THREAD_PREFIX, panic_message};
 use crate::app::run::write_checkpoint;
 use crate::app::run_outputs::{Outputs, write_results};
+use shearbox::labs::lab::LabKind;
 
 mod exports;
 mod launch;

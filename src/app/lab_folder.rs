@@ -1,0 +1,105 @@
+//! A laboratory test's folder: `spec.json` (how the sample was made), `curve.csv` (one row
+//! per record) and `summary.json` (the result without its records). One writer and one
+//! reader, for `shearbox lab` and the workbench alike (docs/outputs.md, "What a laboratory
+//! test writes").
+
+use std::path::Path;
+
+use serde::Deserialize;
+pub use shearbox::labs::lab::{CHECKPOINT, CHECKPOINT_KIND as KIND, spec_id};
+use shearbox::labs::lab::{LabKind, LabOutcome, LabResult, LabSpec};
+use shearbox::output::{self, OutputError};
+
+/// Version of a laboratory test's `summary.json` keys (docs/outputs.md, "Schema
+/// versions"): raised when a key is renamed or removed or its meaning changes. A summary
+/// without the key predates it and has the keys of version 1.
+pub const LAB_SUMMARY_SCHEMA_VERSION: u32 = 1;
+
+/// A laboratory test's `summary.json`: `schema_version`, then the result's own keys.
+pub fn write_summary<T: serde::Serialize>(path: &Path, result: &T) -> Result<(), OutputError> {
+    #[derive(serde::Serialize)]
+    struct SummaryFile<'a, T> {
+        schema_version: u32,
+        #[serde(flatten)]
+        result: &'a T,
+    }
+    output::write_json(
+        path,
+        &SummaryFile {
+            schema_version: LAB_SUMMARY_SCHEMA_VERSION,
+            result,
+        },
+    )
+}
+
+/// Writes a finished test's folder (each file atomically: a reader never sees half of one).
+pub fn write(dir: &Path, spec: &LabSpec, outcome: &LabOutcome) -> Result<(), OutputError> {
+    output::write_json(&dir.join("spec.json"), spec)?;
+    match outcome {
+        LabOutcome::Uniaxial(r) => write_result(dir, r),
+        LabOutcome::Brazilian(r) => write_result(dir, r),
+        LabOutcome::Biaxial(r) => write_result(dir, r),
+    }
+}
+
+/// `curve.csv` and `summary.json` of any result with records.
+pub fn write_result<R: LabResult>(dir: &Path, result: &R) -> Result<(), OutputError> {
+    output::write_csv(&dir.join("curve.csv"), result.records())?;
+    write_summary(&dir.join("summary.json"), &result.without_records())
+}
+
+/// Which lab wrote a summary, from the field only it has.
+pub fn kind_of_summary(summary: &serde_json::Value) -> Option<LabKind> {
+    let has = |k: &str| summary.get(k).is_some_and(|v| v.is_number());
+    if has("ucs_mpa") {
+        Some(LabKind::Uniaxial)
+    } else if has("tensile_strength_mpa") {
+        Some(LabKind::Brazilian)
+    } else if has("peak_axial_stress_mpa") {
+        Some(LabKind::Biaxial)
+    } else {
+        None
+    }
+}
+
+pub fn read_records<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<Vec<T>, String> {
+    csv::Reader::from_path(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?
+        .deserialize()
+        .collect::<Result<Vec<T>, _>>()
+        .map_err(|e| format!("{} is not a lab curve: {e}", path.display()))
+}
+
+/// A test's folder read back: its summary with the records of its curve.
+pub fn read(dir: &Path) -> Result<LabOutcome, String> {
+    let path = dir.join("summary.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let value: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{} is not JSON: {e}", path.display()))?;
+    let kind = kind_of_summary(&value)
+        .ok_or_else(|| format!("{} is not a lab summary", path.display()))?;
+    let bad =
+        |e: serde_json::Error| format!("{} is not a {} summary: {e}", path.display(), kind.slug());
+    let curve = dir.join("curve.csv");
+    Ok(match kind {
+        LabKind::Uniaxial => {
+            let mut r: shearbox::labs::uniaxial::UniaxialResult =
+                serde_json::from_value(value).map_err(bad)?;
+            r.records = read_records(&curve)?;
+            LabOutcome::Uniaxial(r)
+        }
+        LabKind::Brazilian => {
+            let mut r: shearbox::labs::brazilian::BrazilianResult =
+                serde_json::from_value(value).map_err(bad)?;
+            r.records = read_records(&curve)?;
+            LabOutcome::Brazilian(r)
+        }
+        LabKind::Biaxial => {
+            let mut r: shearbox::labs::biaxial::BiaxialResult =
+                serde_json::from_value(value).map_err(bad)?;
+            r.records = read_records(&curve)?;
+            LabOutcome::Biaxial(r)
+        }
+    })
+}
