@@ -1,6 +1,8 @@
-//! Laboratory tests on generated samples. Each lab is a spec (serde), a run that steps the
-//! model and records its curve, and a result summary; none of them knows about terminals
-//! or pictures. Progress goes to an observer that may also stop the run.
+//! Laboratory tests on generated samples. Each lab is a spec (serde), a test state that
+//! implements the one interface of `lab::Lab` (prepared whole, then advanced record by
+//! record, serde for checkpoints) and a result summary; none of them knows about terminals
+//! or pictures. `lab::drive` runs a test to its end, reporting each record to an observer
+//! that may also stop it.
 
 pub mod biaxial;
 pub mod brazilian;

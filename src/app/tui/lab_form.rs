@@ -50,7 +50,8 @@ impl LabPreset for LabKind {
 
     /// The run screen: its curve with its axis titles, the peak named as the lab names it;
     /// no energy panel (the labs do not keep the ledger), and none of the keys a lab cannot
-    /// honour (it reports once per record, and has no checkpoint format).
+    /// honour (it reports once per record; its checkpoint, `labs::lab::LabTest`, is written
+    /// by `shearbox lab` on a stop, not yet by the workbench).
     fn layout(self) -> RunLayout {
         let (title, x_title, x_unit, y_unit, peak, level) = match self {
             LabKind::Uniaxial => (
