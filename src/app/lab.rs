@@ -127,15 +127,15 @@ fn run_resumable(
 ) -> Result<LabOutcome> {
     use shearbox::StepError;
     use shearbox::labs::LabError;
-    use shearbox::labs::lab::{Lab, LabTest};
-    let path = dir.join(super::lab_folder::CHECKPOINT);
-    let id = super::lab_folder::spec_id(spec);
+    use shearbox::labs::lab::{CHECKPOINT, CHECKPOINT_KIND, Lab, LabTest, spec_id};
+    let path = dir.join(CHECKPOINT);
     let mut test = match std::fs::read_to_string(&path) {
         Ok(text) => {
-            let loaded = shearbox::checkpoint::decode::<LabTest>(super::lab_folder::KIND, &text)
+            let loaded = shearbox::checkpoint::decode::<LabTest>(CHECKPOINT_KIND, &text)
                 .map_err(|e| anyhow::anyhow!("{} {e}", path.display()))?;
+            // The spec itself, not only the digest the envelope carries as its run id.
             anyhow::ensure!(
-                loaded.run_id == id && loaded.state.spec() == *spec,
+                loaded.state.spec() == *spec,
                 "{} is the checkpoint of another lab test (not these arguments); \
                  give another --out, or delete it to start this one afresh",
                 path.display()
@@ -151,31 +151,21 @@ fn run_resumable(
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => LabTest::prepare(spec)?,
         Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
     };
+    let id = spec_id(spec);
     let write = |test: &LabTest| -> Result<()> {
-        let text = shearbox::checkpoint::encode(super::lab_folder::KIND, &id, test)
+        let text = shearbox::checkpoint::encode(CHECKPOINT_KIND, &id, test)
             .map_err(|e| anyhow::anyhow!("{} {e}", path.display()))?;
         output::atomic_write(&path, text.as_bytes())?;
         Ok(())
     };
-    let stopped = |test: &LabTest| -> Result<()> {
-        write(test)?;
-        eprintln!(
-            "interrupted at {}: checkpoint {} written; run the same command to continue",
-            test.progress().phase,
-            path.display()
-        );
-        std::process::exit(130);
-    };
     let mut last = Instant::now();
     loop {
-        // A stop is seen by `Simulation::run` before a record's first step, so the test
-        // is then exactly at a record's end, where a checkpoint continues exactly.
+        // A stop is seen by `Simulation::run` before a record's first step, so an
+        // interrupted `advance` leaves the test exactly at a record's end, as a finished
+        // one does: the checkpoint below continues exactly either way.
         let done = match test.advance(0) {
             Ok(done) => done,
-            Err(LabError::Step(StepError::Interrupted)) => {
-                stopped(&test)?;
-                unreachable!("stopped exits")
-            }
+            Err(LabError::Step(StepError::Interrupted)) => false,
             Err(e) => return Err(e.into()),
         };
         let p = test.progress();
@@ -184,7 +174,13 @@ fn run_resumable(
             break;
         }
         if shearbox::stop::requested() {
-            stopped(&test)?;
+            write(&test)?;
+            eprintln!(
+                "interrupted at {}: checkpoint {} written; run the same command to continue",
+                p.phase,
+                path.display()
+            );
+            std::process::exit(130);
         }
         if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
             write(&test)?;

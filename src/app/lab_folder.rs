@@ -6,7 +6,6 @@
 use std::path::Path;
 
 use serde::Deserialize;
-pub use shearbox::labs::lab::{CHECKPOINT, CHECKPOINT_KIND as KIND, spec_id};
 use shearbox::labs::lab::{LabKind, LabOutcome, LabResult, LabSpec};
 use shearbox::output::{self, OutputError};
 

@@ -114,7 +114,7 @@ impl NormalDeformabilityTest {
         validate(spec)?;
         let specimen = specimens::build(&spec.specimen)
             .map_err(|e| invalid("specimen", "", &e.to_string()))?;
-        Self::on_specimen(spec, specimen)
+        Self::mount(spec, specimen)
     }
 
     /// Sets an already built specimen between the platens.
@@ -123,6 +123,14 @@ impl NormalDeformabilityTest {
         specimen: specimens::Specimen,
     ) -> Result<Self, LabError> {
         validate(spec)?;
+        Self::mount(spec, specimen)
+    }
+
+    /// `on_specimen` for a spec already validated.
+    fn mount(
+        spec: &NormalDeformabilitySpec,
+        specimen: specimens::Specimen,
+    ) -> Result<Self, LabError> {
         let v = spec.velocity_m_s;
         let t0 = Instant::now();
         let (mut sim, kn, ks) = super::common::loaded_specimen(specimen.sim, &spec.specimen);

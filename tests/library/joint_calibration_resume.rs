@@ -15,11 +15,7 @@ use shearbox::scene::{Quality, presets};
 use shearbox::study::StudyError;
 use shearbox::study::joint_calibration::{CalibrationRuns, TestEvent};
 
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("shearbox-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use crate::common::scratch_dir as temp_dir;
 
 /// A small planar genesis specimen (draft particles, 40 × 16 mm, about 500 disks), short
 /// tests: the machinery, not the calibrated values, is under test.

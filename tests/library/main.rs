@@ -5,6 +5,7 @@
 //! share the cores instead of running file after file.
 
 mod bonded_rock;
+mod common;
 mod criteria_barton_choubey;
 mod criteria_fit;
 mod criteria_ladanyi_archambault;

@@ -2,17 +2,13 @@
 //! folders, the tables, the figures and REPORT.md; a second call runs nothing; a run whose
 //! summary.json is gone (as after a kill) is the only one run again, and comes out the same.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use shearbox::study::{Plan, RunReport, RunnerOptions, presets, report, run_plan};
 
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("shearbox-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use crate::common::scratch_dir as temp_dir;
 
 fn run(plan: &Plan, out: &Path) -> RunReport {
     let stop = AtomicBool::new(false);

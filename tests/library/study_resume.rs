@@ -2,17 +2,13 @@
 //! folder; the next call continues from it, not from scratch, and ends where an
 //! uninterrupted run ends.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
 use shearbox::study::{Plan, RunnerOptions, StudySpec, presets, run_files, run_plan};
 
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("shearbox-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use crate::common::scratch_dir as temp_dir;
 
 /// The `ci` study cut to one run of 0.75 mm, checkpointing every 0.25 mm.
 fn one_run_spec() -> StudySpec {

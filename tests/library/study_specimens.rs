@@ -2,18 +2,13 @@
 //! numbers a run with a genesis of its own gives, and a stored specimen loads back
 //! exactly. Equality is exact: reuse is a copy, never an approximation.
 
-use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 
 use shearbox::labs::direct_shear::{DirectShear, Phase};
 use shearbox::study::specimens::{self, SpecimenStore};
 use shearbox::study::{Plan, RunnerOptions, presets, run_plan};
 
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("shearbox-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use crate::common::scratch_dir as temp_dir;
 
 /// The `ci` study cut to 0.4 mm of shear: sharing is about the specimen, not the curve.
 fn ci_plan() -> Plan {

@@ -551,15 +551,6 @@ fn run_lab(spec: &LabSpec, obs: &mut dyn Observer) -> Result<LabOutcome, String>
     spec.run(obs).map_err(lab_error)
 }
 
-/// The lab's folder, written as `shearbox lab` writes it.
-pub fn write_outputs(dir: &Path, spec: &LabSpec, outcome: &LabOutcome) -> Result<(), String> {
-    crate::app::lab_folder::write(dir, spec, outcome).map_err(|e| e.to_string())
-}
-
-#[cfg(test)]
-use crate::app::lab_folder::read_records;
-pub use crate::app::lab_folder::{kind_of_summary, read as read_past};
-
 /// One message holding a finished lab whole.
 pub fn past_telemetry(dir: &Path, outcome: &LabOutcome) -> Telemetry {
     let (tensile, shear, steps) = outcome.counts();
@@ -615,6 +606,7 @@ mod tests {
     use super::super::harness::{Harness, noticed, temp_dir};
     use super::super::lab_form::form_spec;
     use super::*;
+    use crate::app::lab_folder::read_records;
     use shearbox_ui::{Command, Form, ParamValue, RunRequest};
 
     /// A tiny sample (6 × 12 mm, a 6 mm disc, Dmin 0.4 mm: 100–300 particles): made and

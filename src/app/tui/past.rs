@@ -69,7 +69,7 @@ pub fn utc_label(t: SystemTime) -> String {
 /// strength a laboratory test measured.
 fn headline(summary: &serde_json::Value) -> Option<String> {
     let number = |k: &str| summary.get(k).and_then(|v| v.as_f64());
-    if let Some(kind) = super::lab::kind_of_summary(summary) {
+    if let Some(kind) = crate::app::lab_folder::kind_of_summary(summary) {
         use shearbox::labs::lab::LabKind;
         return Some(match kind {
             LabKind::Uniaxial => format!("UCS {:.2} MPa", number("ucs_mpa")?),
@@ -99,7 +99,7 @@ pub fn recent_runs(root: &Path) -> Vec<RecentRun> {
             let summary: serde_json::Value = serde_json::from_str(&text).ok()?;
             let mut date = utc_label(modified);
             // A laboratory test writes its summary once, at the end; a shear test says.
-            let lab = super::lab::kind_of_summary(&summary).is_some();
+            let lab = crate::app::lab_folder::kind_of_summary(&summary).is_some();
             let finished = summary.get("finished").and_then(|f| f.as_bool());
             if !lab && finished != Some(true) {
                 // Saved on quit or interrupted with a checkpoint: enter continues it.

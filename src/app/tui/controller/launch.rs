@@ -96,14 +96,18 @@ impl Controller {
                 LabNews::Finished(Ok(outcome)) => {
                     let dir = &l.launch.dir;
                     let (t, s) = outcome.cracks();
-                    self.notice = Some(match lab::write_outputs(dir, &l.launch.spec, &outcome) {
-                        Ok(()) => format!(
-                            "finished: {}; {t} T / {s} S cracks; results in {}",
-                            outcome.headline(),
-                            dir.display()
-                        ),
-                        Err(e) => format!("finished, but the results could not be written: {e}"),
-                    });
+                    self.notice = Some(
+                        match crate::app::lab_folder::write(dir, &l.launch.spec, &outcome) {
+                            Ok(()) => format!(
+                                "finished: {}; {t} T / {s} S cracks; results in {}",
+                                outcome.headline(),
+                                dir.display()
+                            ),
+                            Err(e) => {
+                                format!("finished, but the results could not be written: {e}")
+                            }
+                        },
+                    );
                 }
                 // The status carries why.
                 LabNews::Finished(Err(_)) => {}

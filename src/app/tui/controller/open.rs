@@ -8,7 +8,7 @@ impl Controller {
         self.paused = false;
         // A laboratory test's folder holds its curve, a shear test's its history.
         if dir.join("curve.csv").exists() && !dir.join("history.csv").exists() {
-            match lab::read_past(dir) {
+            match crate::app::lab_folder::read(dir) {
                 Ok(outcome) => {
                     self.state = State::PastLab;
                     if self.transmit(lab::past_telemetry(dir, &outcome)).is_err() {
