@@ -38,6 +38,11 @@ pub struct ShearSpec {
     pub max_shear_mm: f64,
     pub record_every_mm: f64,
     pub damping: f64,
+    /// The shear over which the upper block's vertical damping frame averages the upper
+    /// box's vertical velocity (mm; 0: vertical damping from rest). Specs of older builds
+    /// lack it and had their block damped from rest.
+    #[serde(default)]
+    pub damping_frame_average_mm: f64,
     pub energy: bool,
     /// Steps allowed to bring the sample to the normal stress before shearing.
     pub consolidation_max_steps: u64,
@@ -86,6 +91,11 @@ impl ShearSpec {
             limits::BOX_GAP_MM.up_to(quarter),
         )?;
         check("damping", self.damping, limits::DAMPING)?;
+        check(
+            "damping_frame_average_mm",
+            self.damping_frame_average_mm,
+            limits::DAMPING_FRAME_AVERAGE_MM,
+        )?;
         if let NormalLoading::Cns {
             stiffness_mpa_per_mm: k,
         } = self.loading
@@ -171,6 +181,19 @@ pub struct DirectShear {
 /// box covers v·T/2 meanwhile (0.25 mm at the draft 0.5 m/s, 0.05 mm at the study's 0.1).
 pub const SHEAR_RAMP_S: f64 = 1e-3;
 
+/// The shear over which the rising block's vertical damping frame averages the upper box's
+/// vertical velocity (mm), by default: short against the rise of a disk-scale asperity, so
+/// the frame follows the dilation from its start, and long against a step. On a 25°
+/// saw-tooth at 1 MPa (draft, 0.5 m/s) 0.005-0.1 mm all slide at 1.86-1.88 MPa against
+/// 2.35 from rest (Patton 1.93); the longest lags the onset of dilation and peaks 8%
+/// higher. 0.01 mm is checked at 0.28 of the critical step, where the servo once ran away
+/// (docs/model.md, "Local damping").
+pub const DAMPING_FRAME_AVERAGE_MM: f64 = 0.01;
+
+/// Raised whenever a change to the model moves the numbers of an unchanged scene, so a
+/// result is never taken for one of another model (docs/model.md, "Model revisions").
+pub const MODEL_REVISION: u32 = 1;
+
 /// The smallest fixed time step a test takes, as a share of its critical step: as the
 /// smallest automatic safety factor (`limits::TIMESTEP_SAFETY`).
 pub const MIN_FIXED_STEP_SHARE: f64 = 0.01;
@@ -254,6 +277,10 @@ pub struct ShearSummary {
     /// What a reader of the numbers must know (a test too fast to be quasi-static, a run
     /// that stopped early, a peak at the end of the record).
     pub warnings: Vec<String>,
+    /// The `MODEL_REVISION` of the build that ran the test (0: a build from before it was
+    /// recorded). A study runs a finished run of another revision again.
+    #[serde(default)]
+    pub model_revision: u32,
 }
 
 /// Above this inertial number the peak strength of a direct shear test is no longer the
@@ -536,9 +563,11 @@ impl DirectShear {
         let frames = &mut self.sim.config.damping_frame_walls;
         frames.clear();
         frames.resize(2, DampingFrame::default());
+        let mm = self.spec.damping_frame_average_mm;
         frames[specimens::UPPER as usize] = DampingFrame {
             x_from_wall: Some(self.walls.upper_left),
-            y_from_wall: None,
+            y_from_wall: (mm > 0.0).then_some(self.walls.upper_left),
+            y_averaged_over_s: mm * 1e-3 / self.spec.shear_velocity_m_s,
         };
     }
 
@@ -739,6 +768,7 @@ pub fn summarise(
         profile: spec.specimen.profile.name.clone(),
         normal_stress_mpa: spec.normal_stress_mpa,
         finished,
+        model_revision: MODEL_REVISION,
         ..ShearSummary::default()
     };
     s.inertial_number = spec.inertial_number();

@@ -141,6 +141,10 @@ pub const RECORD_EVERY_MM: Range = Range::closed(1e-4, f64::INFINITY, "mm");
 /// The upper end is a quarter of the specimen's height (`up_to`), open.
 pub const BOX_GAP_MM: Range = Range::below(0.0, f64::INFINITY, "mm");
 pub const DAMPING: Range = Range::below(0.0, 1.0, "");
+/// 0 measures the rising block's vertical damping from rest (PFC's way); a millimetre of
+/// shear is longer than any asperity's rise at draft size, beyond which the average no
+/// longer follows the dilation at all.
+pub const DAMPING_FRAME_AVERAGE_MM: Range = Range::closed(0.0, 1.0, "mm");
 pub const CNS_STIFFNESS_MPA_PER_MM: Range = Range::above(0.0, 1e4, "MPa/mm");
 pub const CONSOLIDATION_MAX_STEPS: Range = Range::closed(1.0, 1e9, "steps");
 /// The critical step of any disk this engine accepts (Dmin ≥ 0.05 mm) is above 1e-10 s.

@@ -191,6 +191,9 @@ pub struct TestSection {
     pub record_every_mm: Option<f64>,
     pub box_gap_mm: f64,
     pub damping: f64,
+    /// The shear over which the upper block's vertical damping frame averages the box's
+    /// vertical velocity (mm; 0: from rest). docs/model.md, "Local damping".
+    pub damping_frame_average_mm: f64,
     pub consolidation_max_steps: u64,
     /// Time step (s); by default `timestep_safety` × the critical step, re-estimated as the
     /// contacts change. A fixed step above the critical one is refused, with the critical
@@ -211,6 +214,7 @@ impl Default for TestSection {
             record_every_mm: None,
             box_gap_mm: 1.2,
             damping: 0.7,
+            damping_frame_average_mm: crate::labs::direct_shear::DAMPING_FRAME_AVERAGE_MM,
             consolidation_max_steps: 200_000,
             timestep_s: None,
             timestep_safety: 0.8,
@@ -511,6 +515,8 @@ impl Scene {
             limits::BOX_GAP_MM.up_to(0.25 * height),
         )?;
         let damping = ck.num("test.damping", t.damping)?;
+        let damping_frame_average_mm =
+            ck.num("test.damping_frame_average_mm", t.damping_frame_average_mm)?;
         let timestep = match t.timestep_s {
             None => crate::TimeStep::Auto {
                 safety: ck.num("test.timestep_safety", t.timestep_safety)?,
@@ -537,6 +543,7 @@ impl Scene {
             max_shear_mm: max,
             record_every_mm: rec,
             damping,
+            damping_frame_average_mm,
             energy: self.output.energy,
             consolidation_max_steps: t.consolidation_max_steps,
             timestep,

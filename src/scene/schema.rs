@@ -124,6 +124,11 @@ pub const NUMBERS: &[NumberField] = &[
     number("test.box_gap_mm", "box gap", limits::BOX_GAP_MM),
     number("test.damping", "local damping", limits::DAMPING),
     number(
+        "test.damping_frame_average_mm",
+        "damping frame's averaging shear",
+        limits::DAMPING_FRAME_AVERAGE_MM,
+    ),
+    number(
         "test.consolidation_max_steps",
         "consolidation step budget",
         limits::CONSOLIDATION_MAX_STEPS,

@@ -47,10 +47,15 @@ pub struct StepConfig {
 
 /// Where a particle group's damping frame takes its velocity from: each component from
 /// a wall's velocity (by index in the wall set), or zero.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct DampingFrame {
     pub x_from_wall: Option<usize>,
     pub y_from_wall: Option<usize>,
+    /// The vertical component is the wall's velocity averaged exponentially over this
+    /// time (s); 0: the wall's velocity of the step. An average slow against a servo's
+    /// response follows a block's steady rise without joining the servo's loop.
+    #[serde(default)]
+    pub y_averaged_over_s: f64,
 }
 
 impl Default for StepConfig {

@@ -139,6 +139,11 @@ pub struct Simulation {
     wall_ref: Vec<[f64; 2]>,
     needs_rebuild: bool,
     rebuilds_since_resort: u32,
+    /// The running averages of the damping frames' vertical velocities
+    /// (`DampingFrame::y_averaged_over_s`), one per frame; state, so a resumed run
+    /// continues them.
+    #[serde(default)]
+    damping_frame_y_mean: Vec<f64>,
     #[serde(skip)]
     pipe: Pipeline,
 }
@@ -165,6 +170,7 @@ impl Clone for Simulation {
             wall_ref: self.wall_ref.clone(),
             needs_rebuild: self.needs_rebuild,
             rebuilds_since_resort: self.rebuilds_since_resort,
+            damping_frame_y_mean: self.damping_frame_y_mean.clone(),
             pipe: Pipeline::default(),
         }
     }
@@ -190,6 +196,7 @@ impl Simulation {
             wall_ref: Vec::new(),
             needs_rebuild: true,
             rebuilds_since_resort: u32::MAX,
+            damping_frame_y_mean: Vec::new(),
             pipe: Pipeline::default(),
         }
     }
@@ -447,13 +454,22 @@ impl Simulation {
         let from = |w: Option<usize>, c: usize| {
             w.and_then(|w| walls.get(w)).map_or(0.0, |w| w.velocity[c])
         };
+        let frames = &self.config.damping_frame_walls;
+        let means = &mut self.damping_frame_y_mean;
+        means.resize(frames.len(), 0.0);
         self.pipe.frames.clear();
-        self.pipe.frames.extend(
-            self.config
-                .damping_frame_walls
-                .iter()
-                .map(|f| [from(f.x_from_wall, 0), from(f.y_from_wall, 1)]),
-        );
+        self.pipe
+            .frames
+            .extend(frames.iter().zip(means.iter_mut()).map(|(f, mean)| {
+                let y = from(f.y_from_wall, 1);
+                let y = if f.y_averaged_over_s > 0.0 {
+                    *mean += (y - *mean) * (dt / f.y_averaged_over_s).min(1.0);
+                    *mean
+                } else {
+                    y
+                };
+                [from(f.x_from_wall, 0), y]
+            }));
         let t = Instant::now();
         let isum = integrate::run(
             &mut self.particles,

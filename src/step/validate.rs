@@ -217,6 +217,11 @@ impl Simulation {
             }
         }
         for (k, f) in self.config.damping_frame_walls.iter().enumerate() {
+            non_negative(
+                "config.damping_frame_walls.y_averaged_over_s",
+                k,
+                f.y_averaged_over_s,
+            )?;
             for w in [f.x_from_wall, f.y_from_wall].into_iter().flatten() {
                 index(
                     "config.damping_frame_walls",
@@ -227,6 +232,7 @@ impl Simulation {
                 )?;
             }
         }
+        finite("damping_frame_y_mean", 0, &self.damping_frame_y_mean)?;
         if !(self.config.damping.is_finite() && (0.0..1.0).contains(&self.config.damping)) {
             return Err(format!(
                 "config.damping = {}: must lie in [0, 1)",

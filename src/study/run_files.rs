@@ -45,6 +45,13 @@ pub fn verified_summary(dir: &Path) -> Result<ShearSummary, String> {
     if !s.finished {
         return Err(String::new());
     }
+    let revision = crate::labs::direct_shear::MODEL_REVISION;
+    if s.model_revision != revision {
+        return Err(format!(
+            "it was run by model revision {} and this build is revision {revision}: the model changed since (docs/model.md, \"Model revisions\")",
+            s.model_revision
+        ));
+    }
     let h = read_history(dir).map_err(|e| format!("its history cannot be read: {e}"))?;
     let Some(last) = h.last() else {
         return Err("history.csv has no records".into());
@@ -186,6 +193,7 @@ mod tests {
             residual_shear_stress_mpa: m.residual_shear_stress_mpa,
             cracks_tensile: 3,
             finished: true,
+            model_revision: crate::labs::direct_shear::MODEL_REVISION,
             ..ShearSummary::default()
         };
         crate::output::write_csv(&dir.join(HISTORY), &h).unwrap();
@@ -216,6 +224,25 @@ mod tests {
         // No summary: simply not finished, nothing to say.
         std::fs::remove_file(dir.join(SUMMARY)).unwrap();
         assert_eq!(verified_summary(&dir).unwrap_err(), "");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_run_of_another_model_revision_is_run_again() {
+        let dir = std::env::temp_dir().join(format!("shearbox-revision-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        finished_run(&dir);
+        // A summary written before revisions were recorded has none: revision 0.
+        let text = std::fs::read_to_string(dir.join(SUMMARY)).unwrap();
+        let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        v.as_object_mut().unwrap().remove("model_revision");
+        std::fs::write(dir.join(SUMMARY), v.to_string()).unwrap();
+        let why = verified_summary(&dir).unwrap_err();
+        let now = crate::labs::direct_shear::MODEL_REVISION;
+        assert!(
+            why.contains(&format!("model revision 0 and this build is revision {now}")),
+            "{why}"
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

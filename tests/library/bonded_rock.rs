@@ -115,44 +115,28 @@ fn uniaxial_compression_is_linear_then_peaks_then_fails_by_tensile_cracking() {
 }
 
 #[test]
-fn brazilian_disc_fails_in_tension_below_the_ucs() {
-    let mut spec = BrazilianSpec::standard(RockMaterial::hawkesbury_table1(), 3);
+fn brazilian_disc_splits_in_tension_below_the_ucs_not_on_the_platens_seating() {
+    // One run serves both claims. Seed 3 of the calibrated material: the load rises to
+    // 0.4 kN/m as the platens seat, falls back while the rim relaxes, and used to end the
+    // test there (σt 0.02 MPa, no crack). The split must come first, at several MPa, with
+    // tensile cracks.
+    let material = shearbox::assets::material("hawkesbury").unwrap();
+    let mut spec = BrazilianSpec::standard(material, 3);
     spec.diameter_mm = 12.0;
     let r = brazilian::run(&spec, &mut Silent).unwrap();
     eprintln!(
         "σt {:.3} MPa, cracks {} T / {} S, {} particles",
         r.tensile_strength_mpa, r.cracks_tensile, r.cracks_shear, r.particles
     );
-    // A bonded-disk model's σc/σt lies between about 3 and 8 (Potyondy & Cundall report
-    // 3–4 for 2D parallel-bonded samples; real sandstone 10–20). With the small sample's
-    // UCS of 20–30 MPa that is σt within 2.5–10 MPa.
-    assert!(
-        (2.5..10.0).contains(&r.tensile_strength_mpa),
-        "σt {}",
-        r.tensile_strength_mpa
-    );
-    assert!(r.cracks_tensile > r.cracks_shear, "splitting is tensile");
-}
-
-#[test]
-fn a_brazilian_test_does_not_stop_on_the_platens_seating() {
-    // Seed 3 of the calibrated material: the load rises to 0.4 kN/m as the platens seat,
-    // falls back while the rim relaxes, and used to end the test there (σt 0.02 MPa, no
-    // crack). The split must come first, at several MPa, with cracks.
-    let material = shearbox::assets::material("hawkesbury").unwrap();
-    let mut spec = BrazilianSpec::standard(material, 3);
-    spec.diameter_mm = 12.0;
-    let r = brazilian::run(&spec, &mut Silent).unwrap();
-    eprintln!(
-        "σt {:.3} MPa, cracks {} T / {} S",
-        r.tensile_strength_mpa, r.cracks_tensile, r.cracks_shear
-    );
     assert!(
         r.cracks_tensile > 10,
         "the disc split: {} tensile cracks",
         r.cracks_tensile
     );
-    // As above: σc/σt of 3–8 for bonded disks.
+    assert!(r.cracks_tensile > r.cracks_shear, "splitting is tensile");
+    // A bonded-disk model's σc/σt lies between about 3 and 8 (Potyondy & Cundall report
+    // 3–4 for 2D parallel-bonded samples; real sandstone 10–20). With the small sample's
+    // UCS of 20–30 MPa that is σt within 2.5–10 MPa.
     assert!(
         (2.5..10.0).contains(&r.tensile_strength_mpa),
         "σt {}",

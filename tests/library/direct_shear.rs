@@ -73,16 +73,9 @@ fn mean(rs: &[ShearRecord], from: f64, to: f64, f: fn(&ShearRecord) -> f64) -> f
     v.iter().sum::<f64>() / v.len() as f64
 }
 
-/// Standard quality's shear velocity, at which the local damping's drag on a rising upper
-/// block has gone: draft's 0.5 m/s puts a saw-tooth's plateau 7.5% above Patton, 0.2 m/s
-/// on it to 0.0% (docs/model.md, "Local damping").
-const QUASI_STATIC_M_S: f64 = 0.2;
-
 #[test]
 fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
-    let (h, s) = run("planar-genesis", 1.0, 1.2, |s| {
-        s.test.shear_velocity_m_s = Some(QUASI_STATIC_M_S)
-    });
+    let (h, s) = run("planar-genesis", 1.0, 1.2, |_| {});
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     eprintln!(
         "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
@@ -92,13 +85,13 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
     // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
     // unloaded, so it ripples by a few per cent: asserted within 7% of μ_j (measured
-    // 0.95 μ_j here, at 0.5 m/s as at 0.2 m/s).
+    // 0.777 = 0.96 μ_j here at draft's 0.5 m/s, 0.766 at 0.2 m/s).
     assert!(
         (plateau / SJ_FRICTION - 1.0).abs() < 0.07,
         "plateau τ/σn = {plateau}"
     );
-    // A flat plateau: the residual within 5% of the peak (issue 4; measured 2.3% at
-    // 0.2 m/s, 5.0% at draft's 0.5 m/s). The box reaches its velocity along a ramp:
+    // A flat plateau: the residual within 5% of the peak (issue 4; measured 2.7% at
+    // draft's 0.5 m/s, 1.4% at 0.2 m/s). The box reaches its velocity along a ramp:
     // started at full speed it kicked the upper block and the peak overshot the plateau by
     // 20% at 1 MPa.
     assert!(
@@ -210,14 +203,17 @@ fn bond_removal_gives_a_fake_cohesion_and_dilation() {
 
 #[test]
 fn sawtooth15_slides_near_patton_at_low_normal_stress() {
-    let (h, s) = run("sawtooth15-genesis", 1.0, 1.2, |s| {
-        s.test.shear_velocity_m_s = Some(QUASI_STATIC_M_S)
-    });
-    // Patton: τ = σn tan(φμ + i) with the joint's basic friction μ_j = SJ_FRICTION:
-    // φμ = atan(0.8063) = 38.88°, i = 15°: τ = tan(53.88°) = 1.370 MPa at 1 MPa; measured
-    // 1.370 at 0.2 m/s. The planar joint's plateau ripples within 7% of μ_j (above) and
-    // the teeth are three disks high: 7% here.
-    let patton = (SJ_FRICTION.atan().to_degrees() + 15.0).to_radians().tan();
+    let (h, s) = run("sawtooth15-genesis", 1.0, 1.2, |_| {});
+    // Patton: τ = σn tan(φ + i), i = 15°, with φ the basic friction the smooth joints
+    // mobilise when sliding: a planar joint of them slides at 0.96 μ_j (above), so
+    // φ = atan(0.96 × 0.8063) = 37.7° and τ = 1.314 MPa at 1 MPa (1.370 with μ_j itself).
+    // Measured 1.287 at draft's 0.5 m/s and 1.289 at 0.2 m/s: since the rising block's
+    // damping is measured from the box's averaged rise, the plateau no longer depends on
+    // the rate (measured from rest it was 1.473 and 1.370; docs/model.md, "Local
+    // damping"). The teeth are three disks high and the plateau ripples: 5%.
+    let patton = ((0.96 * SJ_FRICTION).atan().to_degrees() + 15.0)
+        .to_radians()
+        .tan();
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     // Sliding up the teeth: dilation at the asperity angle, within 4° (disk-scale bumps).
     let dil = ((h.last().unwrap().normal_disp_mm - mean(&h, 0.45, 0.55, |r| r.normal_disp_mm))
@@ -228,7 +224,7 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
         "saw-tooth 15° at 1 MPa: plateau {plateau:.3} vs Patton {patton:.3}, dilation angle {dil:.1}°, cracks {}/{}",
         s.cracks_tensile, s.cracks_shear
     );
-    assert!((plateau / patton - 1.0).abs() < 0.07);
+    assert!((plateau / patton - 1.0).abs() < 0.05);
     assert!((dil - 15.0).abs() < 4.0);
     assert!(
         s.cracks_tensile + s.cracks_shear < 20,

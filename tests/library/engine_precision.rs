@@ -668,6 +668,77 @@ fn local_damping_gives_restitution_root_of_one_minus_over_one_plus_alpha() {
     }
 }
 
+/// A damping frame averaged over τ (`DampingFrame::y_averaged_over_s`, the rising block's
+/// frame in the shear rig). A free disk thrown up at 2V under gravity g, its frame a
+/// distant wall rising at V from t = 0: while the disk outruns the frame the damping adds
+/// α·mg to its weight, after it subtracts it, so v(T) = 2V − g(1−α)T − 2gα·t_c with t_c the
+/// time the disk's velocity meets the frame's. The frame is V(1 − e^(−t/τ)) (instantly V
+/// for τ = 0), so t_c solves 2V − g(1+α)t = V(1 − e^(−t/τ)). The scheme decides the sign
+/// once a step, so t_c is found to within a step (asserted to two).
+#[test]
+fn an_averaged_damping_frame_turns_the_drag_where_the_velocity_meets_its_running_mean() {
+    use shearbox::step::DampingFrame;
+    let (g, alpha, v_frame, dt, steps) = (10.0, 0.7, 0.1, 1e-5, 2000);
+    let total = steps as f64 * dt;
+    for tau in [0.0, 2e-3, 2e-2] {
+        let mut p = ParticleSet::default();
+        let mat = p.add_material(BallMaterial {
+            kn: KN,
+            ks: KN,
+            friction: 0.5,
+            density: RHO,
+        });
+        p.add([0.0, 0.0], R, mat, 0);
+        p.vel[0] = [0.0, 2.0 * v_frame];
+        let mut walls = WallSet::default();
+        // A metre away: it never touches the disk, it only carries the frame.
+        let mut wall = Wall::new("frame", vec![[1.0, 1.0], [1.1, 1.0]], KN, KN, 0.5);
+        wall.velocity = [0.0, v_frame];
+        walls.add(wall);
+        let cfg = StepConfig {
+            timestep: TimeStep::Fixed(dt),
+            damping: alpha,
+            gravity: Some([0.0, -g]),
+            rotation: false,
+            resort_every: 0,
+            damping_frame_walls: vec![DampingFrame {
+                x_from_wall: None,
+                y_from_wall: Some(0),
+                y_averaged_over_s: tau,
+            }],
+            ..StepConfig::default()
+        };
+        let mut sim = Simulation::new(p, walls, cfg);
+        for _ in 0..steps {
+            sim.step().unwrap();
+        }
+        assert!(sim.contacts.is_empty() && sim.wall_contacts.is_empty());
+        let v = sim.particles.vel[0][1];
+        let measured = (2.0 * v_frame - g * (1.0 - alpha) * total - v) / (2.0 * g * alpha);
+        let frame = |t: f64| {
+            if tau == 0.0 {
+                v_frame
+            } else {
+                v_frame * (1.0 - (-t / tau).exp())
+            }
+        };
+        let (mut lo, mut hi) = (0.0, 2.0 * v_frame / (g * (1.0 + alpha)));
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if 2.0 * v_frame - g * (1.0 + alpha) * mid > frame(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        eprintln!("τ {tau:e} s: the drag turns at {measured:.6e} s, expected {lo:.6e} s");
+        assert!(
+            (measured - lo).abs() < 2.0 * dt,
+            "τ {tau}: turned at {measured} s, expected {lo} s"
+        );
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // 4. The automatic time step.
 

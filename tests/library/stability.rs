@@ -275,9 +275,10 @@ fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
 
 #[test]
 fn shear_velocity_from_a_tenth_of_a_millimetre_per_second_to_ten_metres_per_second() {
-    // 10⁻⁴ m/s for 2 µm (tens of thousands of steps): quasi-static, no warning but the
-    // one that 2 µm cannot reach the peak (it lies at the end of the record).
-    let (slow, _) = shear(1.0, 1e-4, 0.002);
+    // 10⁻⁴ m/s for 1 µm, the shortest shear a scene accepts (about 78 000 steps of
+    // 0.13 µs at draft): quasi-static, no warning but the one that 1 µm cannot reach the
+    // peak (it lies at the end of the record).
+    let (slow, _) = shear(1.0, 1e-4, 0.001);
     assert!(slow.quasi_static, "{slow:?}");
     assert_eq!(slow.warnings.len(), 1, "{slow:?}");
     assert!(slow.warnings[0].contains("end of the record"), "{slow:?}");

@@ -27,7 +27,13 @@ fn a_shared_specimen_gives_the_numbers_of_a_genesis_of_its_own() {
 
     let out = temp_dir("shared-specimen");
     let never = AtomicBool::new(false);
-    let r = run_plan(&plan, &out, &RunnerOptions::default(), &never, &|_| {}).unwrap();
+    // One worker takes the runs in plan order, so the first builds the specimen and the
+    // second mounts the copy (with two, either may build it).
+    let one_worker = RunnerOptions {
+        threads: 1,
+        ..RunnerOptions::default()
+    };
+    let r = run_plan(&plan, &out, &one_worker, &never, &|_| {}).unwrap();
     assert!(r.failed.is_empty(), "{:?}", r.failed);
     assert_eq!(r.ran, 2);
     assert_eq!((r.specimens_built, r.specimens_loaded), (1, 0), "{r:?}");
@@ -36,9 +42,9 @@ fn a_shared_specimen_gives_the_numbers_of_a_genesis_of_its_own() {
         "a finished study clears its specimens"
     );
 
-    // Whichever run built the specimen, the other mounted a copy: both must match a
-    // run that builds its own, to the last digit of every history row.
-    for run in &plan.runs {
+    // The run that mounted the copy must match a run that builds its own, to the last
+    // digit of every history row (the first run built its own: there is nothing to compare).
+    for run in &plan.runs[1..] {
         let mut alone = DirectShear::prepare(run.spec.clone()).unwrap();
         while alone.advance(20_000).unwrap() != Phase::Finished {}
         let path = out.join(format!("alone-{}.csv", run.name));
