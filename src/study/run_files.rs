@@ -240,7 +240,9 @@ mod tests {
         let why = verified_summary(&dir).unwrap_err();
         let now = crate::labs::direct_shear::MODEL_REVISION;
         assert!(
-            why.contains(&format!("model revision 0 and this build is revision {now}")),
+            why.contains(&format!(
+                "model revision 0 and this build is revision {now}"
+            )),
             "{why}"
         );
         let _ = std::fs::remove_dir_all(&dir);
