@@ -125,39 +125,21 @@ fn run_resumable(
     dir: &std::path::Path,
     obs: &mut dyn shearbox::labs::Observer,
 ) -> Result<LabOutcome> {
+    use super::lab_folder::{read_checkpoint, remove_checkpoint, write_checkpoint};
     use shearbox::StepError;
     use shearbox::labs::LabError;
-    use shearbox::labs::lab::{CHECKPOINT, CHECKPOINT_KIND, Lab, LabTest, spec_id};
-    let path = dir.join(CHECKPOINT);
-    let mut test = match std::fs::read_to_string(&path) {
-        Ok(text) => {
-            let loaded = shearbox::checkpoint::decode::<LabTest>(CHECKPOINT_KIND, &text)
-                .map_err(|e| anyhow::anyhow!("{} {e}", path.display()))?;
-            // The spec itself, not only the digest the envelope carries as its run id.
-            anyhow::ensure!(
-                loaded.state.spec() == *spec,
-                "{} is the checkpoint of another lab test (not these arguments); \
-                 give another --out, or delete it to start this one afresh",
-                path.display()
+    use shearbox::labs::lab::{Lab, LabTest};
+    let mut test = match read_checkpoint(dir, Some(spec)).map_err(anyhow::Error::msg)? {
+        Some(test) => {
+            eprintln!(
+                "continuing from {}",
+                dir.join(shearbox::labs::lab::CHECKPOINT).display()
             );
-            loaded
-                .state
-                .simulation()
-                .validate()
-                .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-            eprintln!("continuing from {}", path.display());
-            loaded.state
+            test
         }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => LabTest::prepare(spec)?,
-        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+        None => LabTest::prepare(spec)?,
     };
-    let id = spec_id(spec);
-    let write = |test: &LabTest| -> Result<()> {
-        let text = shearbox::checkpoint::encode(CHECKPOINT_KIND, &id, test)
-            .map_err(|e| anyhow::anyhow!("{} {e}", path.display()))?;
-        output::atomic_write(&path, text.as_bytes())?;
-        Ok(())
-    };
+    let write = |test: &LabTest| write_checkpoint(dir, test).map_err(anyhow::Error::msg);
     let mut last = Instant::now();
     loop {
         // A stop is seen by `Simulation::run` before a record's first step, so an
@@ -174,7 +156,7 @@ fn run_resumable(
             break;
         }
         if shearbox::stop::requested() {
-            write(&test)?;
+            let path = write(&test)?;
             eprintln!(
                 "interrupted at {}: checkpoint {} written; run the same command to continue",
                 p.phase,
@@ -188,9 +170,7 @@ fn run_resumable(
         }
     }
     let outcome = test.result();
-    if path.exists() {
-        std::fs::remove_file(&path).with_context(|| format!("cannot remove {}", path.display()))?;
-    }
+    remove_checkpoint(dir).map_err(anyhow::Error::msg)?;
     Ok(outcome)
 }
 

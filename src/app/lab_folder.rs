@@ -1,13 +1,64 @@
 //! A laboratory test's folder: `spec.json` (how the sample was made), `curve.csv` (one row
-//! per record) and `summary.json` (the result without its records). One writer and one
-//! reader, for `shearbox lab` and the workbench alike (docs/outputs.md, "What a laboratory
-//! test writes").
+//! per record) and `summary.json` (the result without its records), and `checkpoint.json`
+//! while a stopped test waits to be continued. One writer and one reader, for `shearbox
+//! lab` and the workbench alike (docs/outputs.md, "What a laboratory test writes").
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
-use shearbox::labs::lab::{LabKind, LabOutcome, LabResult, LabSpec};
+use shearbox::labs::lab::{
+    CHECKPOINT, CHECKPOINT_KIND, Lab, LabKind, LabOutcome, LabResult, LabSpec, LabTest, spec_id,
+};
 use shearbox::output::{self, OutputError};
+
+/// The test a folder's checkpoint holds: `Ok(None)` without one; an error naming the file
+/// for a damaged one, one of another spec than `spec` (never continued into the wrong
+/// folder) or one whose state does not validate.
+pub fn read_checkpoint(dir: &Path, spec: Option<&LabSpec>) -> Result<Option<LabTest>, String> {
+    let path = dir.join(CHECKPOINT);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(format!("cannot read {}: {e}", path.display())),
+    };
+    let loaded = shearbox::checkpoint::decode::<LabTest>(CHECKPOINT_KIND, &text)
+        .map_err(|e| format!("{} {e}", path.display()))?;
+    // The spec itself, not only the digest the envelope carries as its run id.
+    if spec.is_some_and(|s| loaded.state.spec() != *s) {
+        return Err(format!(
+            "{} is the checkpoint of another lab test (not these parameters); \
+             choose another folder, or delete it to start this one afresh",
+            path.display()
+        ));
+    }
+    loaded
+        .state
+        .simulation()
+        .validate()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(Some(loaded.state))
+}
+
+/// Writes `test` as the folder's checkpoint, atomically (a reader never sees half of one).
+pub fn write_checkpoint(dir: &Path, test: &LabTest) -> Result<PathBuf, String> {
+    let path = dir.join(CHECKPOINT);
+    let text = shearbox::checkpoint::encode(CHECKPOINT_KIND, &spec_id(&test.spec()), test)
+        .map_err(|e| format!("{} {e}", path.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    output::atomic_write(&path, text.as_bytes()).map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
+/// Drops the checkpoint of a test that has finished.
+pub fn remove_checkpoint(dir: &Path) -> Result<(), String> {
+    let path = dir.join(CHECKPOINT);
+    match std::fs::remove_file(&path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(format!("cannot remove {}: {e}", path.display()))
+        }
+        _ => Ok(()),
+    }
+}
 
 /// Version of a laboratory test's `summary.json` keys (docs/outputs.md, "Schema
 /// versions"): raised when a key is renamed or removed or its meaning changes. A summary

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use super::common::{self, LabError, Observer, Progress, invalid};
+use super::common::{self, LabError, Observer, Progress};
 use super::lab::{self, Lab};
 use super::servo::Servo;
 use super::uniaxial::UniaxialSpec;
@@ -70,18 +70,17 @@ pub struct BiaxialTest {
     wall_seconds: f64,
 }
 
+impl BiaxialSpec {
+    pub fn validate(&self) -> Result<(), LabError> {
+        self.base.validate()?;
+        super::fields::check("confining_stress_mpa", self.confining_stress_mpa)
+    }
+}
+
 impl BiaxialTest {
     /// Generates the sample and confines it at σ3, ready to load.
     pub fn prepare(spec: &BiaxialSpec) -> Result<Self, LabError> {
-        spec.base.validate()?;
-        let s3 = spec.confining_stress_mpa;
-        if !(s3.is_finite() && s3 > 0.0 && s3 < 1000.0) {
-            return Err(invalid(
-                "confining_stress_mpa",
-                s3,
-                "must lie in (0, 1000) MPa",
-            ));
-        }
+        spec.validate()?;
         let t0 = Instant::now();
         let b = &spec.base;
         let (mut sim, _) =
@@ -107,7 +106,7 @@ impl BiaxialTest {
                 wall: sim.walls.by_name(name).unwrap(),
                 into_material: *n,
                 area_m2: h0,
-                target_pa: s3 * 1e6,
+                target_pa: spec.confining_stress_mpa * 1e6,
                 alpha: 0.5,
                 max_speed: 0.5,
                 carry: [0.0, 0.0],

@@ -91,23 +91,29 @@ pub struct BrazilianTest {
     wall_seconds: f64,
 }
 
-impl BrazilianTest {
-    /// Generates the disc and sets the platens on it, ready to load.
-    pub fn prepare(spec: &BrazilianSpec) -> Result<Self, LabError> {
-        if !(spec.diameter_mm.is_finite() && spec.diameter_mm >= 10.0 * spec.dmax_mm) {
+impl BrazilianSpec {
+    /// Every field in its range (`labs::fields`), a disc at least ten particles across.
+    pub fn validate(&self) -> Result<(), LabError> {
+        super::fields::check("diameter_mm", self.diameter_mm)?;
+        super::fields::check_particle_sizes(self.dmin_mm, self.dmax_mm)?;
+        super::fields::check("platen_velocity_m_s", self.platen_velocity_m_s)?;
+        if self.diameter_mm < 10.0 * self.dmax_mm {
             return Err(invalid(
                 "diameter_mm",
-                spec.diameter_mm,
+                self.diameter_mm,
                 "must be at least ten particle diameters",
             ));
         }
-        if !(spec.platen_velocity_m_s > 0.0 && spec.platen_velocity_m_s <= 10.0) {
-            return Err(invalid(
-                "platen_velocity_m_s",
-                spec.platen_velocity_m_s,
-                "must lie in (0, 10] m/s",
-            ));
-        }
+        self.material
+            .validate()
+            .map_err(|e| invalid("material", &self.material.name, &e))
+    }
+}
+
+impl BrazilianTest {
+    /// Generates the disc and sets the platens on it, ready to load.
+    pub fn prepare(spec: &BrazilianSpec) -> Result<Self, LabError> {
+        spec.validate()?;
         let t0 = Instant::now();
         let d = spec.diameter_mm * 1e-3;
         let mut ring = polygon::circle([0.0, 0.0], 0.5 * d, 96);

@@ -87,11 +87,9 @@ fn default_porosity() -> f64 {
 
 impl SampleSpec {
     pub fn validate(&self) -> Result<(), LabError> {
-        for (name, v) in [("width_mm", self.width_mm), ("height_mm", self.height_mm)] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(name, v, "must be a positive length in mm"));
-            }
-        }
+        super::fields::check("width_mm", self.width_mm)?;
+        super::fields::check("height_mm", self.height_mm)?;
+        super::fields::check_particle_sizes(self.dmin_mm, self.dmax_mm)?;
         if self.width_mm.min(self.height_mm) < 5.0 * self.dmax_mm {
             return Err(invalid(
                 "dmax_mm",

@@ -159,6 +159,15 @@ impl LabSpec {
         }
     }
 
+    /// Every field in its range, checked before any work (`labs::fields`).
+    pub fn validate(&self) -> Result<(), LabError> {
+        match self {
+            LabSpec::Uniaxial(s) => s.validate(),
+            LabSpec::Biaxial(s) => s.validate(),
+            LabSpec::Brazilian(s) => s.validate(),
+        }
+    }
+
     /// Prepares the test and drives it to its end, reporting every record.
     pub fn run(&self, obs: &mut dyn Observer) -> Result<LabOutcome, LabError> {
         drive(&mut LabTest::prepare(self)?, obs)

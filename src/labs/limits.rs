@@ -7,6 +7,23 @@
 
 use std::fmt;
 
+/// One numeric field a user sets (a scene's or a lab's): where it sits, what a person calls
+/// it, and its range before any bound that depends on the specimen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NumberField {
+    /// Its key: `test.normal_stress_mpa` in a scene file, `width_mm` in a lab spec.
+    pub path: &'static str,
+    /// What a person calls it: `normal stress`.
+    pub label: &'static str,
+    pub range: Range,
+}
+
+impl NumberField {
+    pub const fn new(path: &'static str, label: &'static str, range: Range) -> Self {
+        NumberField { path, label, range }
+    }
+}
+
 /// An interval of allowed values with its unit; either end open or closed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Range {
@@ -181,7 +198,8 @@ pub const FRAME_PX: Range = Range::closed(64.0, 16384.0, "pixels");
 
 /// A sample's width or height; the particle count (≤ 5 million) bounds it further.
 pub const SAMPLE_SIDE_MM: Range = Range::closed(2.0, 2000.0, "mm");
-pub const CONFINING_STRESS_MPA: Range = Range::closed(0.0, 200.0, "MPa");
+/// Open at 0: a biaxial test without confinement is the uniaxial one.
+pub const CONFINING_STRESS_MPA: Range = Range::above(0.0, 200.0, "MPa");
 /// Calibration targets: far beyond any rock at the upper ends.
 pub const UCS_MPA: Range = Range::above(0.0, 1000.0, "MPa");
 pub const YOUNGS_MODULUS_GPA: Range = Range::above(0.0, 1000.0, "GPa");

@@ -10,6 +10,7 @@ pub mod calibrate;
 pub mod common;
 pub mod cost;
 pub mod direct_shear;
+pub mod fields;
 pub mod joint_calibration;
 pub mod lab;
 pub mod limits;

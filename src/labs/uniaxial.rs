@@ -48,10 +48,7 @@ impl UniaxialSpec {
 
     pub fn validate(&self) -> Result<(), LabError> {
         self.sample.validate()?;
-        let v = self.platen_velocity_m_s;
-        if !(v.is_finite() && v > 0.0 && v <= 10.0) {
-            return Err(invalid("platen_velocity_m_s", v, "must lie in (0, 10] m/s"));
-        }
+        super::fields::check("platen_velocity_m_s", self.platen_velocity_m_s)?;
         if !(self.stop_fraction_of_peak > 0.0 && self.stop_fraction_of_peak < 1.0) {
             return Err(invalid(
                 "stop_fraction_of_peak",

@@ -43,19 +43,10 @@ impl Loading {
     }
 }
 
-/// One numeric field of a scene.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NumberField {
-    /// Where it sits in the TOML file: `test.normal_stress_mpa`.
-    pub path: &'static str,
-    /// What a person calls it: `normal stress`.
-    pub label: &'static str,
-    /// The range before any bound that depends on the specimen (see `limits`).
-    pub range: Range,
-}
+pub use crate::labs::limits::NumberField;
 
 const fn number(path: &'static str, label: &'static str, range: Range) -> NumberField {
-    NumberField { path, label, range }
+    NumberField::new(path, label, range)
 }
 
 /// Every numeric field of a scene, in file order.

@@ -1,22 +1,24 @@
-//! A laboratory test run for the interface. The lab's `run` makes its sample and loads it
-//! in one call, so it runs on a thread of its own; its [`Observer`] (called at every
-//! record) sends each record to the engine thread and reads the interface's wishes
-//! there: a pause blocks in the observer until resumed, a stop returns false, an export
-//! takes the model's frame. The engine thread gathers the records into telemetry at its
+//! A laboratory test run for the interface, on a thread of its own that owns the test
+//! (`labs::lab::LabTest`): it makes the sample (or continues the folder's checkpoint of
+//! the same spec), then advances it record by record, sending each record to the engine
+//! thread and reading the interface's wishes between records: a pause holds the test
+//! there, a frame or a checkpoint is taken from it as it stands, a stop (quit, another
+//! run) writes its checkpoint first, as `shearbox lab` does on Ctrl-C, and so does every
+//! five minutes of work. The engine thread gathers the records into telemetry at its
 //! tick, writes the results when the lab returns, and reads finished labs back from disk.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::thread;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use rayon::ThreadPool;
 use shearbox::Simulation;
 use shearbox::labs::biaxial::BiaxialRecord;
 use shearbox::labs::brazilian::BrazilianRecord;
-use shearbox::labs::common::{LabError, Observer, Progress};
-use shearbox::labs::lab::{LabKind, LabOutcome, LabSpec};
+use shearbox::labs::common::{LabError, Progress};
+use shearbox::labs::lab::{Lab, LabKind, LabOutcome, LabSpec, LabTest};
 use shearbox::labs::uniaxial::UniaxialRecord;
 use shearbox::snapshot::{FrameOptions, model_frame};
 use shearbox::state::Crack;
@@ -148,6 +150,7 @@ struct Wishes {
     paused: bool,
     stop: bool,
     frame: bool,
+    checkpoint: bool,
 }
 
 #[derive(Debug, Default)]
@@ -180,6 +183,10 @@ struct Record {
 }
 
 enum LabEvent {
+    /// The records of a test continued from its checkpoint, before its first new one, and
+    /// where it continued from.
+    Earlier(Vec<HistoryPoint>, String),
+    Notice(String),
     Record(Box<Record>, Option<ParticlePicture>),
     Picture(ParticlePicture),
     Frame(Box<ModelFrame>, String),
@@ -268,8 +275,16 @@ impl LabObserver {
     }
 }
 
-impl Observer for LabObserver {
-    fn progress(&mut self, sim: &Simulation, p: &Progress) -> bool {
+/// How often the lab thread writes its checkpoint while the test runs (s), as `shearbox
+/// lab` does: a killed workbench loses at most that much of a test.
+const CHECKPOINT_EVERY: Duration = Duration::from_secs(300);
+
+impl LabObserver {
+    /// Sends the record the test stands at; then, while the interface holds it paused,
+    /// serves its frames and checkpoints. False: stop.
+    fn report(&mut self, test: &LabTest, dir: &Path) -> bool {
+        let progress = test.progress();
+        let (sim, p) = (test.simulation(), &progress);
         let picture_due = self
             .last_picture
             .is_none_or(|t| t.elapsed() >= PICTURE_EVERY);
@@ -299,6 +314,13 @@ impl Observer for LabObserver {
         loop {
             if wishes.stop {
                 return false;
+            }
+            if wishes.checkpoint {
+                wishes.checkpoint = false;
+                drop(wishes);
+                self.checkpoint(test, dir);
+                wishes = self.control.lock();
+                continue;
             }
             if wishes.frame {
                 wishes.frame = false;
@@ -330,6 +352,64 @@ impl Observer for LabObserver {
                 .unwrap_or_else(|e| e.into_inner());
         }
     }
+
+    /// Writes the test's checkpoint into its folder and says so.
+    fn checkpoint(&self, test: &LabTest, dir: &Path) -> Option<PathBuf> {
+        let written = crate::app::lab_folder::write_checkpoint(dir, test);
+        let notice = match &written {
+            Ok(path) => format!(
+                "checkpoint written: {} at {} (starting the same test continues it)",
+                path.display(),
+                test.progress().phase
+            ),
+            Err(e) => format!("checkpoint failed: {e}"),
+        };
+        let _ = self.events.send(LabEvent::Notice(notice));
+        written.ok()
+    }
+}
+
+/// The lab thread: the folder's checkpoint of this spec continued, or a new sample made;
+/// then record after record until the end or a stop, which leaves a checkpoint.
+fn run_lab(spec: &LabSpec, dir: &Path, obs: &mut LabObserver) -> Result<LabOutcome, String> {
+    let mut test = match crate::app::lab_folder::read_checkpoint(dir, Some(spec))? {
+        Some(test) => {
+            let earlier = test.result().points();
+            let from = format!(
+                "continuing from {} at {} ({} records)",
+                dir.join(shearbox::labs::lab::CHECKPOINT).display(),
+                test.progress().phase,
+                earlier.len()
+            );
+            let _ = obs.events.send(LabEvent::Earlier(earlier, from));
+            test
+        }
+        None => LabTest::prepare(spec).map_err(lab_error)?,
+    };
+    let mut saved = Instant::now();
+    loop {
+        let done = test.advance(0).map_err(lab_error)?;
+        let go_on = obs.report(&test, dir);
+        if done {
+            break;
+        }
+        if !go_on {
+            let phase = test.progress().phase;
+            return Err(match obs.checkpoint(&test, dir) {
+                Some(path) => format!(
+                    "stopped at {phase}: checkpoint {} written; start the same test to continue",
+                    path.display()
+                ),
+                None => format!("stopped at {phase}; its checkpoint could not be written"),
+            });
+        }
+        if saved.elapsed() >= CHECKPOINT_EVERY {
+            obs.checkpoint(&test, dir);
+            saved = Instant::now();
+        }
+    }
+    crate::app::lab_folder::remove_checkpoint(dir)?;
+    Ok(test.result())
 }
 
 /// What the engine thread should know of after a poll.
@@ -338,8 +418,11 @@ pub enum LabNews {
     Loading {
         particles: usize,
         after_s: f64,
+        /// Where a test continued from its checkpoint took its sample from.
+        resumed: Option<String>,
     },
     Frame(Box<ModelFrame>, String),
+    Notice(String),
     Finished(Result<Box<LabOutcome>, String>),
 }
 
@@ -358,6 +441,8 @@ pub struct LabRun {
     /// The title and layout go out with the first message; the result once it exists.
     announce: bool,
     result: Option<Vec<Readout>>,
+    /// Set when the test continued from its folder's checkpoint.
+    resumed: Option<String>,
 }
 
 impl LabRun {
@@ -376,12 +461,12 @@ impl LabRun {
             control: control.clone(),
             last_picture: None,
         };
-        let spec = launch.spec.clone();
+        let (spec, dir) = (launch.spec.clone(), launch.dir.clone());
         thread::Builder::new()
             .name(format!("{THREAD_PREFIX}lab"))
             .spawn(move || {
                 let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    pool.install(|| run_lab(&spec, &mut obs))
+                    pool.install(|| run_lab(&spec, &dir, &mut obs))
                 }))
                 .unwrap_or_else(|p| {
                     Err(format!("the lab panicked: {}", panic_message(p.as_ref())))
@@ -402,6 +487,7 @@ impl LabRun {
             pace: Pace::new(0),
             announce: true,
             result: None,
+            resumed: None,
         })
     }
 
@@ -412,6 +498,26 @@ impl LabRun {
     /// Asks for the model's frame at the next record (or at once, when paused).
     pub fn want_frame(&self) {
         self.control.set(|w| w.frame = true);
+    }
+
+    /// Asks for a checkpoint at the next record (or at once, when paused).
+    pub fn want_checkpoint(&self) {
+        self.control.set(|w| w.checkpoint = true);
+    }
+
+    /// Stops the test and waits (at most `patience`) for the thread to leave its
+    /// checkpoint: the test stops at its next record, at once when paused. False if it did
+    /// not end in time (a record of a very large sample, or a genesis still under way).
+    pub fn stop_and_wait(&mut self, patience: Duration) -> bool {
+        self.control.set(|w| w.stop = true);
+        let until = Instant::now() + patience;
+        while self.outcome.is_none() && Instant::now() < until {
+            self.poll();
+            if self.outcome.is_none() {
+                thread::sleep(Duration::from_millis(20));
+            }
+        }
+        self.outcome.is_some()
     }
 
     pub fn preparing(&self) -> bool {
@@ -449,12 +555,18 @@ impl LabRun {
                 }
             };
             match event {
+                LabEvent::Earlier(points, from) => {
+                    self.history.extend(points);
+                    self.resumed = Some(from);
+                }
+                LabEvent::Notice(text) => news.push(LabNews::Notice(text)),
                 LabEvent::Record(record, picture) => {
                     if self.last.is_none() {
                         self.pace = Pace::new(record.step);
                         news.push(LabNews::Loading {
                             particles: record.particles,
                             after_s: self.since.elapsed().as_secs_f64(),
+                            resumed: self.resumed.clone(),
                         });
                     }
                     self.history.push(record.point);
@@ -547,10 +659,6 @@ fn lab_error(e: LabError) -> String {
     }
 }
 
-fn run_lab(spec: &LabSpec, obs: &mut dyn Observer) -> Result<LabOutcome, String> {
-    spec.run(obs).map_err(lab_error)
-}
-
 /// One message holding a finished lab whole.
 pub fn past_telemetry(dir: &Path, outcome: &LabOutcome) -> Telemetry {
     let (tensile, shear, steps) = outcome.counts();
@@ -607,6 +715,7 @@ mod tests {
     use super::super::lab_form::form_spec;
     use super::*;
     use crate::app::lab_folder::read_records;
+    use shearbox::labs::lab::CHECKPOINT as CHECKPOINT_FILE;
     use shearbox_ui::{Command, Form, ParamValue, RunRequest};
 
     /// A tiny sample (6 × 12 mm, a 6 mm disc, Dmin 0.4 mm: 100–300 particles): made and
@@ -756,6 +865,92 @@ mod tests {
         );
         assert!(t.steps_per_second >= 0.0);
         // Quitting mid-test ends the engine at once; the lab stops at its next record.
+        h.quit();
+    }
+
+    /// `tiny(kind)` with the platen at `v` m/s: another spec, the same folder name.
+    fn tiny_at(kind: LabKind, v: f64) -> Command {
+        let Command::StartRun(mut request) = tiny(kind) else {
+            unreachable!()
+        };
+        request
+            .values
+            .insert("platen_velocity_m_s", ParamValue::Float(v));
+        Command::StartRun(request)
+    }
+
+    #[test]
+    fn a_stopped_lab_leaves_its_checkpoint_and_the_same_test_continues_it_to_the_same_end() {
+        let name = "uniaxial-6x12mm-d0.4-seed1";
+        let straight = temp_dir("lab-straight");
+        let mut h = Harness::start_in(None, straight.clone());
+        h.send(tiny(LabKind::Uniaxial));
+        h.until("the straight run's end", |t| {
+            t.status == RunStatus::Finished
+        });
+        h.quit();
+        let reference = std::fs::read(straight.join(name).join("curve.csv")).unwrap();
+
+        // Paused while the sample is made, so it holds at its first record (the pause
+        // cannot race the test), checkpointed by hand, then quit: the quit leaves the
+        // checkpoint of the same record.
+        let root = temp_dir("lab-resume");
+        let dir = root.join(name);
+        let mut h = Harness::start_in(None, root.clone());
+        h.send(tiny(LabKind::Uniaxial));
+        h.until("preparing", |t| {
+            matches!(t.status, RunStatus::Preparing { .. })
+        });
+        h.send(Command::Pause);
+        h.until("the first record, paused", |t| {
+            t.status == RunStatus::Paused
+        });
+        h.send(Command::SaveCheckpoint);
+        h.until("the checkpoint", |t| {
+            t.notice
+                .as_ref()
+                .is_some_and(|n| n.starts_with("checkpoint written"))
+        });
+        let held = h.view.history.len();
+        let by_hand = std::fs::read(dir.join(CHECKPOINT_FILE)).unwrap();
+        h.quit();
+        assert!(
+            std::fs::read(dir.join(CHECKPOINT_FILE)).unwrap() == by_hand,
+            "quitting while paused saves the same record"
+        );
+        assert!(
+            !dir.join("curve.csv").exists(),
+            "no results of an unfinished test"
+        );
+
+        // The same test again: it continues from there, its earlier records shown, and ends
+        // as the straight run did, to the byte.
+        let mut h = Harness::start_in(None, root.clone());
+        h.send(tiny(LabKind::Uniaxial));
+        h.until("the resumed run's end", |t| t.status == RunStatus::Finished);
+        assert!(noticed(&h, "continuing from"), "{:?}", h.notices);
+        assert!(noticed(&h, &format!("({held} records)")), "{:?}", h.notices);
+        let curve = std::fs::read(dir.join("curve.csv")).unwrap();
+        assert!(
+            curve == reference,
+            "the resumed curve differs from the straight one"
+        );
+        let rows: Vec<UniaxialRecord> = read_records(&dir.join("curve.csv")).unwrap();
+        assert_eq!(h.view.history.len(), rows.len());
+        assert!(
+            !dir.join(CHECKPOINT_FILE).exists(),
+            "a finished test drops it"
+        );
+
+        // A checkpoint of other values in that folder is refused, never continued.
+        std::fs::write(dir.join(CHECKPOINT_FILE), &by_hand).unwrap();
+        h.send(tiny_at(LabKind::Uniaxial, 0.1));
+        let t = h.until("the refusal", |t| !t.status.in_progress());
+        let RunStatus::Failed(why) = t.status else {
+            panic!("{:?}", t.status)
+        };
+        assert!(why.contains("checkpoint of another lab test"), "{why}");
+        assert!(std::fs::read(dir.join(CHECKPOINT_FILE)).unwrap() == by_hand);
         h.quit();
     }
 

@@ -49,9 +49,8 @@ impl LabPreset for LabKind {
     }
 
     /// The run screen: its curve with its axis titles, the peak named as the lab names it;
-    /// no energy panel (the labs do not keep the ledger), and none of the keys a lab cannot
-    /// honour (it reports once per record; its checkpoint, `labs::lab::LabTest`, is written
-    /// by `shearbox lab` on a stop, not yet by the workbench).
+    /// no energy panel (the labs do not keep the ledger) and no single steps (a lab reports
+    /// once per record); checkpoints as the shear test has them (`tui::lab`).
     fn layout(self) -> RunLayout {
         let (title, x_title, x_unit, y_unit, peak, level) = match self {
             LabKind::Uniaxial => (
@@ -89,54 +88,21 @@ impl LabPreset for LabKind {
             level,
             energy: false,
             single_step: false,
-            checkpoints: false,
+            checkpoints: true,
             export: true,
         }
     }
 }
 
-/// The form of one lab. Ranges are what the form can check alone; the lab refuses the
-/// rest with the field named (a specimen at least five particles across, a disc ten).
+/// The form of one lab: its fields and ranges are `labs::fields`, the ones the lab checks
+/// its spec against; what depends on more than one field (a specimen at least five
+/// particles across, a disc ten, Dmax/Dmin) the lab refuses with the field named.
 pub fn form_spec(kind: LabKind) -> FormSpec {
-    let mut fields = match kind {
-        LabKind::Uniaxial | LabKind::Biaxial => vec![
-            FieldSpec::float("width_mm", "width", "mm", 2.0, 200.0, 20.0),
-            FieldSpec::float("height_mm", "height", "mm", 4.0, 400.0, 40.0),
-        ],
-        LabKind::Brazilian => vec![FieldSpec::float(
-            "diameter_mm",
-            "diameter",
-            "mm",
-            3.0,
-            200.0,
-            20.0,
-        )],
-    };
-    if kind == LabKind::Biaxial {
-        fields.push(FieldSpec::float(
-            "confining_stress_mpa",
-            "confining stress σ3",
-            "MPa",
-            0.1,
-            200.0,
-            5.0,
-        ));
-    }
-    let velocity = match kind {
-        LabKind::Brazilian => 0.02,
-        _ => 0.05,
-    };
+    let mut fields: Vec<FieldSpec> = shearbox::labs::fields::of(kind)
+        .into_iter()
+        .map(|f| super::scene_form::form_field(f, f.range, default_of(kind, f.path)))
+        .collect();
     fields.extend([
-        FieldSpec::float("dmin_mm", "Dmin", "mm", 0.05, 2.0, 0.28),
-        FieldSpec::float("dmax_mm", "Dmax", "mm", 0.05, 3.0, 0.42),
-        FieldSpec::float(
-            "platen_velocity_m_s",
-            "platen velocity",
-            "m/s",
-            0.001,
-            1.0,
-            velocity,
-        ),
         FieldSpec::choice(
             "material",
             "material",
@@ -152,6 +118,21 @@ pub fn form_spec(kind: LabKind) -> FormSpec {
             upper: "dmax_mm".into(),
         }],
         extent_key: None,
+    }
+}
+
+/// The form's starting value of `path`: the small sample of this module's header, the
+/// study's particles and each lab's platen velocity.
+fn default_of(kind: LabKind, path: &str) -> f64 {
+    match path {
+        "width_mm" | "diameter_mm" => 20.0,
+        "height_mm" => 40.0,
+        "confining_stress_mpa" => 5.0,
+        "dmin_mm" => 0.28,
+        "dmax_mm" => 0.42,
+        "platen_velocity_m_s" if kind == LabKind::Brazilian => 0.02,
+        "platen_velocity_m_s" => 0.05,
+        _ => panic!("{path} has no default in the lab form"),
     }
 }
 
@@ -292,6 +273,8 @@ fn launch(kind: LabKind, v: &ParamValues, out_root: &Path) -> Result<LabLaunch, 
             )
         }
     };
+    // Refused here, before a thread or a folder exists, as `shearbox lab` refuses it.
+    spec.validate().map_err(|e| e.to_string())?;
     let mut name = format!("{}-{size}-{particles}", kind.slug());
     if material_name != DEFAULT_MATERIAL {
         name.push_str(&format!("-{material_name}"));
@@ -311,7 +294,40 @@ fn launch(kind: LabKind, v: &ParamValues, out_root: &Path) -> Result<LabLaunch, 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use shearbox_ui::{Form, ParamValue};
+    use shearbox_ui::{FieldKind, Form, ParamValue};
+
+    /// The form's ranges are the lab's own: every numeric field is a `labs::fields` field
+    /// with its range, and a value just beyond either end, sent as the form would, is
+    /// refused by the lab's check with the field named, before any genesis.
+    #[test]
+    fn each_lab_form_takes_its_fields_and_ranges_from_the_labs_schema() {
+        for kind in LabKind::ALL {
+            let spec = form_spec(kind);
+            let mut numeric = 0;
+            for f in &spec.fields {
+                let FieldKind::Float { min, max, .. } = f.kind else {
+                    continue;
+                };
+                numeric += 1;
+                let field = shearbox::labs::fields::field(&f.key).expect("a lab field");
+                assert_eq!((min, max), (field.range.lo, field.range.hi), "{}", f.key);
+                for beyond in [min - 0.5 * min.abs().max(1e-3), max * 1.5] {
+                    if !beyond.is_finite() {
+                        continue;
+                    }
+                    let err = launch(
+                        kind,
+                        &request(kind, &[(&f.key, ParamValue::Float(beyond))]).values,
+                        Path::new("out"),
+                    )
+                    .err()
+                    .unwrap_or_else(|| panic!("{kind:?} {} = {beyond} was accepted", f.key));
+                    assert!(err.contains(&f.key), "{kind:?} {}: {err}", f.key);
+                }
+            }
+            assert_eq!(numeric, shearbox::labs::fields::of(kind).len(), "{kind:?}");
+        }
+    }
 
     fn request(kind: LabKind, edits: &[(&str, ParamValue)]) -> RunRequest {
         let form = Form::new(form_spec(kind));

@@ -7,7 +7,7 @@
 //! particle size, the joint method) when it is changed, and stay editable.
 
 use shearbox::joints::builtin_names;
-use shearbox::labs::limits::Range;
+use shearbox::labs::limits::{NumberField, Range};
 use shearbox::scene::schema::{self, Loading, Method};
 use shearbox::scene::{Quality, Scene, SpecimenSection, presets};
 use shearbox_ui::{
@@ -21,15 +21,19 @@ const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Pap
 /// that depends on the specimen).
 fn number(path: &str, hi: Option<f64>, default: f64) -> FieldSpec {
     let f = schema::number_field(path).unwrap_or_else(|| panic!("{path} is not in the schema"));
-    let r: Range = hi.map_or(f.range, |h| f.range.up_to(h));
+    form_field(f, hi.map_or(f.range, |h| f.range.up_to(h)), default)
+}
+
+/// The form's field of a schema field (a scene's or a lab's), over `range`.
+pub fn form_field(f: &NumberField, range: Range, default: f64) -> FieldSpec {
     FieldSpec {
         kind: FieldKind::Float {
-            min: r.lo,
-            max: r.hi,
-            min_open: r.lo_open,
-            max_open: r.hi_open,
+            min: range.lo,
+            max: range.hi,
+            min_open: range.lo_open,
+            max_open: range.hi_open,
         },
-        ..FieldSpec::float(path, f.label, r.unit, r.lo, r.hi, default)
+        ..FieldSpec::float(f.path, f.label, range.unit, range.lo, range.hi, default)
     }
 }
 

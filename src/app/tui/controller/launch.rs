@@ -78,12 +78,19 @@ impl Controller {
                 return;
             };
             match item {
-                LabNews::Loading { particles, after_s } => {
+                LabNews::Loading {
+                    resumed: Some(from),
+                    ..
+                } => self.notice = Some(from),
+                LabNews::Loading {
+                    particles, after_s, ..
+                } => {
                     self.notice = Some(format!(
                         "specimen ready in {after_s:.0} s: {particles} particles; loading at {} m/s",
                         l.launch.spec.platen_velocity_m_s()
                     ));
                 }
+                LabNews::Notice(text) => self.notice = Some(text),
                 LabNews::Frame(frame, label) => {
                     let kind = l.launch.spec.kind();
                     let dir = l.launch.dir.clone();

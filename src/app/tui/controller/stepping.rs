@@ -3,14 +3,24 @@
 
 use super::*;
 
+/// How long quitting waits for a laboratory test to reach its next record and write its
+/// checkpoint: a record of the largest samples takes seconds.
+const LAB_STOP_PATIENCE: std::time::Duration = std::time::Duration::from_secs(60);
+
 impl Controller {
     /// On quit, a shear test still under way is saved (checkpoint and results so far), so
     /// quitting never loses it: the home screen continues it.
     pub(super) fn save_on_quit(&mut self) {
-        if let State::Live(l) = &mut self.state
-            && l.failed.is_none()
-        {
-            let _ = saved::save_unfinished(&l.test, &mut l.outputs, &l.dir);
+        match &mut self.state {
+            State::Live(l) if l.failed.is_none() => {
+                let _ = saved::save_unfinished(&l.test, &mut l.outputs, &l.dir);
+            }
+            // A laboratory test leaves its checkpoint at its next record (at once when
+            // paused); its sample, still being made, has nothing to save yet.
+            State::Lab(l) if !l.preparing() && !l.finished() => {
+                l.stop_and_wait(LAB_STOP_PATIENCE);
+            }
+            _ => {}
         }
     }
 
@@ -170,7 +180,14 @@ impl Controller {
             State::Preparing(_) => {
                 "the specimen is still being prepared: no state to save yet".into()
             }
-            State::Lab(_) => "a laboratory test has no checkpoints: it runs in one go".into(),
+            State::Lab(l) if l.preparing() => {
+                "the sample is still being made: no state to save yet".into()
+            }
+            State::Lab(l) if l.finished() => "the test has finished: nothing to save".into(),
+            State::Lab(l) => {
+                l.want_checkpoint();
+                "checkpoint requested: written at the next record".into()
+            }
             _ => "no run in progress to save".into(),
         });
     }
