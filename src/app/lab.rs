@@ -113,65 +113,38 @@ pub fn run(args: LabArgs) -> Result<()> {
     Ok(())
 }
 
-/// How often a lab test under way is checkpointed, besides when it is stopped (s).
-const CHECKPOINT_EVERY_S: f64 = 300.0;
-
-/// Runs a lab test, continuing it from `DIR/checkpoint.json` if an earlier run of the same
-/// spec left one. A stop (Ctrl-C, SIGTERM) writes the checkpoint and exits 130; so does
-/// every five minutes of work, so a killed test loses at most that. A checkpoint of
-/// another spec is refused, never continued into the wrong folder.
+/// Runs a lab test in `dir` (`lab_folder::run_in_folder`): continued from an earlier run's
+/// checkpoint of the same spec, checkpointed every five minutes; a stop (Ctrl-C, SIGTERM)
+/// writes the checkpoint and exits 130. A checkpoint of another spec is refused, never
+/// continued into the wrong folder.
 fn run_resumable(
     spec: &LabSpec,
     dir: &std::path::Path,
     obs: &mut dyn shearbox::labs::Observer,
 ) -> Result<LabOutcome> {
-    use super::lab_folder::{read_checkpoint, remove_checkpoint, write_checkpoint};
-    use shearbox::StepError;
-    use shearbox::labs::LabError;
+    use super::lab_folder::{FolderRun, FolderRunEnd, run_in_folder};
     use shearbox::labs::lab::{Lab, LabTest};
-    let mut test = match read_checkpoint(dir, Some(spec)).map_err(anyhow::Error::msg)? {
-        Some(test) => {
-            eprintln!(
-                "continuing from {}",
-                dir.join(shearbox::labs::lab::CHECKPOINT).display()
-            );
-            test
+    struct Batch<'a>(&'a mut dyn shearbox::labs::Observer);
+    impl FolderRun for Batch<'_> {
+        fn resumed(&mut self, _: &LabTest, from: &std::path::Path) {
+            eprintln!("continuing from {}", from.display());
         }
-        None => LabTest::prepare(spec)?,
-    };
-    let write = |test: &LabTest| write_checkpoint(dir, test).map_err(anyhow::Error::msg);
-    let mut last = Instant::now();
-    loop {
-        // A stop is seen by `Simulation::run` before a record's first step, so an
-        // interrupted `advance` leaves the test exactly at a record's end, as a finished
-        // one does: the checkpoint below continues exactly either way.
-        let done = match test.advance(0) {
-            Ok(done) => done,
-            Err(LabError::Step(StepError::Interrupted)) => false,
-            Err(e) => return Err(e.into()),
-        };
-        let p = test.progress();
-        obs.progress(test.simulation(), &p);
-        if done {
-            break;
+        fn record(&mut self, test: &LabTest) -> bool {
+            self.0.progress(test.simulation(), &test.progress());
+            !shearbox::stop::requested()
         }
-        if shearbox::stop::requested() {
-            let path = write(&test)?;
+    }
+    match run_in_folder(spec, dir, &mut Batch(obs)).map_err(anyhow::Error::msg)? {
+        FolderRunEnd::Finished(outcome) => Ok(outcome),
+        FolderRunEnd::Stopped { phase, checkpoint } => {
+            let path = checkpoint.map_err(anyhow::Error::msg)?;
             eprintln!(
-                "interrupted at {}: checkpoint {} written; run the same command to continue",
-                p.phase,
+                "interrupted at {phase}: checkpoint {} written; run the same command to continue",
                 path.display()
             );
             std::process::exit(130);
         }
-        if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
-            write(&test)?;
-            last = Instant::now();
-        }
     }
-    let outcome = test.result();
-    remove_checkpoint(dir).map_err(anyhow::Error::msg)?;
-    Ok(outcome)
 }
 
 fn test_line(seed: u64, r: &uniaxial::UniaxialResult) -> String {

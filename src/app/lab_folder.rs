@@ -4,8 +4,11 @@
 //! lab` and the workbench alike (docs/outputs.md, "What a laboratory test writes").
 
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 use serde::Deserialize;
+use shearbox::StepError;
+use shearbox::labs::LabError;
 use shearbox::labs::lab::{
     CHECKPOINT, CHECKPOINT_KIND, Lab, LabKind, LabOutcome, LabResult, LabSpec, LabTest, spec_id,
 };
@@ -47,6 +50,79 @@ pub fn write_checkpoint(dir: &Path, test: &LabTest) -> Result<PathBuf, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     output::atomic_write(&path, text.as_bytes()).map_err(|e| e.to_string())?;
     Ok(path)
+}
+
+/// What a lab run in its folder tells its caller, and asks of it (`run_in_folder`).
+pub trait FolderRun {
+    /// The test continues from the folder's checkpoint at `from`.
+    fn resumed(&mut self, _test: &LabTest, _from: &Path) {}
+    /// The test stands at a record: show it. False stops it; its checkpoint is written.
+    fn record(&mut self, test: &LabTest) -> bool;
+    /// A checkpoint was written, or failed to be.
+    fn saved(&mut self, _test: &LabTest, _written: &Result<PathBuf, String>) {}
+}
+
+/// How a lab run in its folder ended.
+pub enum FolderRunEnd {
+    Finished(LabOutcome),
+    /// Stopped at `phase`, its checkpoint written (or not, and why).
+    Stopped {
+        phase: String,
+        checkpoint: Result<PathBuf, String>,
+    },
+}
+
+/// How often a lab test under way is checkpointed, besides when it is stopped: a killed
+/// run loses at most this much work.
+pub const CHECKPOINT_EVERY: Duration = Duration::from_secs(300);
+
+/// Runs a lab test in its folder, for `shearbox lab` and the workbench alike: continued
+/// from the folder's checkpoint of the same spec (one of another spec is refused), or
+/// prepared afresh; then record by record until the end, every record reported, a
+/// checkpoint every `CHECKPOINT_EVERY` and on a stop; the checkpoint dropped at the end.
+/// A resumed test ends bit-identical to one that never stopped.
+pub fn run_in_folder(
+    spec: &LabSpec,
+    dir: &Path,
+    run: &mut dyn FolderRun,
+) -> Result<FolderRunEnd, String> {
+    let mut test = match read_checkpoint(dir, Some(spec))? {
+        Some(test) => {
+            run.resumed(&test, &dir.join(CHECKPOINT));
+            test
+        }
+        None => LabTest::prepare(spec).map_err(|e| e.to_string())?,
+    };
+    let mut saved = Instant::now();
+    loop {
+        // A stop signal is seen by `Simulation::run` before a record's first step, so an
+        // interrupted advance leaves the test exactly at a record's end, as a finished one
+        // does, and its checkpoint continues exactly.
+        let done = match test.advance(0) {
+            Ok(done) => done,
+            Err(LabError::Step(StepError::Interrupted)) => false,
+            Err(e) => return Err(e.to_string()),
+        };
+        let go_on = run.record(&test);
+        if done {
+            break;
+        }
+        if !go_on {
+            let checkpoint = write_checkpoint(dir, &test);
+            run.saved(&test, &checkpoint);
+            return Ok(FolderRunEnd::Stopped {
+                phase: test.progress().phase,
+                checkpoint,
+            });
+        }
+        if saved.elapsed() >= CHECKPOINT_EVERY {
+            let written = write_checkpoint(dir, &test);
+            run.saved(&test, &written);
+            saved = Instant::now();
+        }
+    }
+    remove_checkpoint(dir)?;
+    Ok(FolderRunEnd::Finished(test.result()))
 }
 
 /// Drops the checkpoint of a test that has finished.

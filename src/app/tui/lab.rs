@@ -17,7 +17,7 @@ use rayon::ThreadPool;
 use shearbox::Simulation;
 use shearbox::labs::biaxial::BiaxialRecord;
 use shearbox::labs::brazilian::BrazilianRecord;
-use shearbox::labs::common::{LabError, Progress};
+use shearbox::labs::common::Progress;
 use shearbox::labs::lab::{Lab, LabKind, LabOutcome, LabSpec, LabTest};
 use shearbox::labs::uniaxial::UniaxialRecord;
 use shearbox::snapshot::{FrameOptions, model_frame};
@@ -28,6 +28,7 @@ use shearbox_ui::{HistoryPoint, ParticlePicture, Readout, RunLayout, RunStatus, 
 use super::lab_form::{LabLaunch, LabPreset};
 use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, PictureSource, Window, picture};
 use super::threads::{THREAD_PREFIX, panic_message};
+use crate::app::lab_folder::{FolderRun, FolderRunEnd, run_in_folder};
 use crate::app::progress::Pace;
 
 const PERCENT: f64 = 100.0;
@@ -275,10 +276,6 @@ impl LabObserver {
     }
 }
 
-/// How often the lab thread writes its checkpoint while the test runs (s), as `shearbox
-/// lab` does: a killed workbench loses at most that much of a test.
-const CHECKPOINT_EVERY: Duration = Duration::from_secs(300);
-
 impl LabObserver {
     /// Sends the record the test stands at; then, while the interface holds it paused,
     /// serves its frames and checkpoints. False: stop.
@@ -354,9 +351,36 @@ impl LabObserver {
     }
 
     /// Writes the test's checkpoint into its folder and says so.
-    fn checkpoint(&self, test: &LabTest, dir: &Path) -> Option<PathBuf> {
+    fn checkpoint(&mut self, test: &LabTest, dir: &Path) {
         let written = crate::app::lab_folder::write_checkpoint(dir, test);
-        let notice = match &written {
+        self.saved(test, &written);
+    }
+}
+
+impl FolderRun for (&mut LabObserver, &Path) {
+    fn resumed(&mut self, test: &LabTest, from: &Path) {
+        let earlier = test.result().points();
+        let from = format!(
+            "continuing from {} at {} ({} records)",
+            from.display(),
+            test.progress().phase,
+            earlier.len()
+        );
+        let _ = self.0.events.send(LabEvent::Earlier(earlier, from));
+    }
+
+    fn record(&mut self, test: &LabTest) -> bool {
+        self.0.report(test, self.1)
+    }
+
+    fn saved(&mut self, test: &LabTest, written: &Result<PathBuf, String>) {
+        self.0.saved(test, written);
+    }
+}
+
+impl LabObserver {
+    fn saved(&self, test: &LabTest, written: &Result<PathBuf, String>) {
+        let notice = match written {
             Ok(path) => format!(
                 "checkpoint written: {} at {} (starting the same test continues it)",
                 path.display(),
@@ -365,51 +389,28 @@ impl LabObserver {
             Err(e) => format!("checkpoint failed: {e}"),
         };
         let _ = self.events.send(LabEvent::Notice(notice));
-        written.ok()
     }
 }
 
-/// The lab thread: the folder's checkpoint of this spec continued, or a new sample made;
-/// then record after record until the end or a stop, which leaves a checkpoint.
+/// The lab thread: the test run in its folder (`lab_folder::run_in_folder`, as `shearbox
+/// lab` runs it), a stop leaving its checkpoint.
 fn run_lab(spec: &LabSpec, dir: &Path, obs: &mut LabObserver) -> Result<LabOutcome, String> {
-    let mut test = match crate::app::lab_folder::read_checkpoint(dir, Some(spec))? {
-        Some(test) => {
-            let earlier = test.result().points();
-            let from = format!(
-                "continuing from {} at {} ({} records)",
-                dir.join(shearbox::labs::lab::CHECKPOINT).display(),
-                test.progress().phase,
-                earlier.len()
-            );
-            let _ = obs.events.send(LabEvent::Earlier(earlier, from));
-            test
-        }
-        None => LabTest::prepare(spec).map_err(lab_error)?,
-    };
-    let mut saved = Instant::now();
-    loop {
-        let done = test.advance(0).map_err(lab_error)?;
-        let go_on = obs.report(&test, dir);
-        if done {
-            break;
-        }
-        if !go_on {
-            let phase = test.progress().phase;
-            return Err(match obs.checkpoint(&test, dir) {
-                Some(path) => format!(
-                    "stopped at {phase}: checkpoint {} written; start the same test to continue",
-                    path.display()
-                ),
-                None => format!("stopped at {phase}; its checkpoint could not be written"),
-            });
-        }
-        if saved.elapsed() >= CHECKPOINT_EVERY {
-            obs.checkpoint(&test, dir);
-            saved = Instant::now();
-        }
+    match run_in_folder(spec, dir, &mut (obs, dir))? {
+        FolderRunEnd::Finished(outcome) => Ok(outcome),
+        FolderRunEnd::Stopped {
+            phase,
+            checkpoint: Ok(path),
+        } => Err(format!(
+            "stopped at {phase}: checkpoint {} written; start the same test to continue",
+            path.display()
+        )),
+        FolderRunEnd::Stopped {
+            phase,
+            checkpoint: Err(why),
+        } => Err(format!(
+            "stopped at {phase}; its checkpoint was not written: {why}"
+        )),
     }
-    crate::app::lab_folder::remove_checkpoint(dir)?;
-    Ok(test.result())
 }
 
 /// What the engine thread should know of after a poll.
@@ -649,13 +650,6 @@ impl Drop for LabRun {
     /// A lab nobody watches stops at its next record (a genesis runs to its end first).
     fn drop(&mut self) {
         self.control.set(|w| w.stop = true);
-    }
-}
-
-fn lab_error(e: LabError) -> String {
-    match e {
-        LabError::Stopped { at } => format!("stopped at {at}"),
-        e => e.to_string(),
     }
 }
 
