@@ -27,8 +27,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use shearbox_ui::{
-    App, AppConfig, DEFAULT_TICK, PresetGroup, RunLayout, RunStatus, TerminalGuard,
-    restore_terminal, run_app,
+    App, AppConfig, DEFAULT_TICK, PresetGroup, RunStatus, TerminalGuard, restore_terminal, run_app,
 };
 
 use self::controller::{ENGINE_TICK, Launch};
@@ -76,13 +75,11 @@ fn open(launch: Option<Launch>) -> Result<()> {
         ],
         recent_runs: past::recent_runs(Path::new(OUT_ROOT)),
         form: scene_form::form_spec(),
+        layout: scene_form::run_layout(0.0),
     };
     let mut app = App::new(config);
     if let Some(l) = &launch {
-        app.show_run(
-            l.title(),
-            RunLayout::direct_shear(l.scene.test.max_shear_mm),
-        );
+        app.show_run(l.title(), scene_form::run_layout(l.scene.test.max_shear_mm));
         app.run.status = RunStatus::Preparing { paused: false };
     }
     // `app::main` runs us inside its pool; the engine gets a pool of the same size.

@@ -54,6 +54,7 @@ fn config() -> AppConfig {
             result: Some(format!("peak τ {:.2} MPa", synthetic::PEAK_MPA)),
         }],
         form: shear_form::default_form_spec(),
+        layout: shear_form::run_layout(synthetic::MAX_SHEAR_DISP_MM),
     }
 }
 

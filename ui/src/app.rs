@@ -24,7 +24,7 @@ pub struct Preset {
     pub values: ParamValues,
     /// A form of its own (a different kind of test); `None` edits the config's form.
     pub form: Option<FormSpec>,
-    /// The run screen of its runs; `None` is the direct shear layout.
+    /// The run screen of its runs; `None`: the config's `layout`.
     pub layout: Option<RunLayout>,
 }
 
@@ -64,6 +64,9 @@ pub struct AppConfig {
     /// The form of presets without one of their own (the binary's; empty by default:
     /// the interface knows no domain).
     pub form: FormSpec,
+    /// The run screen of that form's runs (the binary's); its x axis spans at least the
+    /// form's `extent_key` value.
+    pub layout: RunLayout,
 }
 
 impl Default for AppConfig {
@@ -76,6 +79,7 @@ impl Default for AppConfig {
                 order_rules: Vec::new(),
                 extent_key: None,
             },
+            layout: RunLayout::default(),
         }
     }
 }
@@ -161,7 +165,7 @@ pub struct ParamsState {
     pub form: Form,
     /// The preset the form was loaded from.
     pub preset: Option<String>,
-    /// The run screen of what this form starts (`None`: direct shear).
+    /// The run screen of what this form starts (`None`: the main form's).
     pub layout: Option<RunLayout>,
     /// Why the last start was refused, cleared by the next edit.
     pub notice: Option<String>,
@@ -188,6 +192,8 @@ pub struct App {
     pub too_small: bool,
     /// The config's form, for presets without one of their own.
     main_form: FormSpec,
+    /// The run screen of the main form's runs.
+    pub main_layout: RunLayout,
 }
 
 impl App {
@@ -221,6 +227,7 @@ impl App {
             engine_gone: false,
             too_small: false,
             main_form: config.form,
+            main_layout: config.layout,
         }
     }
 
@@ -250,8 +257,8 @@ impl App {
         self.mode = Mode::Params;
     }
 
-    /// The estimate request for the form as it stands: direct shear forms only (a
-    /// laboratory test's form has a layout of its own), and only when every value is valid
+    /// The estimate request for the form as it stands: the main form only (a preset with a
+    /// run screen of its own, a laboratory test, is not estimated), and only when every value is valid
     /// (an invalid form shows its errors, not a stale cost).
     pub fn estimate_request(&mut self) -> Option<crate::command::Command> {
         if self.params.layout.is_some() {

@@ -190,11 +190,10 @@ fn start_run(app: &mut App) -> Option<Command> {
                 .extent_key
                 .as_deref()
                 .and_then(|k| values.float(k));
-            let layout = app
-                .params
-                .layout
-                .clone()
-                .unwrap_or_else(|| RunLayout::direct_shear(extent.unwrap_or(0.0)));
+            let layout = app.params.layout.clone().unwrap_or_else(|| RunLayout {
+                x_min_span: extent.unwrap_or(0.0),
+                ..app.main_layout.clone()
+            });
             app.show_run(title, layout);
             // Until the engine says otherwise, a run just asked for is being prepared.
             app.run.status = RunStatus::Preparing { paused: false };

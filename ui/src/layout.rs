@@ -1,7 +1,7 @@
 //! What the run screen shows for one kind of run: chart titles and axis labels, the
 //! names of the panel's readouts, and which panels and keys are offered. The binary picks
-//! one per run (a preset carries it, or a telemetry message); this crate knows only the
-//! direct shear default ([`RunLayout::direct_shear`]).
+//! one per run (a preset carries it, the config gives the main form's, or a telemetry
+//! message brings it); this crate names no quantity of its own (the default is blank).
 
 use serde::{Deserialize, Serialize};
 
@@ -51,29 +51,22 @@ pub struct RunLayout {
     pub export: bool,
 }
 
-impl RunLayout {
-    /// A direct shear test (docs/model.md, "Direct shear rig"): shear stress and normal
-    /// displacement against shear displacement, the x axis spanning the run's maximum shear
-    /// displacement.
-    pub fn direct_shear(max_shear_disp_mm: f64) -> Self {
+/// A run screen that names nothing: one unlabelled chart, every key offered, until the
+/// binary's telemetry brings the run's own layout.
+impl Default for RunLayout {
+    fn default() -> Self {
         RunLayout {
-            chart: ChartLabels::new("shear stress (MPa)", "mm"),
-            second_chart: Some(ChartLabels::new("normal displacement (mm)", "mm")),
-            x_min_span: max_shear_disp_mm,
-            x_unit: "mm".into(),
-            y_unit: "MPa".into(),
-            peak_label: "peak τ".into(),
-            level: Some(("σn".into(), "MPa".into())),
-            energy: true,
+            chart: ChartLabels::new("", ""),
+            second_chart: None,
+            x_min_span: 0.0,
+            x_unit: String::new(),
+            y_unit: String::new(),
+            peak_label: "peak".into(),
+            level: None,
+            energy: false,
             single_step: true,
             checkpoints: true,
             export: true,
         }
-    }
-}
-
-impl Default for RunLayout {
-    fn default() -> Self {
-        RunLayout::direct_shear(0.0)
     }
 }

@@ -212,6 +212,26 @@ impl RunView {
 mod tests {
     use super::*;
 
+    /// A direct shear run screen, as the binary gives one.
+    fn shear_layout(max_shear_mm: f64) -> RunLayout {
+        RunLayout {
+            chart: crate::layout::ChartLabels::new("shear stress (MPa)", "mm"),
+            second_chart: Some(crate::layout::ChartLabels::new(
+                "normal displacement (mm)",
+                "mm",
+            )),
+            x_min_span: max_shear_mm,
+            x_unit: "mm".into(),
+            y_unit: "MPa".into(),
+            peak_label: "peak τ".into(),
+            level: Some(("σn".into(), "MPa".into())),
+            energy: true,
+            single_step: true,
+            checkpoints: true,
+            export: true,
+        }
+    }
+
     fn point(x: f64, tau: f64) -> HistoryPoint {
         HistoryPoint {
             x,
@@ -231,7 +251,7 @@ mod tests {
 
     #[test]
     fn increments_append_and_track_the_peak() {
-        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
+        let mut view = RunView::new("t", shear_layout(5.0));
         view.apply(message(0, &[(0.0, 0.0), (0.5, 1.5)]));
         view.apply(message(2, &[(1.0, 2.5), (1.5, 2.0)]));
         assert_eq!(view.history.len(), 4);
@@ -242,7 +262,7 @@ mod tests {
 
     #[test]
     fn a_resent_history_replaces_the_old_one() {
-        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
+        let mut view = RunView::new("t", shear_layout(5.0));
         view.apply(message(0, &[(0.0, 0.0), (0.5, 3.0), (1.0, 2.0)]));
         view.apply(message(1, &[(0.4, 1.0)]));
         assert_eq!(view.history.len(), 2);
@@ -252,7 +272,7 @@ mod tests {
 
     #[test]
     fn a_gap_is_ignored_and_counted() {
-        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
+        let mut view = RunView::new("t", shear_layout(5.0));
         view.apply(message(0, &[(0.0, 0.0)]));
         view.apply(message(5, &[(2.0, 9.0)]));
         assert_eq!(view.history.len(), 1);
@@ -265,7 +285,7 @@ mod tests {
         let lab = RunLayout {
             second_chart: None,
             energy: false,
-            ..RunLayout::direct_shear(0.0)
+            ..shear_layout(0.0)
         };
         view.apply(Telemetry {
             title: Some("uniaxial compression".into()),
@@ -285,7 +305,7 @@ mod tests {
 
     #[test]
     fn pictures_and_energy_persist_when_a_message_omits_them() {
-        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
+        let mut view = RunView::new("t", shear_layout(5.0));
         let mut first = message(0, &[]);
         first.energy = Some(EnergyBalance {
             kinetic_j: 1.0,
@@ -310,7 +330,7 @@ mod tests {
     fn a_peak_from_the_binary_replaces_the_running_maximum() {
         // A shear test's summary reads its peak from the filtered curve; the panel must
         // show that number, not the largest single sample of the points.
-        let mut view = RunView::new("t", RunLayout::direct_shear(5.0));
+        let mut view = RunView::new("t", shear_layout(5.0));
         let point = |x: f64, y1: f64| HistoryPoint {
             x,
             y1,

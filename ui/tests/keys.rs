@@ -4,15 +4,15 @@ mod common;
 
 use std::path::PathBuf;
 
-use common::{ctrl_c, feed, key, press, sample_app, type_text};
+use common::{ctrl_c, feed, key, press, sample_app, shear_layout_over, type_text};
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use shearbox_ui::{
-    App, Command, HomeFocus, Mode, Overlay, ParamValue, RunLayout, RunStatus, Telemetry, handle_key,
+    App, Command, HomeFocus, Mode, Overlay, ParamValue, RunStatus, Telemetry, handle_key,
 };
 
 fn running_app() -> App {
     let mut app = sample_app();
-    app.show_run("test", RunLayout::direct_shear(4.0));
+    app.show_run("test", shear_layout_over(4.0));
     feed(&mut app, 3, 400);
     assert_eq!(app.run.status, RunStatus::Running);
     app
@@ -272,7 +272,7 @@ fn a_valid_form_starts_a_run_with_its_values() {
         Some(&ParamValue::Choice("standard".into()))
     );
     assert_eq!(app.mode, Mode::Run);
-    assert_eq!(app.run.layout, RunLayout::direct_shear(4.0));
+    assert_eq!(app.run.layout, shear_layout_over(4.0));
     assert_eq!(app.run.status, RunStatus::Preparing { paused: false });
     assert!(app.run.title.contains("1 MPa · CNS"), "{}", app.run.title);
 }

@@ -245,6 +245,8 @@ impl PastRun {
             status: RunStatus::Finished,
             notice: Some(notice),
             peak: telemetry::shear_peak(&self.history),
+            // Opened from the home list, the interface knows no layout until this one.
+            layout: Some(super::scene_form::run_layout(max_shear.unwrap_or(0.0))),
             ..Default::default()
         }
     }

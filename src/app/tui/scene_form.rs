@@ -11,8 +11,8 @@ use shearbox::labs::limits::{NumberField, Range};
 use shearbox::scene::schema::{self, Loading, Method};
 use shearbox::scene::{Quality, Scene, SpecimenSection, presets};
 use shearbox_ui::{
-    EnabledWhen, FieldKind, FieldSpec, Follows, FormSpec, OrderRule, ParamValue, ParamValues,
-    Preset, RunRequest,
+    ChartLabels, EnabledWhen, FieldKind, FieldSpec, Follows, FormSpec, OrderRule, ParamValue,
+    ParamValues, Preset, RunLayout, RunRequest,
 };
 
 const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
@@ -65,6 +65,25 @@ fn follows_quality(f: FieldSpec, value: impl Fn(Quality, Method) -> f64) -> Fiel
             values,
         }),
         ..f
+    }
+}
+
+/// The run screen of a direct shear test (docs/model.md, "Direct shear rig"): shear stress
+/// and normal displacement against shear displacement, the x axis spanning the run's
+/// maximum shear, σn as the level, the energy panel and every key.
+pub fn run_layout(max_shear_mm: f64) -> RunLayout {
+    RunLayout {
+        chart: ChartLabels::new("shear stress (MPa)", "mm"),
+        second_chart: Some(ChartLabels::new("normal displacement (mm)", "mm")),
+        x_min_span: max_shear_mm,
+        x_unit: "mm".into(),
+        y_unit: "MPa".into(),
+        peak_label: "peak τ".into(),
+        level: Some(("σn".into(), "MPa".into())),
+        energy: true,
+        single_step: true,
+        checkpoints: true,
+        export: true,
     }
 }
 

@@ -337,7 +337,7 @@ mod tests {
 
     #[test]
     fn increments_rebuild_the_whole_history_in_the_ui() {
-        let mut view = shearbox_ui::RunView::new("t", shearbox_ui::RunLayout::direct_shear(5.0));
+        let mut view = shearbox_ui::RunView::new("t", super::super::scene_form::run_layout(5.0));
         let mut history = Vec::new();
         let mut cursor = HistoryCursor::default();
         for i in 0..50 {

@@ -124,13 +124,16 @@ pub fn sample_app() -> App {
         presets: preset_groups(),
         recent_runs: recent_runs(),
         form: shear_form::default_form_spec(),
+        layout: shear_layout(),
     })
 }
 
 /// The direct shear run screen of the synthetic stream.
 pub fn shear_layout() -> RunLayout {
-    RunLayout::direct_shear(synthetic::MAX_SHEAR_DISP_MM)
+    shear_layout_over(synthetic::MAX_SHEAR_DISP_MM)
 }
+
+pub use shear_form::run_layout as shear_layout_over;
 
 pub fn key(code: KeyCode) -> KeyEvent {
     KeyEvent::new(code, KeyModifiers::NONE)

@@ -128,3 +128,23 @@ pub fn default_form_spec() -> FormSpec {
         extent_key: Some("max_shear_disp_mm".into()),
     }
 }
+
+/// The run screen the binary gives a direct shear test (`scene_form::run_layout`), its
+/// x axis spanning `max_shear_mm`. (The unit tests of `form.rs` share this file without it.)
+#[allow(dead_code)]
+pub fn run_layout(max_shear_mm: f64) -> shearbox_ui::RunLayout {
+    use shearbox_ui::{ChartLabels, RunLayout};
+    RunLayout {
+        chart: ChartLabels::new("shear stress (MPa)", "mm"),
+        second_chart: Some(ChartLabels::new("normal displacement (mm)", "mm")),
+        x_min_span: max_shear_mm,
+        x_unit: "mm".into(),
+        y_unit: "MPa".into(),
+        peak_label: "peak τ".into(),
+        level: Some(("σn".into(), "MPa".into())),
+        energy: true,
+        single_step: true,
+        checkpoints: true,
+        export: true,
+    }
+}

@@ -24,7 +24,7 @@ impl Controller {
         if let Some((test, scene)) = saved::interrupted(dir) {
             let launch = Launch::new(scene, "the run folder", dir.to_path_buf());
             self.last.title = Some(launch.title());
-            self.last.layout = Some(shearbox_ui::RunLayout::direct_shear(
+            self.last.layout = Some(crate::app::tui::scene_form::run_layout(
                 launch.scene.test.max_shear_mm,
             ));
             self.notice = Some(format!(

@@ -183,6 +183,17 @@ fn quitting_saves_an_unfinished_run_and_opening_its_folder_continues_it() {
     h.send(Command::Resume);
     h.until("the end", |t| t.status == RunStatus::Finished);
     assert_eq!(summary(&dir)["finished"], true);
+    // Opened once finished, from the home list: the interface knows no layout of its own,
+    // the past run brings the direct shear one.
+    h.send(Command::OpenRun(dir.clone()));
+    let t = h.until("the past run", |t| {
+        t.history_start == 0 && !t.history.is_empty()
+    });
+    let max_shear = tiny_scene(0.6).test.max_shear_mm;
+    assert_eq!(
+        t.layout,
+        Some(super::super::scene_form::run_layout(max_shear))
+    );
     h.quit();
     let _ = std::fs::remove_dir_all(&root);
 }
