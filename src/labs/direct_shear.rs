@@ -281,6 +281,14 @@ pub struct ShearSummary {
     /// recorded). A study runs a finished run of another revision again.
     #[serde(default)]
     pub model_revision: u32,
+    /// Steps the servo took to bring σn on before shearing (0: not consolidated yet, or a
+    /// summary of a build before it was recorded).
+    #[serde(default)]
+    pub consolidation_steps: u64,
+    /// The consolidation reached σn within 1% with the assembly in balance (false: its step
+    /// budget ran out first, which the warnings say).
+    #[serde(default)]
+    pub consolidation_settled: bool,
 }
 
 /// Above this inertial number the peak strength of a direct shear test is no longer the
@@ -654,6 +662,9 @@ impl DirectShear {
             &self.spec,
             self.consolidation_end.as_ref(),
         ));
+        if let Some(c) = &self.consolidation_end {
+            (s.consolidation_steps, s.consolidation_settled) = (c.steps, c.settled);
+        }
         s
     }
 

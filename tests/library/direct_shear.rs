@@ -323,6 +323,12 @@ fn the_platen_servo_settles_at_a_small_time_step() {
         "σn {settled} after consolidation"
     );
     while t.advance(100_000).unwrap() != Phase::Finished {}
+    // The summary keeps how the consolidation went.
+    let summary = t.summary();
+    assert_eq!(
+        (summary.consolidation_steps, summary.consolidation_settled),
+        (steps, true)
+    );
     // While the box starts shearing a flat joint, σn holds: measured within 0.05%; the
     // swing was ±60%. 2% is the servo's lag while the first contacts slip.
     for r in &t.history {
