@@ -206,8 +206,7 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
     let mut outputs = Outputs::new(scene, dir);
     outputs.pick_up(&test)?;
     let every_ckpt = scene.output.checkpoint_every_mm;
-    let mut next_ckpt =
-        shearbox::labs::direct_shear::next_checkpoint_mm(test.shear_disp_mm(), every_ckpt);
+    let mut checkpoints = shearbox::labs::direct_shear::CheckpointSchedule::new(&test, every_ckpt);
     let mut progress = Progress::new(quiet);
     let mut pace = Pace::new(test.sim.steps);
     let mut last_phase = test.phase;
@@ -242,9 +241,8 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
             );
             std::process::exit(130);
         }
-        if test.phase == Phase::Shearing && test.shear_disp_mm() >= next_ckpt {
+        if checkpoints.due(&test) {
             write_checkpoint(&test, dir)?;
-            next_ckpt += every_ckpt;
         }
         let rate = pace.rate(test.sim.steps, true);
         if progress.due(phase_changed) {

@@ -226,6 +226,38 @@ pub fn next_checkpoint_mm(u: f64, every: f64) -> f64 {
     }
 }
 
+/// When a shear test's periodic checkpoints fall due: once each time the shear passes the
+/// next multiple of `every_mm` while the box shears, however far a block of steps went
+/// past it; never for 0. The batch run, the workbench and the study runner each keep one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CheckpointSchedule {
+    every_mm: f64,
+    next_mm: f64,
+}
+
+impl CheckpointSchedule {
+    /// From where `test` stands (a resumed test's next is after its shear so far).
+    pub fn new(test: &DirectShear, every_mm: f64) -> Self {
+        CheckpointSchedule {
+            every_mm,
+            next_mm: next_checkpoint_mm(test.shear_disp_mm(), every_mm),
+        }
+    }
+
+    /// True when a checkpoint is due now; the next one is then the multiple after it.
+    pub fn due(&mut self, test: &DirectShear) -> bool {
+        self.due_at(test.phase == Phase::Shearing, test.shear_disp_mm())
+    }
+
+    fn due_at(&mut self, shearing: bool, u: f64) -> bool {
+        if !shearing || u < self.next_mm {
+            return false;
+        }
+        self.next_mm = next_checkpoint_mm(u, self.every_mm);
+        true
+    }
+}
+
 /// The share of the shear velocity `v` reached `t` seconds into the shear.
 fn ramp(t: f64, v: f64) -> f64 {
     let x = (t / ramp_duration_s(v)).clamp(0.0, 1.0);
@@ -826,6 +858,29 @@ pub fn summarise(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_checkpoint_falls_due_once_per_multiple_however_far_a_block_went() {
+        let mut c = CheckpointSchedule {
+            every_mm: 0.5,
+            next_mm: next_checkpoint_mm(0.0, 0.5),
+        };
+        // Not while consolidating, however far the (negative or zero) shear stands.
+        assert!(!c.due_at(false, 0.7));
+        assert!(!c.due_at(true, 0.49));
+        assert!(c.due_at(true, 0.5));
+        assert!(!c.due_at(true, 0.51));
+        // A block of steps that crossed two multiples writes one checkpoint, not two.
+        assert!(c.due_at(true, 1.6));
+        assert!(!c.due_at(true, 1.7));
+        assert!(c.due_at(true, 2.0));
+        // Every 0 mm: never.
+        let mut never = CheckpointSchedule {
+            every_mm: 0.0,
+            next_mm: next_checkpoint_mm(0.0, 0.0),
+        };
+        assert!(!never.due_at(true, 1e9));
+    }
 
     /// Shear covered during the ramp: ∫ v·ramp dt, by the midpoint rule.
     fn ramp_shear(v: f64) -> f64 {

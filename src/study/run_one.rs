@@ -63,7 +63,7 @@ pub(super) fn execute(
         }
     };
     let every = checkpoint_every_mm;
-    let mut next_ckpt = crate::labs::direct_shear::next_checkpoint_mm(test.shear_disp_mm(), every);
+    let mut checkpoints = crate::labs::direct_shear::CheckpointSchedule::new(&test, every);
     loop {
         let phase = match test.advance(CHUNK_STEPS) {
             Ok(p) => p,
@@ -89,9 +89,8 @@ pub(super) fn execute(
             run_files::write_checkpoint(dir, &test)?;
             return Ok(Outcome::Stopped(test.shear_disp_mm().max(0.0)));
         }
-        if phase == Phase::Shearing && test.shear_disp_mm() >= next_ckpt {
+        if checkpoints.due(&test) {
             run_files::write_checkpoint(dir, &test)?;
-            next_ckpt += every;
         }
     }
     run_files::write_results(dir, &test, &run.scene)?;

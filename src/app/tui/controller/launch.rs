@@ -39,8 +39,8 @@ impl Launch {
 
 /// A live run of a built or restored test.
 pub(super) fn live(test: DirectShear, scene: Scene, dir: PathBuf) -> Live {
-    let next_checkpoint_mm = shearbox::labs::direct_shear::next_checkpoint_mm(
-        test.shear_disp_mm(),
+    let checkpoints = shearbox::labs::direct_shear::CheckpointSchedule::new(
+        &test,
         scene.output.checkpoint_every_mm,
     );
     Live {
@@ -48,7 +48,7 @@ pub(super) fn live(test: DirectShear, scene: Scene, dir: PathBuf) -> Live {
         reporter: Reporter::new(&test),
         chunk: FIRST_CHUNK,
         failed: None,
-        next_checkpoint_mm,
+        checkpoints,
         test,
         scene,
         dir,

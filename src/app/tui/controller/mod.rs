@@ -133,8 +133,8 @@ struct Live {
     chunk: u64,
     /// Why stepping stopped, if it did.
     failed: Option<String>,
-    /// Shear displacement of the scene's next periodic checkpoint (infinite: none).
-    next_checkpoint_mm: f64,
+    /// The scene's periodic checkpoints.
+    checkpoints: shearbox::labs::direct_shear::CheckpointSchedule,
 }
 
 enum State {

@@ -130,13 +130,9 @@ impl Controller {
         }
         // The scene's periodic checkpoints, and one at the end, as a batch run writes them.
         let every = live.scene.output.checkpoint_every_mm;
-        let u = live.test.shear_disp_mm();
         let just_finished = live.test.phase == Phase::Finished && phase_before != Phase::Finished;
-        let due = live.test.phase != Phase::Consolidating && u >= live.next_checkpoint_mm;
+        let due = live.checkpoints.due(&live.test);
         if every > 0.0 && live.failed.is_none() && (due || just_finished) {
-            while live.next_checkpoint_mm <= u {
-                live.next_checkpoint_mm += every;
-            }
             if let Err(e) = write_checkpoint(&live.test, &live.dir) {
                 self.notice = Some(format!("checkpoint failed: {e:#}"));
             }
