@@ -5,11 +5,7 @@
 
 use super::common::{LabError, invalid};
 use super::lab::LabKind;
-use super::limits::{self, NumberField};
-
-const fn number(path: &'static str, label: &'static str, range: limits::Range) -> NumberField {
-    NumberField::new(path, label, range)
-}
+use super::limits::{self, NumberField, number};
 
 /// Every numeric field of a laboratory test's spec.
 pub const NUMBERS: &[NumberField] = &[

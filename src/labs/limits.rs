@@ -18,10 +18,9 @@ pub struct NumberField {
     pub range: Range,
 }
 
-impl NumberField {
-    pub const fn new(path: &'static str, label: &'static str, range: Range) -> Self {
-        NumberField { path, label, range }
-    }
+/// A field of a table of fields (`scene::schema::NUMBERS`, `labs::fields::NUMBERS`).
+pub const fn number(path: &'static str, label: &'static str, range: Range) -> NumberField {
+    NumberField { path, label, range }
 }
 
 /// An interval of allowed values with its unit; either end open or closed.

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::labs::limits::{self, Range};
+use crate::labs::limits::{self, number};
 
 pub use crate::specimens::Method;
 
@@ -44,10 +44,6 @@ impl Loading {
 }
 
 pub use crate::labs::limits::NumberField;
-
-const fn number(path: &'static str, label: &'static str, range: Range) -> NumberField {
-    NumberField::new(path, label, range)
-}
 
 /// Every numeric field of a scene, in file order.
 pub const NUMBERS: &[NumberField] = &[

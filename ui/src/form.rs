@@ -227,10 +227,11 @@ impl Form {
     }
 }
 
-// The fixture is the integration tests' (the crate has no domain form of its own).
+// The fixture is the integration tests' (the crate has no domain form or layout of its
+// own); the run view's tests use its layout too.
 #[cfg(test)]
 #[path = "../tests/common/shear_form.rs"]
-mod shear_form;
+pub(crate) mod shear_form;
 
 #[cfg(test)]
 mod tests {

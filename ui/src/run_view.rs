@@ -212,25 +212,7 @@ impl RunView {
 mod tests {
     use super::*;
 
-    /// A direct shear run screen, as the binary gives one.
-    fn shear_layout(max_shear_mm: f64) -> RunLayout {
-        RunLayout {
-            chart: crate::layout::ChartLabels::new("shear stress (MPa)", "mm"),
-            second_chart: Some(crate::layout::ChartLabels::new(
-                "normal displacement (mm)",
-                "mm",
-            )),
-            x_min_span: max_shear_mm,
-            x_unit: "mm".into(),
-            y_unit: "MPa".into(),
-            peak_label: "peak τ".into(),
-            level: Some(("σn".into(), "MPa".into())),
-            energy: true,
-            single_step: true,
-            checkpoints: true,
-            export: true,
-        }
-    }
+    use crate::form::shear_form::run_layout as shear_layout;
 
     fn point(x: f64, tau: f64) -> HistoryPoint {
         HistoryPoint {

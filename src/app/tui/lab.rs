@@ -246,6 +246,8 @@ struct LabObserver {
     events: Sender<LabEvent>,
     control: Arc<Control>,
     last_picture: Option<Instant>,
+    /// The test's folder: its checkpoint and results.
+    dir: PathBuf,
 }
 
 impl LabObserver {
@@ -279,7 +281,7 @@ impl LabObserver {
 impl LabObserver {
     /// Sends the record the test stands at; then, while the interface holds it paused,
     /// serves its frames and checkpoints. False: stop.
-    fn report(&mut self, test: &LabTest, dir: &Path) -> bool {
+    fn report(&mut self, test: &LabTest) -> bool {
         let progress = test.progress();
         let (sim, p) = (test.simulation(), &progress);
         let picture_due = self
@@ -315,7 +317,8 @@ impl LabObserver {
             if wishes.checkpoint {
                 wishes.checkpoint = false;
                 drop(wishes);
-                self.checkpoint(test, dir);
+                let written = crate::app::lab_folder::write_checkpoint(&self.dir, test);
+                self.saved(test, &written);
                 wishes = self.control.lock();
                 continue;
             }
@@ -349,15 +352,9 @@ impl LabObserver {
                 .unwrap_or_else(|e| e.into_inner());
         }
     }
-
-    /// Writes the test's checkpoint into its folder and says so.
-    fn checkpoint(&mut self, test: &LabTest, dir: &Path) {
-        let written = crate::app::lab_folder::write_checkpoint(dir, test);
-        self.saved(test, &written);
-    }
 }
 
-impl FolderRun for (&mut LabObserver, &Path) {
+impl FolderRun for LabObserver {
     fn resumed(&mut self, test: &LabTest, from: &Path) {
         let earlier = test.result().points();
         let from = format!(
@@ -366,20 +363,14 @@ impl FolderRun for (&mut LabObserver, &Path) {
             test.progress().phase,
             earlier.len()
         );
-        let _ = self.0.events.send(LabEvent::Earlier(earlier, from));
+        let _ = self.events.send(LabEvent::Earlier(earlier, from));
     }
 
     fn record(&mut self, test: &LabTest) -> bool {
-        self.0.report(test, self.1)
+        self.report(test)
     }
 
     fn saved(&mut self, test: &LabTest, written: &Result<PathBuf, String>) {
-        self.0.saved(test, written);
-    }
-}
-
-impl LabObserver {
-    fn saved(&self, test: &LabTest, written: &Result<PathBuf, String>) {
         let notice = match written {
             Ok(path) => format!(
                 "checkpoint written: {} at {} (starting the same test continues it)",
@@ -394,8 +385,9 @@ impl LabObserver {
 
 /// The lab thread: the test run in its folder (`lab_folder::run_in_folder`, as `shearbox
 /// lab` runs it), a stop leaving its checkpoint.
-fn run_lab(spec: &LabSpec, dir: &Path, obs: &mut LabObserver) -> Result<LabOutcome, String> {
-    match run_in_folder(spec, dir, &mut (obs, dir))? {
+fn run_lab(spec: &LabSpec, obs: &mut LabObserver) -> Result<LabOutcome, String> {
+    let dir = obs.dir.clone();
+    match run_in_folder(spec, &dir, obs)? {
         FolderRunEnd::Finished(outcome) => Ok(outcome),
         FolderRunEnd::Stopped {
             phase,
@@ -461,13 +453,14 @@ impl LabRun {
             events: tx.clone(),
             control: control.clone(),
             last_picture: None,
+            dir: launch.dir.clone(),
         };
-        let (spec, dir) = (launch.spec.clone(), launch.dir.clone());
+        let spec = launch.spec.clone();
         thread::Builder::new()
             .name(format!("{THREAD_PREFIX}lab"))
             .spawn(move || {
                 let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    pool.install(|| run_lab(&spec, &dir, &mut obs))
+                    pool.install(|| run_lab(&spec, &mut obs))
                 }))
                 .unwrap_or_else(|p| {
                     Err(format!("the lab panicked: {}", panic_message(p.as_ref())))

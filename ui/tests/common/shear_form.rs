@@ -130,8 +130,7 @@ pub fn default_form_spec() -> FormSpec {
 }
 
 /// The run screen the binary gives a direct shear test (`scene_form::run_layout`), its
-/// x axis spanning `max_shear_mm`. (The unit tests of `form.rs` share this file without it.)
-#[allow(dead_code)]
+/// x axis spanning `max_shear_mm`.
 pub fn run_layout(max_shear_mm: f64) -> shearbox_ui::RunLayout {
     use shearbox_ui::{ChartLabels, RunLayout};
     RunLayout {
