@@ -26,6 +26,7 @@ pub mod polyline;
 pub mod rng;
 pub mod run_folder;
 pub mod scene;
+pub mod shear_run;
 #[cfg(feature = "figures")]
 pub mod snapshot;
 pub mod specimens;

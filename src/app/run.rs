@@ -5,17 +5,18 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use shearbox::labs::cost::{self, RunCost};
-use shearbox::labs::direct_shear::{DirectShear, Phase, ShearSpec};
+use shearbox::labs::direct_shear::{DirectShear, ShearSpec};
 use shearbox::labs::limits;
 use shearbox::run_folder;
 use shearbox::scene::{Overrides, Quality, Scene};
+use shearbox::shear_run::{Advance, RunEnd, ShearRun};
 
 use super::cli::{ResumeArgs, RunArgs};
 use super::flags;
 use super::progress::{Pace, Progress};
-use super::run_outputs::{Outputs, write_results};
+use super::run_outputs::Outputs;
 
 /// A scene with the command line's overrides applied, and the lab spec it resolves to (the
 /// one check of the scene, `Scene::resolve`).
@@ -195,45 +196,43 @@ pub fn read_checkpoint(path: &Path) -> Result<DirectShear> {
     Ok(run_folder::read_checkpoint_file(path, None)?.0)
 }
 
-/// The checkpoint of the run whose scene.toml is in `dir`.
-pub fn write_checkpoint(test: &DirectShear, dir: &Path) -> Result<PathBuf> {
-    Ok(run_folder::write_checkpoint(dir, test)?)
-}
-
-/// Steps the test to the end, printing progress, writing checkpoints and frames as the
-/// scene asks, then the results.
-fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()> {
+/// Steps the test to the end (`ShearRun`: checkpoints, frames and results as the scene
+/// asks), printing progress; Ctrl-C leaves a checkpoint and the results so far.
+fn drive(test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()> {
     let mut outputs = Outputs::new(scene, dir);
     outputs.pick_up(&test)?;
-    let every_ckpt = scene.output.checkpoint_every_mm;
-    let mut checkpoints = shearbox::labs::direct_shear::CheckpointSchedule::new(&test, every_ckpt);
     let mut progress = Progress::new(quiet);
     let mut pace = Pace::new(test.sim.steps);
-    let mut last_phase = test.phase;
     // The model re-based on the built specimen (its particles and its time step).
     let cost = RunCost::with_timestep(&test.spec, test.sim.particles.len(), test.sim.dt);
-    loop {
-        let phase = match test.advance(200) {
-            Ok(p) => p,
-            Err(e) => {
-                // A NaN or a refused step: keep what was measured before it.
-                progress.finish();
-                print_figures(&write_results(&test, &mut outputs, dir)?);
-                return Err(anyhow::Error::new(e).context(format!(
-                    "the run stopped at {:.3} mm of shear (step {}); results so far are in {}",
-                    test.shear_disp_mm().max(0.0),
-                    test.sim.steps,
-                    dir.display()
-                )));
-            }
-        };
-        let phase_changed = phase != last_phase;
-        last_phase = phase;
-        outputs.observe(&test)?;
-        if shearbox::stop::requested() {
-            progress.finish();
-            let ck = write_checkpoint(&test, dir)?;
-            print_figures(&write_results(&test, &mut outputs, dir)?);
+    let every_ckpt = scene.output.checkpoint_every_mm;
+    let mut run = ShearRun::new(test, outputs, dir, every_ckpt, true);
+    let end = run.run(200, &mut |test, step| {
+        let entered = matches!(step, Advance::Going { entered: true, .. });
+        let rate = pace.rate(test.sim.steps, true);
+        if progress.due(entered) {
+            show_progress(&mut progress, test, &cost, rate);
+        }
+        !shearbox::stop::requested()
+    })?;
+    progress.finish();
+    let test = &run.test;
+    match end {
+        RunEnd::Finished(written) => {
+            print_figures(&written.map_err(anyhow::Error::msg)?);
+        }
+        RunEnd::Failed { why, written } => {
+            // A NaN or a refused step: what was measured before it is kept.
+            print_figures(&written.map_err(anyhow::Error::msg)?);
+            bail!(
+                "{why}: the run stopped at {:.3} mm of shear (step {}); results so far are in {}",
+                test.shear_disp_mm().max(0.0),
+                test.sim.steps,
+                dir.display()
+            );
+        }
+        RunEnd::Stopped(saved) => {
+            let ck = saved.map_err(anyhow::Error::msg)?;
             eprintln!(
                 "interrupted: checkpoint {} and partial results written; continue with `shearbox resume {}`",
                 ck.display(),
@@ -241,46 +240,6 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
             );
             std::process::exit(130);
         }
-        if checkpoints.due(&test) {
-            write_checkpoint(&test, dir)?;
-        }
-        let rate = pace.rate(test.sim.steps, true);
-        if progress.due(phase_changed) {
-            let done = test.progress();
-            // Each phase's own remaining steps at the rate just measured: the shear's
-            // exactly, the consolidation's by its model (`labs::cost`).
-            let eta = if rate > 0.0 {
-                cost::remaining_steps(&test, &cost) / rate
-            } else {
-                f64::NAN
-            };
-            let r = test.history.last().copied().unwrap_or_default();
-            let text = format!(
-                "{:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
-                test.phase,
-                r.shear_disp_mm,
-                r.shear_stress_mpa,
-                test.normal_stress_mpa(),
-                r.normal_disp_mm,
-                r.cracks_tensile,
-                r.cracks_shear,
-                rate,
-                if eta.is_finite() {
-                    cost::duration(eta)
-                } else {
-                    "—".into()
-                }
-            );
-            progress.update(done, &text);
-        }
-        if phase == Phase::Finished {
-            break;
-        }
-    }
-    progress.finish();
-    print_figures(&write_results(&test, &mut outputs, dir)?);
-    if every_ckpt > 0.0 {
-        write_checkpoint(&test, dir)?;
     }
     let s = test.summary();
     for w in &s.warnings {
@@ -299,6 +258,35 @@ fn drive(mut test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Resul
         dir.display()
     );
     Ok(())
+}
+
+/// The progress line: where the test stands and, at the rate just measured, each phase's
+/// own remaining steps (the shear's exactly, the consolidation's by its model,
+/// `labs::cost`).
+fn show_progress(progress: &mut Progress, test: &DirectShear, cost: &RunCost, rate: f64) {
+    let eta = if rate > 0.0 {
+        cost::remaining_steps(test, cost) / rate
+    } else {
+        f64::NAN
+    };
+    let r = test.history.last().copied().unwrap_or_default();
+    let text = format!(
+        "{:?}  shear {:.3} mm  τ {:.3} MPa  σn {:.3} MPa  dn {:+.4} mm  cracks {} T / {} S  {:.0} steps/s  ETA {}",
+        test.phase,
+        r.shear_disp_mm,
+        r.shear_stress_mpa,
+        test.normal_stress_mpa(),
+        r.normal_disp_mm,
+        r.cracks_tensile,
+        r.cracks_shear,
+        rate,
+        if eta.is_finite() {
+            cost::duration(eta)
+        } else {
+            "—".into()
+        }
+    );
+    progress.update(test.progress(), &text);
 }
 
 fn print_figures(files: &[String]) {

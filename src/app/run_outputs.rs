@@ -9,6 +9,7 @@ use shearbox::figures::{self, FigureOptions, Snapshot};
 use shearbox::labs::direct_shear::{DirectShear, Phase, next_checkpoint_mm};
 use shearbox::run_folder;
 use shearbox::scene::Scene;
+use shearbox::shear_run::ShearOutputs;
 use shearbox::snapshot::{self, FrameOptions, FrameView};
 use shearbox::vtk;
 use shearbox_render::ModelFrame;
@@ -192,6 +193,20 @@ impl Outputs {
         let whole = snapshot::shear_frame(test, &FrameOptions::default());
         written.push(figures::write_frame(dir, "whole", &whole, &self.opts)?);
         Ok(written)
+    }
+}
+
+impl ShearOutputs for Outputs {
+    fn observe(&mut self, test: &DirectShear) -> std::result::Result<(), String> {
+        Outputs::observe(self, test).map_err(|e| format!("{e:#}"))
+    }
+
+    fn write_results(
+        &mut self,
+        test: &DirectShear,
+        dir: &Path,
+    ) -> std::result::Result<Vec<String>, String> {
+        write_results(test, self, dir).map_err(|e| format!("{e:#}"))
     }
 }
 

@@ -228,7 +228,7 @@ pub fn next_checkpoint_mm(u: f64, every: f64) -> f64 {
 
 /// When a shear test's periodic checkpoints fall due: once each time the shear passes the
 /// next multiple of `every_mm` while the box shears, however far a block of steps went
-/// past it; never for 0. The batch run, the workbench and the study runner each keep one.
+/// past it; never for 0. `shear_run::ShearRun` keeps one for every driver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CheckpointSchedule {
     every_mm: f64,

@@ -1,7 +1,7 @@
 //! One run's folder, in the layout of `shearbox run --batch` (scene.toml, history.csv,
-//! cracks.csv, summary.json, checkpoint.json while it runs), every file written
-//! atomically. `summary.json` is written last and only when the run has finished, so its
-//! presence is what marks a run done; a killed run leaves at most a checkpoint.
+//! cracks.csv, summary.json, checkpoint.json while it runs), written by `shear_run`, every
+//! file atomically. `summary.json` is written last; its `"finished": true` is what marks a
+//! run done (a stopped or failed run leaves an unfinished one beside its checkpoint).
 
 use std::path::Path;
 
@@ -148,21 +148,6 @@ pub fn read_checkpoint(dir: &Path, spec: &ShearSpec) -> Result<DirectShear, Stri
         ));
     }
     Ok(test)
-}
-
-pub fn write_checkpoint(dir: &Path, test: &DirectShear) -> Result<(), StudyError> {
-    crate::run_folder::write_checkpoint(dir, test)?;
-    Ok(())
-}
-
-/// history.csv, cracks.csv, then summary.json; the checkpoint goes once they are written.
-pub fn write_results(dir: &Path, test: &DirectShear, scene: &Scene) -> Result<(), StudyError> {
-    crate::run_folder::write_shear_results(dir, test, &scene.name, scene.quality.name())?;
-    let ck = dir.join(CHECKPOINT);
-    if ck.exists() {
-        std::fs::remove_file(&ck).map_err(|e| io_error(&ck, e))?;
-    }
-    Ok(())
 }
 
 #[cfg(test)]

@@ -9,7 +9,8 @@ use super::plan::PlannedRun;
 use super::run_files;
 use super::specimens::SpecimenStore;
 use super::{StudyError, io_error};
-use crate::labs::direct_shear::{DirectShear, Phase, ShearSummary};
+use crate::labs::direct_shear::{DirectShear, ShearSummary};
+use crate::shear_run::{FolderResults, RunEnd, ShearRun};
 
 /// Steps between checks of the stop flag, the checkpoint distance and the progress.
 const CHUNK_STEPS: u64 = 500;
@@ -43,7 +44,7 @@ pub(super) fn execute(
 ) -> Result<Outcome, StudyError> {
     std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
     run_files::write_scene(dir, &run.scene)?;
-    let mut test = match run_files::read_checkpoint(dir, &run.spec) {
+    let test = match run_files::read_checkpoint(dir, &run.spec) {
         Ok(t) => {
             report(Progress::Resumed(t.shear_disp_mm()));
             t
@@ -62,37 +63,38 @@ pub(super) fn execute(
             DirectShear::mount(run.spec.clone(), specimen).map_err(|e| failed(e.to_string()))?
         }
     };
-    let every = checkpoint_every_mm;
-    let mut checkpoints = crate::labs::direct_shear::CheckpointSchedule::new(&test, every);
-    loop {
-        let phase = match test.advance(CHUNK_STEPS) {
-            Ok(p) => p,
-            Err(e) => {
-                // Keep the curve up to the failure for a look; without a summary the run
-                // stays pending and is tried again by the next call.
-                crate::output::write_csv(&dir.join(run_files::HISTORY), &test.history)?;
-                return Err(StudyError::Io {
-                    path: dir.display().to_string(),
-                    why: format!(
-                        "{e} at {:.3} mm of shear (step {}); the history so far is in history.csv",
-                        test.shear_disp_mm().max(0.0),
-                        test.sim.steps
-                    ),
-                });
-            }
-        };
+    let outputs = FolderResults {
+        scene: run.scene.name.clone(),
+        quality: run.scene.quality.name().to_string(),
+    };
+    let mut shear = ShearRun::new(test, outputs, dir, checkpoint_every_mm, false);
+    let end = shear.run(CHUNK_STEPS, &mut |test, _| {
         report(Progress::Fraction(test.progress()));
-        if phase == Phase::Finished {
-            break;
+        !stop.load(Ordering::SeqCst)
+    })?;
+    let failed = |why: String| StudyError::Io {
+        path: dir.display().to_string(),
+        why,
+    };
+    match end {
+        RunEnd::Finished(written) => {
+            written.map_err(failed)?;
+            Ok(Outcome::Finished(Box::new(shear.test.summary())))
         }
-        if stop.load(Ordering::SeqCst) {
-            run_files::write_checkpoint(dir, &test)?;
-            return Ok(Outcome::Stopped(test.shear_disp_mm().max(0.0)));
+        RunEnd::Stopped(saved) => {
+            saved.map_err(failed)?;
+            Ok(Outcome::Stopped(shear.test.shear_disp_mm().max(0.0)))
         }
-        if checkpoints.due(&test) {
-            run_files::write_checkpoint(dir, &test)?;
-        }
+        // Without a finished summary the run stays pending and is tried again by the next
+        // call; the curve up to the failure is kept for a look.
+        RunEnd::Failed { why, written } => Err(failed(format!(
+            "{why} at {:.3} mm of shear (step {}); {}",
+            shear.test.shear_disp_mm().max(0.0),
+            shear.test.sim.steps,
+            match written {
+                Ok(_) => "the history so far is in history.csv".to_string(),
+                Err(e) => format!("the history so far could not be written: {e}"),
+            }
+        ))),
     }
-    run_files::write_results(dir, &test, &run.scene)?;
-    Ok(Outcome::Finished(Box::new(test.summary())))
 }

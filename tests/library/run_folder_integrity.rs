@@ -222,3 +222,117 @@ fn the_summary_names_its_run_and_cracks_csv_always_has_its_header() {
     assert!(row.ends_with(",,"), "{row}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The driver every shear run goes through (`shear_run::ShearRun`, for the batch run, the
+/// workbench and the study): stopped by its caller it leaves a checkpoint and the results
+/// so far (an unfinished summary), continued from that checkpoint it ends with the files of
+/// a run that never stopped, to the byte; a finished run keeps its last state only when
+/// asked (a scene with checkpoints), otherwise leaves no checkpoint to be refused later.
+#[test]
+fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_stopped() {
+    use shearbox::shear_run::{Advance, FolderResults, RunEnd, ShearRun};
+    let s = scene();
+    let text = toml::to_string(&s).unwrap();
+    let outputs = || FolderResults {
+        scene: s.name.clone(),
+        quality: "draft".into(),
+    };
+    let fresh = |dir: &Path| {
+        run_folder::claim(dir, &text, false).unwrap();
+        DirectShear::prepare(s.resolve("planar-genesis").unwrap()).unwrap()
+    };
+    let summary = |dir: &Path| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join(run_folder::SUMMARY)).unwrap())
+            .unwrap()
+    };
+
+    let straight = temp_dir("driver-straight");
+    let mut run = ShearRun::new(fresh(&straight), outputs(), &straight, 0.02, true);
+    let mut blocks = 0;
+    let end = run.run(150, &mut |_, _| {
+        blocks += 1;
+        true
+    });
+    assert!(matches!(end, Ok(RunEnd::Finished(Ok(_)))), "{end:?}");
+    assert!(
+        blocks > 10,
+        "the driver's callback sees every block ({blocks})"
+    );
+    assert_eq!(summary(&straight)["finished"], true);
+    let (last, _) = run_folder::read_checkpoint_file(&straight.join(run_folder::CHECKPOINT), None)
+        .expect("a scene with checkpoints keeps the last state");
+    assert_eq!(last.phase, Phase::Finished);
+
+    let cut = temp_dir("driver-cut");
+    let mut run = ShearRun::new(fresh(&cut), outputs(), &cut, 0.02, false);
+    let end = run.run(150, &mut |t, _| t.shear_disp_mm() < 0.02);
+    let Ok(RunEnd::Stopped(Ok(_))) = end else {
+        panic!("{end:?}")
+    };
+    assert_eq!(
+        summary(&cut)["finished"],
+        false,
+        "a stopped run is not finished"
+    );
+    let (resumed, _) = run_folder::read_checkpoint(&cut).unwrap();
+    assert!(resumed.shear_disp_mm() >= 0.02);
+    let mut run = ShearRun::new(resumed, outputs(), &cut, 0.02, false);
+    assert!(matches!(
+        run.run(150, &mut |_, _| true),
+        Ok(RunEnd::Finished(Ok(_)))
+    ));
+    assert!(
+        !cut.join(run_folder::CHECKPOINT).exists(),
+        "a run that keeps no last state leaves no checkpoint"
+    );
+    for f in [run_folder::HISTORY, run_folder::CRACKS] {
+        let read = |d: &Path| std::fs::read(d.join(f)).unwrap();
+        assert!(
+            read(&straight) == read(&cut),
+            "{f} differs after the resume"
+        );
+    }
+
+    // An output that cannot be written fails the run like a refused step: the results so
+    // far are kept, unfinished, and the run is not stepped again.
+    struct FailsWhileShearing(FolderResults);
+    impl shearbox::shear_run::ShearOutputs for FailsWhileShearing {
+        fn observe(&mut self, test: &DirectShear) -> Result<(), String> {
+            match test.phase {
+                Phase::Shearing => Err("the disk is full".into()),
+                _ => Ok(()),
+            }
+        }
+        fn write_results(&mut self, test: &DirectShear, dir: &Path) -> Result<Vec<String>, String> {
+            self.0.write_results(test, dir)
+        }
+    }
+    let failing = temp_dir("driver-failing");
+    let mut run = ShearRun::new(
+        fresh(&failing),
+        FailsWhileShearing(outputs()),
+        &failing,
+        0.0,
+        false,
+    );
+    let end = run.run(150, &mut |_, _| true);
+    let Ok(RunEnd::Failed {
+        why,
+        written: Ok(_),
+    }) = end
+    else {
+        panic!("{end:?}")
+    };
+    assert_eq!(why, "the disk is full");
+    assert!(run.failed());
+    assert_eq!(summary(&failing)["finished"], false);
+    let steps = run.test.sim.steps;
+    assert!(matches!(run.advance(150), Ok(Advance::Going { .. })));
+    assert_eq!(
+        run.test.sim.steps, steps,
+        "a failed run is not stepped again"
+    );
+    for d in [straight, cut, failing] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
+}

@@ -2,30 +2,10 @@
 //! saved as batch saves it on Ctrl-C (a checkpoint and the results so far), and its folder,
 //! opened again from the home screen, continues from that checkpoint.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use shearbox::labs::direct_shear::{DirectShear, Phase};
+use shearbox::labs::direct_shear::DirectShear;
 use shearbox::scene::Scene;
-
-use crate::app::run::write_checkpoint;
-use crate::app::run_outputs::{Outputs, write_results};
-
-/// Writes the checkpoint and the results so far of an unfinished test; `None` when there
-/// is nothing to save (finished already).
-pub fn save_unfinished(
-    test: &DirectShear,
-    outputs: &mut Outputs,
-    dir: &Path,
-) -> Option<Result<PathBuf, String>> {
-    if test.phase == Phase::Finished {
-        return None;
-    }
-    Some((|| {
-        let path = write_checkpoint(test, dir).map_err(|e| format!("{e:#}"))?;
-        write_results(test, outputs, dir).map_err(|e| format!("{e:#}"))?;
-        Ok(path)
-    })())
-}
 
 /// The interrupted run in `dir`, if it is one: a checkpoint that belongs to the folder's
 /// scene and is newer than its results (`run_folder::read_checkpoint` refuses anything

@@ -32,9 +32,9 @@ impl Controller {
     pub(super) fn export(&mut self) {
         let (dir, history, frame, title) = match &self.state {
             State::Live(l) => (
-                l.dir.clone(),
-                l.test.history.clone(),
-                Some(frame_of(&l.test)),
+                l.run.dir().to_path_buf(),
+                l.run.test.history.clone(),
+                Some(frame_of(&l.run.test)),
                 figure_title(&l.scene),
             ),
             State::Past(p) => (

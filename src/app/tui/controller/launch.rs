@@ -39,19 +39,13 @@ impl Launch {
 
 /// A live run of a built or restored test.
 pub(super) fn live(test: DirectShear, scene: Scene, dir: PathBuf) -> Live {
-    let checkpoints = shearbox::labs::direct_shear::CheckpointSchedule::new(
-        &test,
-        scene.output.checkpoint_every_mm,
-    );
+    let outputs = Outputs::new(&scene, &dir);
     Live {
-        outputs: Outputs::new(&scene, &dir),
         reporter: Reporter::new(&test),
         chunk: FIRST_CHUNK,
         failed: None,
-        checkpoints,
-        test,
+        run: ShearRun::new(test, outputs, &dir, scene.output.checkpoint_every_mm, true),
         scene,
-        dir,
     }
 }
 

@@ -25,6 +25,7 @@ use rayon::ThreadPool;
 use shearbox::figures::{FigureOptions, Snapshot, shear_label, write_frame};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
 use shearbox::scene::Scene;
+use shearbox::shear_run::{Advance, ShearRun};
 use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
 use shearbox_render::ModelFrame;
 use shearbox_ui::{Command, RunStatus, Telemetry};
@@ -38,8 +39,7 @@ use super::saved;
 use super::scene_form::scene_from_request;
 use super::telemetry::Reporter;
 use super::threads::{THREAD_PREFIX, panic_message};
-use crate::app::run::write_checkpoint;
-use crate::app::run_outputs::{Outputs, write_results};
+use crate::app::run_outputs::Outputs;
 use shearbox::labs::lab::LabKind;
 
 mod exports;
@@ -125,16 +125,13 @@ struct Preparing {
 }
 
 struct Live {
-    test: DirectShear,
+    /// The test in its folder, stepped as a batch run steps it (`shearbox::shear_run`).
+    run: ShearRun<Outputs>,
     scene: Scene,
-    dir: PathBuf,
-    outputs: Outputs,
     reporter: Reporter,
     chunk: u64,
     /// Why stepping stopped, if it did.
     failed: Option<String>,
-    /// The scene's periodic checkpoints.
-    checkpoints: shearbox::labs::direct_shear::CheckpointSchedule,
 }
 
 enum State {
@@ -230,7 +227,7 @@ impl Controller {
             State::Live(l) => {
                 (!self.paused || self.until.is_some())
                     && l.failed.is_none()
-                    && l.test.phase != Phase::Finished
+                    && l.run.test.phase != Phase::Finished
             }
             _ => false,
         }
@@ -307,9 +304,9 @@ impl Controller {
             Command::Steps(n) => self.step_paused(n),
             Command::StepRecord => match &self.state {
                 State::Live(l)
-                    if self.paused && l.failed.is_none() && l.test.phase != Phase::Finished =>
+                    if self.paused && l.failed.is_none() && l.run.test.phase != Phase::Finished =>
                 {
-                    self.until = Some(StepTarget::Record(l.test.history.len() + 1));
+                    self.until = Some(StepTarget::Record(l.run.test.history.len() + 1));
                 }
                 State::Live(_) => {
                     self.notice =

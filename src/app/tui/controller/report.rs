@@ -17,7 +17,7 @@ impl Controller {
             },
             State::Lab(l) => l.status(self.paused),
             State::PastLab => RunStatus::Finished,
-            State::Live(l) => match (&l.failed, l.test.phase) {
+            State::Live(l) => match (&l.failed, l.run.test.phase) {
                 (Some(why), _) => RunStatus::Failed(why.clone()),
                 (None, Phase::Finished) => RunStatus::Finished,
                 _ => paused_or_running,
@@ -50,7 +50,7 @@ impl Controller {
                 )),
                 ..Default::default()
             },
-            State::Live(l) => l.reporter.report(&l.test, status, picture_now),
+            State::Live(l) => l.reporter.report(&l.run.test, status, picture_now),
             State::Lab(l) => {
                 let mut t = l.report(status);
                 if l.preparing() {

@@ -12,8 +12,8 @@ impl Controller {
     /// quitting never loses it: the home screen continues it.
     pub(super) fn save_on_quit(&mut self) {
         match &mut self.state {
-            State::Live(l) if l.failed.is_none() => {
-                let _ = saved::save_unfinished(&l.test, &mut l.outputs, &l.dir);
+            State::Live(l) if l.failed.is_none() && l.run.test.phase != Phase::Finished => {
+                let _ = l.run.save_unfinished();
             }
             // A laboratory test leaves its checkpoint at its next record (at once when
             // paused); its sample, still being made, has nothing to save yet.
@@ -33,7 +33,7 @@ impl Controller {
         // towards a step count, exactly the steps left.
         let chunk = match self.until {
             Some(StepTarget::Record(_)) => live.chunk.min(200),
-            Some(StepTarget::Step(n)) => live.chunk.min(n.saturating_sub(live.test.sim.steps)),
+            Some(StepTarget::Step(n)) => live.chunk.min(n.saturating_sub(live.run.test.sim.steps)),
             None => live.chunk,
         };
         let steps = self.step_live(chunk);
@@ -41,12 +41,12 @@ impl Controller {
             return;
         };
         let reached = match self.until {
-            Some(StepTarget::Record(n)) => live.test.history.len() >= n,
-            Some(StepTarget::Step(n)) => live.test.sim.steps >= n,
+            Some(StepTarget::Record(n)) => live.run.test.history.len() >= n,
+            Some(StepTarget::Step(n)) => live.run.test.sim.steps >= n,
             None => false,
         };
         if self.until.is_some()
-            && (reached || live.failed.is_some() || live.test.phase == Phase::Finished)
+            && (reached || live.failed.is_some() || live.run.test.phase == Phase::Finished)
         {
             self.until = None;
             self.picture_now = true;
@@ -62,48 +62,50 @@ impl Controller {
         }
     }
 
-    /// Advances the live test by at most `max_steps`, noting phase changes; returns the
-    /// steps done and the time they took.
+    /// Advances the live test by at most `max_steps` (`ShearRun::advance`: its outputs,
+    /// checkpoints and results as a batch run writes them), saying what happened; returns
+    /// the steps done and the time they took.
     pub(super) fn step_live(&mut self, max_steps: u64) -> Option<(u64, Duration)> {
         let State::Live(live) = &mut self.state else {
             return None;
         };
-        let (before, phase_before) = (live.test.sim.steps, live.test.phase);
+        let before = live.run.test.sim.steps;
         let t0 = Instant::now();
-        let test = &mut live.test;
-        let result = self.pool.install(|| test.advance(max_steps));
+        let run = &mut live.run;
+        let result = self.pool.install(|| run.advance(max_steps));
         let spent = t0.elapsed();
-        let result = result.map_err(|e| e.to_string()).and_then(|phase| {
-            live.outputs
-                .observe(&live.test)
-                .map(|()| phase)
-                .map_err(|e| format!("{e:#}"))
-        });
+        let test = &live.run.test;
+        let dir = live.run.dir();
         match result {
-            Err(why) => {
-                let written = write_results(&live.test, &mut live.outputs, &live.dir);
+            Err(e) => {
+                // Only a periodic checkpoint failed: the run goes on, the user is told.
+                self.notice = Some(format!("checkpoint failed: {e}"));
+            }
+            Ok(Advance::Failed { why, written }) => {
                 self.notice = Some(match written {
-                    Ok(_) => format!("partial results written to {}", live.dir.display()),
-                    Err(e) => format!("the partial results could not be written: {e:#}"),
+                    Ok(_) => format!("partial results written to {}", dir.display()),
+                    Err(e) => format!("the partial results could not be written: {e}"),
                 });
                 live.failed = Some(why);
                 self.dirty = true;
                 self.picture_now = true;
             }
-            Ok(Phase::Shearing) if phase_before == Phase::Consolidating => {
-                let s = &live.test.spec;
+            Ok(Advance::Going {
+                phase: Phase::Shearing,
+                entered: true,
+            }) => {
+                let s = &test.spec;
                 self.notice = Some(format!(
                     "consolidated at σn = {:.3} MPa (step {}); shearing at {} m/s to {} mm",
-                    live.test.normal_stress_mpa(),
-                    live.test.sim.steps,
+                    test.normal_stress_mpa(),
+                    test.sim.steps,
                     s.shear_velocity_m_s,
                     s.max_shear_mm
                 ));
                 self.picture_now = true;
             }
-            Ok(Phase::Finished) if phase_before != Phase::Finished => {
-                let written = write_results(&live.test, &mut live.outputs, &live.dir);
-                let s = live.test.summary();
+            Ok(Advance::Finished(written)) => {
+                let s = test.summary();
                 // A warning leads: it says what the numbers cannot be trusted for.
                 let warned = match s.warnings.as_slice() {
                     [] => String::new(),
@@ -119,37 +121,28 @@ impl Controller {
                         s.shear_disp_at_peak_mm,
                         s.cracks_tensile,
                         s.cracks_shear,
-                        live.dir.display()
+                        dir.display()
                     ),
-                    Err(e) => format!("finished, but the results could not be written: {e:#}"),
+                    Err(e) => format!("finished, but the results could not be written: {e}"),
                 });
                 self.dirty = true;
                 self.picture_now = true;
             }
-            Ok(_) => {}
+            Ok(Advance::Going { .. }) => {}
         }
-        // The scene's periodic checkpoints, and one at the end, as a batch run writes them.
-        let every = live.scene.output.checkpoint_every_mm;
-        let just_finished = live.test.phase == Phase::Finished && phase_before != Phase::Finished;
-        let due = live.checkpoints.due(&live.test);
-        if every > 0.0 && live.failed.is_none() && (due || just_finished) {
-            if let Err(e) = write_checkpoint(&live.test, &live.dir) {
-                self.notice = Some(format!("checkpoint failed: {e:#}"));
-            }
-        }
-        Some((live.test.sim.steps - before, spent))
+        Some((live.run.test.sim.steps - before, spent))
     }
 
     /// `n` steps of a paused shear test: one at once, more in chunks like a running test
     /// (commands and telemetry keep flowing), then paused again.
     pub(super) fn step_paused(&mut self, n: u64) {
         match &self.state {
-            State::Live(l) if l.failed.is_none() && l.test.phase != Phase::Finished => {
+            State::Live(l) if l.failed.is_none() && l.run.test.phase != Phase::Finished => {
                 if !self.paused {
                     self.notice = Some("single step works when paused (space)".into());
                 } else {
                     // The loop steps to the target and refreshes the picture there.
-                    self.until = Some(StepTarget::Step(l.test.sim.steps + n.max(1)));
+                    self.until = Some(StepTarget::Step(l.run.test.sim.steps + n.max(1)));
                 }
             }
             State::Preparing(_) => {
@@ -165,11 +158,11 @@ impl Controller {
 
     pub(super) fn checkpoint(&mut self) {
         self.notice = Some(match &self.state {
-            State::Live(l) => match write_checkpoint(&l.test, &l.dir) {
+            State::Live(l) => match l.run.checkpoint() {
                 Ok(path) => format!(
                     "checkpoint written: {} (continue with `shearbox resume {}`)",
                     path.display(),
-                    l.dir.display()
+                    l.run.dir().display()
                 ),
                 Err(e) => format!("checkpoint failed: {e:#}"),
             },
