@@ -6,7 +6,9 @@ use rayon::prelude::*;
 
 use crate::laws::{self, Breakage, JointRule, PairKinematics, SmoothJointProps};
 use crate::state::contacts::SideEntry;
-use crate::state::{BondSet, ContactSet, Law, ParticleSet, WallContact, WallSet};
+use crate::state::{
+    BondSet, Contact, ContactSet, Law, ParallelBond, ParticleSet, WallContact, WallSet,
+};
 
 /// What a pair contributes to its two particles.
 #[derive(Clone, Copy, Debug, Default)]
@@ -91,53 +93,62 @@ pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs
     let chunk = super::parallel::chunk();
     let props = &cs.pair_props;
     let p = inp.p;
-    let parts: Vec<ChunkSums> = cs
-        .contacts
-        .par_chunks_mut(chunk)
-        .zip(out.par_chunks_mut(chunk))
-        .with_min_len(super::parallel::min_chunks_per_task())
-        .enumerate()
-        .map(|(ci, (cc, oo))| {
-            let mut sums = ChunkSums::default();
-            for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
-                *o = PairOut::default();
-                let (i, j) = (c.i as usize, c.j as usize);
-                match c.law {
-                    Law::SmoothJoint | Law::ContactBond => continue,
-                    Law::Open | Law::Linear => {}
-                }
-                if apart(p, i, j) {
-                    if c.law != Law::Open {
-                        c.law = Law::Open;
-                        c.fs = 0.0;
-                    }
-                    continue;
-                }
-                let kin = kinematics(p, i, j, inp.dt);
-                if c.law == Law::Open {
-                    if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
-                        sums.new_joints.push((ci * chunk + k) as u32);
-                        continue;
-                    }
-                    c.law = Law::Linear;
+    let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
+        let mut sums = ChunkSums::default();
+        for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
+            *o = PairOut::default();
+            let (i, j) = (c.i as usize, c.j as usize);
+            match c.law {
+                Law::SmoothJoint | Law::ContactBond => continue,
+                Law::Open | Law::Linear => {}
+            }
+            if apart(p, i, j) {
+                if c.law != Law::Open {
+                    c.law = Law::Open;
                     c.fs = 0.0;
                 }
-                let pp = &props[c.class as usize];
-                let r = laws::linear::force(pp.kn, pp.ks, pp.friction, &kin, &mut c.fs);
-                if inp.energy {
-                    sums.strain += laws::linear::strain_energy(pp.kn, pp.ks, kin.overlap, c.fs);
-                }
-                sums.touching += 1;
-                sums.dissipated += r.dissipated;
-                *o = PairOut {
-                    f: r.f,
-                    mi: r.mi,
-                    mj: r.mj,
-                };
+                continue;
             }
-            sums
-        })
-        .collect();
+            let kin = kinematics(p, i, j, inp.dt);
+            if c.law == Law::Open {
+                if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
+                    sums.new_joints.push((ci * chunk + k) as u32);
+                    continue;
+                }
+                c.law = Law::Linear;
+                c.fs = 0.0;
+            }
+            let pp = &props[c.class as usize];
+            let r = laws::linear::force(pp.kn, pp.ks, pp.friction, &kin, &mut c.fs);
+            if inp.energy {
+                sums.strain += laws::linear::strain_energy(pp.kn, pp.ks, kin.overlap, c.fs);
+            }
+            sums.touching += 1;
+            sums.dissipated += r.dissipated;
+            *o = PairOut {
+                f: r.f,
+                mi: r.mi,
+                mj: r.mj,
+            };
+        }
+        sums
+    };
+    let parts: Vec<ChunkSums> = if super::parallel::serial(cs.contacts.len()) {
+        cs.contacts
+            .chunks_mut(chunk)
+            .zip(out.chunks_mut(chunk))
+            .enumerate()
+            .map(work)
+            .collect()
+    } else {
+        cs.contacts
+            .par_chunks_mut(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .with_min_len(super::parallel::min_chunks_per_task())
+            .enumerate()
+            .map(work)
+            .collect()
+    };
     sum_in_order(parts)
 }
 
@@ -310,36 +321,45 @@ pub fn bonds(
 ) -> ChunkSums {
     out.resize(bs.len(), PairOut::default());
     let chunk = super::parallel::chunk();
-    let parts: Vec<ChunkSums> = bs
-        .bonds
-        .par_chunks_mut(chunk)
-        .zip(out.par_chunks_mut(chunk))
-        .with_min_len(super::parallel::min_chunks_per_task())
-        .enumerate()
-        .map(|(c, (bb, oo))| {
-            let mut sums = ChunkSums::default();
-            for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
-                *o = PairOut::default();
-                if b.broken {
-                    continue;
-                }
-                let kin = kinematics(p, b.i as usize, b.j as usize, dt);
-                let r = laws::parallel_bond::force(b, &kin);
-                if r.event != Breakage::None {
-                    sums.dissipated += r.dissipated;
-                    sums.events.push(((c * chunk + k) as u32, r.event));
-                } else if energy {
-                    sums.strain += laws::parallel_bond::strain_energy(b);
-                }
-                *o = PairOut {
-                    f: r.f,
-                    mi: r.mi,
-                    mj: r.mj,
-                };
+    let work = |(c, (bb, oo)): (usize, (&mut [ParallelBond], &mut [PairOut]))| {
+        let mut sums = ChunkSums::default();
+        for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
+            *o = PairOut::default();
+            if b.broken {
+                continue;
             }
-            sums
-        })
-        .collect();
+            let kin = kinematics(p, b.i as usize, b.j as usize, dt);
+            let r = laws::parallel_bond::force(b, &kin);
+            if r.event != Breakage::None {
+                sums.dissipated += r.dissipated;
+                sums.events.push(((c * chunk + k) as u32, r.event));
+            } else if energy {
+                sums.strain += laws::parallel_bond::strain_energy(b);
+            }
+            *o = PairOut {
+                f: r.f,
+                mi: r.mi,
+                mj: r.mj,
+            };
+        }
+        sums
+    };
+    let parts: Vec<ChunkSums> = if super::parallel::serial(bs.bonds.len()) {
+        bs.bonds
+            .chunks_mut(chunk)
+            .zip(out.chunks_mut(chunk))
+            .enumerate()
+            .map(work)
+            .collect()
+    } else {
+        bs.bonds
+            .par_chunks_mut(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .with_min_len(super::parallel::min_chunks_per_task())
+            .enumerate()
+            .map(work)
+            .collect()
+    };
     sum_in_order(parts)
 }
 

@@ -15,37 +15,39 @@ const CHUNK: usize = 1024;
 /// Pairs (i < j) closer than R_i + R_j + skin, sorted by key.
 pub fn ball_pairs(grid: &CellGrid, p: &ParticleSet, skin: f64) -> Vec<(u32, u32)> {
     let n = p.len();
-    let chunks: Vec<Vec<(u32, u32)>> = (0..n.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut out = Vec::new();
-            let mut local: Vec<u32> = Vec::new();
-            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                let pi = p.pos[i];
-                let ri = p.radius[i];
-                let (cx, cy) = grid.coords(pi);
-                local.clear();
-                for y in cy.saturating_sub(1)..=(cy + 1).min(grid.ny - 1) {
-                    for x in cx.saturating_sub(1)..=(cx + 1).min(grid.nx - 1) {
-                        for &j in grid.cell(x, y) {
-                            if j as usize <= i {
-                                continue;
-                            }
-                            let pj = p.pos[j as usize];
-                            let reach = ri + p.radius[j as usize] + skin;
-                            let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
-                            if dx * dx + dy * dy < reach * reach {
-                                local.push(j);
-                            }
+    let work = |c: usize| {
+        let mut out = Vec::new();
+        let mut local: Vec<u32> = Vec::new();
+        for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+            let pi = p.pos[i];
+            let ri = p.radius[i];
+            let (cx, cy) = grid.coords(pi);
+            local.clear();
+            for y in cy.saturating_sub(1)..=(cy + 1).min(grid.ny - 1) {
+                for x in cx.saturating_sub(1)..=(cx + 1).min(grid.nx - 1) {
+                    for &j in grid.cell(x, y) {
+                        if j as usize <= i {
+                            continue;
+                        }
+                        let pj = p.pos[j as usize];
+                        let reach = ri + p.radius[j as usize] + skin;
+                        let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
+                        if dx * dx + dy * dy < reach * reach {
+                            local.push(j);
                         }
                     }
                 }
-                local.sort_unstable();
-                out.extend(local.iter().map(|&j| (i as u32, j)));
             }
-            out
-        })
-        .collect();
+            local.sort_unstable();
+            out.extend(local.iter().map(|&j| (i as u32, j)));
+        }
+        out
+    };
+    let chunks: Vec<Vec<(u32, u32)>> = if super::parallel::serial(n) {
+        (0..n.div_ceil(CHUNK)).map(work).collect()
+    } else {
+        (0..n.div_ceil(CHUNK)).into_par_iter().map(work).collect()
+    };
     chunks.concat()
 }
 

@@ -1,12 +1,18 @@
-//! How finely the parallel stages split their work. Forces and positions do not depend on
-//! it at all (each particle gathers its terms in pair order); the energy ledger's sums are
-//! added per chunk, so their last bits depend on the chunk size, never on the thread
-//! count. Tests shrink the chunks so that even a small model really runs on two threads.
+//! How finely the parallel stages split their work, and when they do not split at all.
+//! Forces and positions do not depend on it (each particle gathers its terms in pair
+//! order); the energy ledger's sums are added per chunk, in chunk order, so their last bits
+//! depend on the chunk size, never on the thread count or on whether the chunks ran in
+//! parallel. Tests shrink the chunks so that even a small model really runs on two threads.
+//!
+//! The sizes were measured (`cargo run --release --example thread_scaling -- 5000 2048:4
+//! 512:2 …`, docs/build.md "Two threads"): 512 items a chunk, two chunks a task at least,
+//! give the README's draft job 2.0× on two threads and dense packings of 4 000–40 000 disks
+//! 1.8–1.9×; the earlier 2048 × 4 ran anything under 8 192 items on one thread.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-static CHUNK: AtomicUsize = AtomicUsize::new(2048);
-static MIN_CHUNKS_PER_TASK: AtomicUsize = AtomicUsize::new(4);
+static CHUNK: AtomicUsize = AtomicUsize::new(512);
+static MIN_CHUNKS_PER_TASK: AtomicUsize = AtomicUsize::new(2);
 
 /// Items (pairs, particles) per chunk.
 #[inline]
@@ -25,4 +31,19 @@ pub fn min_chunks_per_task() -> usize {
 pub fn set_granularity(chunk: usize, min_chunks_per_task: usize) {
     CHUNK.store(chunk.max(1), Ordering::Relaxed);
     MIN_CHUNKS_PER_TASK.store(min_chunks_per_task.max(1), Ordering::Relaxed);
+}
+
+/// Whether a stage over `items` runs on the calling thread as a plain loop (the same
+/// chunks, in order, so the same numbers): a stage too small to split, a one-thread pool,
+/// or a caller outside any pool. Rayon hands a parallel loop called from outside its pools
+/// to the global pool even when it will not split, which costs a wake-up and a sleep at
+/// every stage of every step, and callers on several threads (a test harness, a script's
+/// own threads) then queue behind each other on the same workers. The binary and the study
+/// runner step inside their pools; a library user who wants two threads does the same
+/// (`ThreadPool::install`).
+#[inline]
+pub fn serial(items: usize) -> bool {
+    items <= chunk() * min_chunks_per_task()
+        || rayon::current_thread_index().is_none()
+        || rayon::current_num_threads() <= 1
 }
