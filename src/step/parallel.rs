@@ -5,9 +5,9 @@
 //! parallel. Tests shrink the chunks so that even a small model really runs on two threads.
 //!
 //! The sizes were measured (`cargo run --release --example thread_scaling -- 5000 2048:4
-//! 512:2 …`, docs/build.md "Two threads"): 512 items a chunk, two chunks a task at least,
-//! give the README's draft job 2.0× on two threads and dense packings of 4 000–40 000 disks
-//! 1.8–1.9×; the earlier 2048 × 4 ran anything under 8 192 items on one thread.
+//! 512:2 …`, the README's "Speed"): 512 items a chunk, two chunks a task at least,
+//! give the README's draft job 1.7–2.0× on two threads and dense packings of 4 000–40 000 disks
+//! 1.5–1.95×; the earlier 2048 × 4 ran anything under 8 192 items on one thread.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
