@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
-# The long draft studies of the current model revision, in turn, into the repository
-# (docs/studies/revision-1/NAME-draft): a session's machine does not outlive it, so the
-# finished run folders are committed as they land and the next session's same command
-# skips them (docs/studies/long-runs.md). Usage: scripts/long_runs.sh [BINARY]
+# The long runs of the current model revision, in turn, into the repository
+# (docs/studies/revision-1/): a session's machine does not outlive it, so the finished
+# run folders are committed as they land and the next session's same command skips them
+# (docs/studies/long-runs.md). Usage: scripts/long_runs.sh [BINARY]
 # Run it in the background, below everything else:
 #   setsid nohup nice -n 19 scripts/long_runs.sh /path/to/shearbox > long_runs.out 2>&1 &
+# then lower its autogroup too: for p in $(pgrep -f shearbox); do echo 19 > /proc/$p/autogroup; done
 set -uo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-target/release/shearbox}
+out=docs/studies/revision-1
+# The draft studies behind the README's tables.
 for name in sawtooth planar bond-removal smooth-joint; do
-    "$bin" study "$name" --quality draft --out "docs/studies/revision-1/$name-draft" || exit $?
+    "$bin" study "$name" --quality draft --out "$out/$name-draft" || exit $?
 done
+# The smooth joint calibrated at the study's particle size (issue 12), from the draft
+# calibration's values; each planar test is a run folder under the work folder, its
+# finished ones kept in the repository.
+cal=$out/calibration-standard
+"$bin" calibrate-joint --quality standard --normal-velocity 0.05 \
+    --start-normal-stiffness 79.157 --start-shear-stiffness 40.6277 --start-friction 0.8063 \
+    --work "$cal/work" --out "$cal/smooth-joint-standard.toml" || exit $?
