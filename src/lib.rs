@@ -15,8 +15,10 @@ pub mod checkpoint;
 pub mod criteria;
 #[cfg(feature = "figures")]
 pub mod figures;
+pub mod folder_run;
 pub mod genesis;
 pub mod joints;
+pub mod lab_folder;
 pub mod labs;
 pub mod laws;
 pub mod material;
@@ -26,7 +28,6 @@ pub mod polyline;
 pub mod rng;
 pub mod run_folder;
 pub mod scene;
-pub mod shear_run;
 #[cfg(feature = "figures")]
 pub mod snapshot;
 pub mod specimens;

@@ -79,8 +79,8 @@ pub fn run(args: LabArgs) -> Result<()> {
             })
         }
     };
+    // The folder (spec, curve, summary) is written as the test ends.
     let outcome = run_resumable(&spec, &args.out, &mut obs)?;
-    super::lab_folder::write(&args.out, &spec, &outcome)?;
     match &outcome {
         LabOutcome::Uniaxial(r) => outln!(
             "UCS {:.2} MPa, E {:.3} GPa, ν {:.3}; cracks {} tensile, {} shear; {} particles, {:.0} s",
@@ -122,10 +122,10 @@ fn run_resumable(
     dir: &std::path::Path,
     obs: &mut dyn shearbox::labs::Observer,
 ) -> Result<LabOutcome> {
-    use super::lab_folder::{FolderRun, FolderRunEnd, run_in_folder};
+    use super::lab_folder::{FolderRunEnd, LabHooks, run_in_folder};
     use shearbox::labs::lab::{Lab, LabTest};
     struct Batch<'a>(&'a mut dyn shearbox::labs::Observer);
-    impl FolderRun for Batch<'_> {
+    impl LabHooks for Batch<'_> {
         fn resumed(&mut self, _: &LabTest, from: &std::path::Path) {
             eprintln!("continuing from {}", from.display());
         }

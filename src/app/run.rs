@@ -6,12 +6,12 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
+use shearbox::folder_run::{Advance, Checkpoints, FolderRun, RunEnd};
 use shearbox::labs::cost::{self, RunCost};
 use shearbox::labs::direct_shear::{DirectShear, ShearSpec};
 use shearbox::labs::limits;
 use shearbox::run_folder;
 use shearbox::scene::{Overrides, Quality, Scene};
-use shearbox::shear_run::{Advance, RunEnd, ShearRun};
 
 use super::cli::{ResumeArgs, RunArgs};
 use super::flags;
@@ -206,15 +206,25 @@ fn drive(test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()
     // The model re-based on the built specimen (its particles and its time step).
     let cost = RunCost::with_timestep(&test.spec, test.sim.particles.len(), test.sim.dt);
     let every_ckpt = scene.output.checkpoint_every_mm;
-    let mut run = ShearRun::new(test, outputs, dir, every_ckpt, true);
+    let mut run = FolderRun::new(test, outputs, dir, Checkpoints::by_shear(every_ckpt, true));
+    let mut unsaved = None;
     let end = run.run(200, &mut |test, step| {
         let entered = matches!(step, Advance::Going { entered: true, .. });
+        // A run that cannot save its state should not go on as if it could.
+        if let Advance::Going {
+            saved: Some(Err(why)),
+            ..
+        } = step
+        {
+            unsaved = Some(why.clone());
+            return false;
+        }
         let rate = pace.rate(test.sim.steps, true);
         if progress.due(entered) {
             show_progress(&mut progress, test, &cost, rate);
         }
         !shearbox::stop::requested()
-    })?;
+    });
     progress.finish();
     let test = &run.test;
     match end {
@@ -232,6 +242,12 @@ fn drive(test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()
             );
         }
         RunEnd::Stopped(saved) => {
+            if let Some(why) = unsaved {
+                bail!(
+                    "the periodic checkpoint could not be written ({why}); the run stopped at {:.3} mm of shear",
+                    test.shear_disp_mm().max(0.0)
+                );
+            }
             let ck = saved.map_err(anyhow::Error::msg)?;
             eprintln!(
                 "interrupted: checkpoint {} and partial results written; continue with `shearbox resume {}`",

@@ -6,10 +6,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use shearbox::figures::{self, FigureOptions, Snapshot};
+use shearbox::folder_run::FolderOutputs;
 use shearbox::labs::direct_shear::{DirectShear, Phase, next_checkpoint_mm};
 use shearbox::run_folder;
 use shearbox::scene::Scene;
-use shearbox::shear_run::ShearOutputs;
 use shearbox::snapshot::{self, FrameOptions, FrameView};
 use shearbox::vtk;
 use shearbox_render::ModelFrame;
@@ -196,7 +196,7 @@ impl Outputs {
     }
 }
 
-impl ShearOutputs for Outputs {
+impl FolderOutputs<DirectShear> for Outputs {
     fn observe(&mut self, test: &DirectShear) -> std::result::Result<(), String> {
         Outputs::observe(self, test).map_err(|e| format!("{e:#}"))
     }

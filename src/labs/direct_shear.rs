@@ -228,7 +228,7 @@ pub fn next_checkpoint_mm(u: f64, every: f64) -> f64 {
 
 /// When a shear test's periodic checkpoints fall due: once each time the shear passes the
 /// next multiple of `every_mm` while the box shears, however far a block of steps went
-/// past it; never for 0. `shear_run::ShearRun` keeps one for every driver.
+/// past it; never for 0. `folder_run::FolderRun` keeps one for every driver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CheckpointSchedule {
     every_mm: f64,
@@ -238,9 +238,14 @@ pub struct CheckpointSchedule {
 impl CheckpointSchedule {
     /// From where `test` stands (a resumed test's next is after its shear so far).
     pub fn new(test: &DirectShear, every_mm: f64) -> Self {
+        Self::from_mark(test.shear_disp_mm(), every_mm)
+    }
+
+    /// From a shear displacement (or any distance a schedule follows) of `mark`.
+    pub fn from_mark(mark: f64, every_mm: f64) -> Self {
         CheckpointSchedule {
             every_mm,
-            next_mm: next_checkpoint_mm(test.shear_disp_mm(), every_mm),
+            next_mm: next_checkpoint_mm(mark, every_mm),
         }
     }
 
@@ -249,7 +254,8 @@ impl CheckpointSchedule {
         self.due_at(test.phase == Phase::Shearing, test.shear_disp_mm())
     }
 
-    fn due_at(&mut self, shearing: bool, u: f64) -> bool {
+    /// As `due`, for a test that is `shearing` at `u`.
+    pub fn due_at(&mut self, shearing: bool, u: f64) -> bool {
         if !shearing || u < self.next_mm {
             return false;
         }
@@ -914,6 +920,10 @@ mod tests {
 /// one runs on to the next record as the interface says.
 impl super::lab::Lab for DirectShear {
     type Result = ShearSummary;
+
+    fn finished(&self) -> bool {
+        self.phase == Phase::Finished
+    }
 
     fn advance(&mut self, max_steps: u64) -> Result<bool, LabError> {
         // A record is 0.02 mm of shear: a few thousand steps at any quality.

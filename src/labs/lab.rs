@@ -24,6 +24,9 @@ pub trait Lab {
     /// `max_steps`, so the numbers are the same however the calls are cut.
     fn advance(&mut self, max_steps: u64) -> Result<bool, LabError>;
 
+    /// Whether `advance` has said the test ended.
+    fn finished(&self) -> bool;
+
     /// Where the test stands: after the last record, or before the first.
     fn progress(&self) -> Progress;
 
@@ -229,6 +232,10 @@ impl Lab for LabTest {
 
     fn advance(&mut self, max_steps: u64) -> Result<bool, LabError> {
         each_test!(self, t => t.advance(max_steps))
+    }
+
+    fn finished(&self) -> bool {
+        each_test!(self, t => t.finished())
     }
 
     fn progress(&self) -> Progress {

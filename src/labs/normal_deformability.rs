@@ -194,6 +194,10 @@ impl Lab for NormalDeformabilityTest {
         lab::advance_by_records!(self, max_steps)
     }
 
+    fn finished(&self) -> bool {
+        self.finished
+    }
+
     fn progress(&self) -> Progress {
         let rec = self.records.last().copied().unwrap_or_default();
         Progress {

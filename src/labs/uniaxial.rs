@@ -207,6 +207,10 @@ impl Lab for UniaxialTest {
         lab::advance_by_records!(self, max_steps)
     }
 
+    fn finished(&self) -> bool {
+        self.finished
+    }
+
     fn progress(&self) -> Progress {
         let rec = self.records.last().copied().unwrap_or_default();
         Progress {

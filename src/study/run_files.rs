@@ -1,5 +1,5 @@
 //! One run's folder, in the layout of `shearbox run --batch` (scene.toml, history.csv,
-//! cracks.csv, summary.json, checkpoint.json while it runs), written by `shear_run`, every
+//! cracks.csv, summary.json, checkpoint.json while it runs), written by `folder_run`, every
 //! file atomically. `summary.json` is written last; its `"finished": true` is what marks a
 //! run done (a stopped or failed run leaves an unfinished one beside its checkpoint).
 

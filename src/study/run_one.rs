@@ -9,8 +9,8 @@ use super::plan::PlannedRun;
 use super::run_files;
 use super::specimens::SpecimenStore;
 use super::{StudyError, io_error};
+use crate::folder_run::{Advance, Checkpoints, FolderResults, FolderRun, RunEnd};
 use crate::labs::direct_shear::{DirectShear, ShearSummary};
-use crate::shear_run::{FolderResults, RunEnd, ShearRun};
 
 /// Steps between checks of the stop flag, the checkpoint distance and the progress.
 const CHUNK_STEPS: u64 = 500;
@@ -67,11 +67,21 @@ pub(super) fn execute(
         scene: run.scene.name.clone(),
         quality: run.scene.quality.name().to_string(),
     };
-    let mut shear = ShearRun::new(test, outputs, dir, checkpoint_every_mm, false);
-    let end = shear.run(CHUNK_STEPS, &mut |test, _| {
+    let every = Checkpoints::by_shear(checkpoint_every_mm, false);
+    let mut shear = FolderRun::new(test, outputs, dir, every);
+    let mut unsaved = None;
+    let end = shear.run(CHUNK_STEPS, &mut |test, step| {
         report(Progress::Fraction(test.progress()));
+        if let Advance::Going {
+            saved: Some(Err(why)),
+            ..
+        } = step
+        {
+            unsaved = Some(why.clone());
+            return false;
+        }
         !stop.load(Ordering::SeqCst)
-    })?;
+    });
     let failed = |why: String| StudyError::Io {
         path: dir.display().to_string(),
         why,
@@ -82,6 +92,11 @@ pub(super) fn execute(
             Ok(Outcome::Finished(Box::new(shear.test.summary())))
         }
         RunEnd::Stopped(saved) => {
+            if let Some(why) = unsaved {
+                return Err(failed(format!(
+                    "the periodic checkpoint could not be written: {why}"
+                )));
+            }
             saved.map_err(failed)?;
             Ok(Outcome::Stopped(shear.test.shear_disp_mm().max(0.0)))
         }

@@ -223,14 +223,14 @@ fn the_summary_names_its_run_and_cracks_csv_always_has_its_header() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The driver every shear run goes through (`shear_run::ShearRun`, for the batch run, the
-/// workbench and the study): stopped by its caller it leaves a checkpoint and the results
+/// The driver every test goes through (`folder_run::FolderRun`; here a shear run, as the
+/// batch run, the workbench and the study drive it): stopped by its caller it leaves a checkpoint and the results
 /// so far (an unfinished summary), continued from that checkpoint it ends with the files of
 /// a run that never stopped, to the byte; a finished run keeps its last state only when
 /// asked (a scene with checkpoints), otherwise leaves no checkpoint to be refused later.
 #[test]
 fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_stopped() {
-    use shearbox::shear_run::{Advance, FolderResults, RunEnd, ShearRun};
+    use shearbox::folder_run::{Advance, Checkpoints, FolderResults, FolderRun, RunEnd};
     let s = scene();
     let text = toml::to_string(&s).unwrap();
     let outputs = || FolderResults {
@@ -247,13 +247,18 @@ fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_st
     };
 
     let straight = temp_dir("driver-straight");
-    let mut run = ShearRun::new(fresh(&straight), outputs(), &straight, 0.02, true);
+    let mut run = FolderRun::new(
+        fresh(&straight),
+        outputs(),
+        &straight,
+        Checkpoints::by_shear(0.02, true),
+    );
     let mut blocks = 0;
     let end = run.run(150, &mut |_, _| {
         blocks += 1;
         true
     });
-    assert!(matches!(end, Ok(RunEnd::Finished(Ok(_)))), "{end:?}");
+    assert!(matches!(end, RunEnd::Finished(Ok(_))), "{end:?}");
     assert!(
         blocks > 10,
         "the driver's callback sees every block ({blocks})"
@@ -264,9 +269,14 @@ fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_st
     assert_eq!(last.phase, Phase::Finished);
 
     let cut = temp_dir("driver-cut");
-    let mut run = ShearRun::new(fresh(&cut), outputs(), &cut, 0.02, false);
+    let mut run = FolderRun::new(
+        fresh(&cut),
+        outputs(),
+        &cut,
+        Checkpoints::by_shear(0.02, false),
+    );
     let end = run.run(150, &mut |t, _| t.shear_disp_mm() < 0.02);
-    let Ok(RunEnd::Stopped(Ok(_))) = end else {
+    let RunEnd::Stopped(Ok(_)) = end else {
         panic!("{end:?}")
     };
     assert_eq!(
@@ -276,10 +286,10 @@ fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_st
     );
     let (resumed, _) = run_folder::read_checkpoint(&cut).unwrap();
     assert!(resumed.shear_disp_mm() >= 0.02);
-    let mut run = ShearRun::new(resumed, outputs(), &cut, 0.02, false);
+    let mut run = FolderRun::new(resumed, outputs(), &cut, Checkpoints::by_shear(0.02, false));
     assert!(matches!(
         run.run(150, &mut |_, _| true),
-        Ok(RunEnd::Finished(Ok(_)))
+        RunEnd::Finished(Ok(_))
     ));
     assert!(
         !cut.join(run_folder::CHECKPOINT).exists(),
@@ -296,7 +306,7 @@ fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_st
     // An output that cannot be written fails the run like a refused step: the results so
     // far are kept, unfinished, and the run is not stepped again.
     struct FailsWhileShearing(FolderResults);
-    impl shearbox::shear_run::ShearOutputs for FailsWhileShearing {
+    impl shearbox::folder_run::FolderOutputs<DirectShear> for FailsWhileShearing {
         fn observe(&mut self, test: &DirectShear) -> Result<(), String> {
             match test.phase {
                 Phase::Shearing => Err("the disk is full".into()),
@@ -308,18 +318,17 @@ fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_st
         }
     }
     let failing = temp_dir("driver-failing");
-    let mut run = ShearRun::new(
+    let mut run = FolderRun::new(
         fresh(&failing),
         FailsWhileShearing(outputs()),
         &failing,
-        0.0,
-        false,
+        Checkpoints::by_shear(0.0, false),
     );
     let end = run.run(150, &mut |_, _| true);
-    let Ok(RunEnd::Failed {
+    let RunEnd::Failed {
         why,
         written: Ok(_),
-    }) = end
+    } = end
     else {
         panic!("{end:?}")
     };
@@ -327,7 +336,7 @@ fn a_shear_run_stopped_by_its_driver_continues_to_the_files_of_one_that_never_st
     assert!(run.failed());
     assert_eq!(summary(&failing)["finished"], false);
     let steps = run.test.sim.steps;
-    assert!(matches!(run.advance(150), Ok(Advance::Going { .. })));
+    assert!(matches!(run.advance(150), Advance::Going { .. }));
     assert_eq!(
         run.test.sim.steps, steps,
         "a failed run is not stepped again"

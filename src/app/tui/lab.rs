@@ -28,7 +28,7 @@ use shearbox_ui::{HistoryPoint, ParticlePicture, Readout, RunLayout, RunStatus, 
 use super::lab_form::{LabLaunch, LabPreset};
 use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, PictureSource, Window, picture};
 use super::threads::{THREAD_PREFIX, panic_message};
-use crate::app::lab_folder::{FolderRun, FolderRunEnd, run_in_folder};
+use crate::app::lab_folder::{FolderRunEnd, LabHooks, run_in_folder};
 use crate::app::progress::Pace;
 
 const PERCENT: f64 = 100.0;
@@ -354,7 +354,7 @@ impl LabObserver {
     }
 }
 
-impl FolderRun for LabObserver {
+impl LabHooks for LabObserver {
     fn resumed(&mut self, test: &LabTest, from: &Path) {
         let earlier = test.result().points();
         let from = format!(

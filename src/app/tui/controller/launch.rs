@@ -44,7 +44,12 @@ pub(super) fn live(test: DirectShear, scene: Scene, dir: PathBuf) -> Live {
         reporter: Reporter::new(&test),
         chunk: FIRST_CHUNK,
         failed: None,
-        run: ShearRun::new(test, outputs, &dir, scene.output.checkpoint_every_mm, true),
+        run: ShearRun::new(
+            test,
+            outputs,
+            &dir,
+            Checkpoints::by_shear(scene.output.checkpoint_every_mm, true),
+        ),
         scene,
     }
 }
@@ -94,21 +99,15 @@ impl Controller {
                         write_lab_exports(&dir, kind, &points, &frame, &label, title)
                     });
                 }
+                // The lab thread wrote the folder as the test ended (`run_in_folder`); a
+                // failure to write it ends the test in error instead.
                 LabNews::Finished(Ok(outcome)) => {
-                    let dir = &l.launch.dir;
                     let (t, s) = outcome.cracks();
-                    self.notice = Some(
-                        match crate::app::lab_folder::write(dir, &l.launch.spec, &outcome) {
-                            Ok(()) => format!(
-                                "finished: {}; {t} T / {s} S cracks; results in {}",
-                                outcome.headline(),
-                                dir.display()
-                            ),
-                            Err(e) => {
-                                format!("finished, but the results could not be written: {e}")
-                            }
-                        },
-                    );
+                    self.notice = Some(format!(
+                        "finished: {}; {t} T / {s} S cracks; results in {}",
+                        outcome.headline(),
+                        l.launch.dir.display()
+                    ));
                 }
                 // The status carries why.
                 LabNews::Finished(Err(_)) => {}

@@ -23,9 +23,9 @@ use std::time::{Duration, Instant};
 
 use rayon::ThreadPool;
 use shearbox::figures::{FigureOptions, Snapshot, shear_label, write_frame};
+use shearbox::folder_run::{Advance, Checkpoints, ShearRun};
 use shearbox::labs::direct_shear::{DirectShear, Phase, ShearRecord};
 use shearbox::scene::Scene;
-use shearbox::shear_run::{Advance, ShearRun};
 use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
 use shearbox_render::ModelFrame;
 use shearbox_ui::{Command, RunStatus, Telemetry};
@@ -125,7 +125,7 @@ struct Preparing {
 }
 
 struct Live {
-    /// The test in its folder, stepped as a batch run steps it (`shearbox::shear_run`).
+    /// The test in its folder, stepped as a batch run steps it (`shearbox::folder_run`).
     run: ShearRun<Outputs>,
     scene: Scene,
     reporter: Reporter,

@@ -77,11 +77,14 @@ impl Controller {
         let test = &live.run.test;
         let dir = live.run.dir();
         match result {
-            Err(e) => {
-                // Only a periodic checkpoint failed: the run goes on, the user is told.
+            Advance::Going {
+                saved: Some(Err(e)),
+                ..
+            } => {
+                // A periodic checkpoint failed: the run goes on, the user is told.
                 self.notice = Some(format!("checkpoint failed: {e}"));
             }
-            Ok(Advance::Failed { why, written }) => {
+            Advance::Failed { why, written } => {
                 self.notice = Some(match written {
                     Ok(_) => format!("partial results written to {}", dir.display()),
                     Err(e) => format!("the partial results could not be written: {e}"),
@@ -90,10 +93,11 @@ impl Controller {
                 self.dirty = true;
                 self.picture_now = true;
             }
-            Ok(Advance::Going {
+            Advance::Going {
                 phase: Phase::Shearing,
                 entered: true,
-            }) => {
+                ..
+            } => {
                 let s = &test.spec;
                 self.notice = Some(format!(
                     "consolidated at σn = {:.3} MPa (step {}); shearing at {} m/s to {} mm",
@@ -104,7 +108,7 @@ impl Controller {
                 ));
                 self.picture_now = true;
             }
-            Ok(Advance::Finished(written)) => {
+            Advance::Finished(written) => {
                 let s = test.summary();
                 // A warning leads: it says what the numbers cannot be trusted for.
                 let warned = match s.warnings.as_slice() {
@@ -128,7 +132,7 @@ impl Controller {
                 self.dirty = true;
                 self.picture_now = true;
             }
-            Ok(Advance::Going { .. }) => {}
+            Advance::Going { .. } => {}
         }
         Some((live.run.test.sim.steps - before, spent))
     }
@@ -157,7 +161,7 @@ impl Controller {
     }
 
     pub(super) fn checkpoint(&mut self) {
-        self.notice = Some(match &self.state {
+        self.notice = Some(match &mut self.state {
             State::Live(l) => match l.run.checkpoint() {
                 Ok(path) => format!(
                     "checkpoint written: {} (continue with `shearbox resume {}`)",
