@@ -11,8 +11,9 @@
 //!   Ē_c for bonds): Δt = K · safety · R_min √(ρ / (E_c + λ̄Ē_c)), with K fitted to the
 //!   engine's own critical step on bonded Hawkesbury specimens at three particle sizes;
 //! - shear: exact, the distance over the velocity plus half the velocity ramp;
-//! - consolidation: the servo's settling time, a model time of about 2.5 ms measured
-//!   over the presets (0.6–3.3 ms), so the least certain phase;
+//! - consolidation: the servo's settling, a number of its own steps (its gain is set per
+//!   step, `labs::servo`): 4 500–9 400 steps measured on the default scene at draft and
+//!   standard, 1 and 4 MPa (docs/cost.md), so the least certain phase;
 //! - genesis: about 63 000 · (0.8 mm / D_min)^0.6 steps of every particle (two-block
 //!   genesis runs twice as many steps on half the particles each), fitted to runs at
 //!   draft and standard size;
@@ -28,8 +29,9 @@ use crate::material::BondModel;
 /// 1.26·10⁻⁷ s at 0.8 mm, safety 0.8).
 const TIMESTEP_K: f64 = 0.626;
 
-/// Model time of the servo's consolidation (s).
-const CONSOLIDATION_S: f64 = 2.5e-3;
+/// Steps of the servo's consolidation: the geometric mean of the four measured (7 100 and
+/// 4 500 at draft, 9 400 and 6 700 at standard, for 1 and 4 MPa), each within 1.5× of it.
+const CONSOLIDATION_STEPS: f64 = 6_700.0;
 
 /// Genesis steps of every particle at D_min = 0.8 mm, and how they grow with refinement.
 const GENESIS_STEPS_DRAFT: f64 = 63_000.0;
@@ -75,9 +77,7 @@ impl RunCost {
             particles,
             timestep_s,
             genesis: phase(GENESIS_STEPS_DRAFT * refinement.powf(GENESIS_GROWTH)),
-            consolidation: phase(
-                (CONSOLIDATION_S / timestep_s).min(spec.consolidation_max_steps as f64),
-            ),
+            consolidation: phase(CONSOLIDATION_STEPS.min(spec.consolidation_max_steps as f64)),
             shear: phase(shear_time_s(spec) / timestep_s),
         }
     }
@@ -240,18 +240,29 @@ mod tests {
         // Genesis and consolidation are the fitted, uncertain phases: a factor of 1.5.
         let within = |est: f64, real: f64| (est / real).max(real / est) < 1.5;
         assert!(within(c.genesis.steps, 118_301.0), "{c:?}");
-        assert!(within(c.consolidation.steps, 74_401.0), "{c:?}");
+        // The consolidation since the servo's fix (b898ee5) and model revision 1: the
+        // default scene at standard settles in 9 400 steps at 1 MPa and 6 700 at 4 MPa
+        // (`consolidation_steps` of `shearbox run default --batch --quality standard
+        // --set test.max_shear_mm=0.001`, 2026-12-18, session 20).
+        for (sn, real) in [(1.0, 9_400.0), (4.0, 6_700.0)] {
+            let mut s = presets::preset("default").unwrap();
+            s.quality = Quality::Standard;
+            s.test.normal_stress_mpa = sn;
+            let e = RunCost::estimate(&s.resolve("default").unwrap());
+            assert!(within(e.consolidation.steps, real), "{sn} MPa: {e:?}");
+        }
         // The README's main job at draft, 1 mm (`shearbox bench --what cost`, 2026-12-18):
-        // 4 222 disks, Δt 1.2609e-7 s, 23 500 consolidation and 19 829 shear steps.
+        // 4 222 disks, Δt 1.2609e-7 s and 19 829 shear steps; the consolidation 7 100
+        // steps (session 20; 23 500 before the servo's fix).
         let d = RunCost::estimate(&spec("default", Quality::Draft, 1.0));
         assert!((d.timestep_s / 1.2609e-7 - 1.0).abs() < 0.02, "{d:?}");
         assert!((d.particles as f64 / 4_222.0 - 1.0).abs() < 0.01, "{d:?}");
         assert!((d.shear.steps / 19_829.0 - 1.0).abs() < 0.01, "{d:?}");
-        assert!(within(d.consolidation.steps, 23_500.0), "{d:?}");
+        assert!(within(d.consolidation.steps, 7_100.0), "{d:?}");
         // The ETA at the start of the consolidation (its model plus the exact shear)
         // against the steps both runs really had left: within the factor of 1.5 asked of
-        // an ETA from its first value (measured 0.91 and 0.93).
-        for (c, real) in [(&c, 74_401.0 + 191_552.0), (&d, 23_500.0 + 19_829.0)] {
+        // an ETA from its first value.
+        for (c, real) in [(&c, 9_400.0 + 191_552.0), (&d, 7_100.0 + 19_829.0)] {
             let first = c.consolidation.steps + c.shear.steps;
             assert!(within(first, real), "{first} against {real}");
         }
