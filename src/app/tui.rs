@@ -8,6 +8,7 @@
 //! and the laboratory tests' forms onto their specs in `lab_form` (run by `lab`).
 
 mod controller;
+mod engine_view;
 mod estimate;
 #[cfg(test)]
 mod harness;
@@ -16,7 +17,6 @@ mod lab_form;
 mod past;
 mod saved;
 mod scene_form;
-mod telemetry;
 mod threads;
 
 use std::path::Path;

@@ -25,8 +25,8 @@ use shearbox::state::Crack;
 use shearbox_render::ModelFrame;
 use shearbox_ui::{HistoryPoint, ParticlePicture, Readout, RunLayout, RunStatus, Telemetry};
 
+use super::engine_view::{PICTURE_CELLS, PICTURE_EVERY, PictureSource, Window, picture};
 use super::lab_form::{LabLaunch, LabPreset};
-use super::telemetry::{PICTURE_CELLS, PICTURE_EVERY, PictureSource, Window, picture};
 use super::threads::{THREAD_PREFIX, panic_message};
 use crate::app::lab_folder::{FolderRunEnd, LabHooks, run_in_folder};
 use crate::app::progress::Pace;

@@ -11,7 +11,7 @@ use shearbox::labs::direct_shear::{DirectShear, ShearRecord};
 use shearbox::scene::Scene;
 use shearbox_ui::{ParticleClass, ParticlePicture, ParticlePoint, RecentRun, RunStatus, Telemetry};
 
-use super::telemetry::{self, BAND_FRACTION, PICTURE_CELLS, PictureSource, history_point};
+use super::engine_view::{self, BAND_FRACTION, PICTURE_CELLS, PictureSource, history_point};
 use crate::app::run::read_checkpoint;
 
 /// A checkpoint larger than this is not read just to draw a picture.
@@ -205,12 +205,12 @@ impl PastRun {
         };
         let (particles, energy) = match &self.test {
             Some(t) => (
-                Some(telemetry::picture(
+                Some(engine_view::picture(
                     &PictureSource::of(t),
-                    telemetry::band_window(t),
+                    engine_view::band_window(t),
                     PICTURE_CELLS,
                 )),
-                telemetry::energy_balance(&t.sim.energy),
+                engine_view::energy_balance(&t.sim.energy),
             ),
             None => (self.crack_picture(), None),
         };
@@ -244,7 +244,7 @@ impl PastRun {
             particles,
             status: RunStatus::Finished,
             notice: Some(notice),
-            peak: telemetry::shear_peak(&self.history),
+            peak: engine_view::shear_peak(&self.history),
             // Opened from the home list, the interface knows no layout until this one.
             layout: Some(super::scene_form::run_layout(max_shear.unwrap_or(0.0))),
             ..Default::default()

@@ -30,6 +30,7 @@ use shearbox::snapshot::{FrameOptions, FrameView, shear_frame};
 use shearbox_render::ModelFrame;
 use shearbox_ui::{Command, RunStatus, Telemetry};
 
+use super::engine_view::Reporter;
 use super::estimate::Estimator;
 use super::lab::LabView;
 use super::lab::{self, LabNews, LabRun};
@@ -37,7 +38,6 @@ use super::lab_form::{LabLaunch, LabSpecEstimate, lab_request};
 use super::past::{self, PastRun};
 use super::saved;
 use super::scene_form::scene_from_request;
-use super::telemetry::Reporter;
 use super::threads::{THREAD_PREFIX, panic_message};
 use crate::app::run_outputs::Outputs;
 use shearbox::labs::lab::LabKind;

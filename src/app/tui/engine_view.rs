@@ -1,5 +1,6 @@
-//! Engine state → the ui's [`Telemetry`]: history as increments, a decimated picture of the
-//! joint band, the energy ledger, pace and ETA.
+//! Engine state → the ui's [`Telemetry`]: history as increments, a decimated picture of
+//! the joint band, the energy ledger, pace and ETA. (The ui crate's `telemetry` module
+//! holds the plain types; this one fills them.)
 //!
 //! Cracks are those of the shear phase, as the history counts them (bonds broken while the
 //! specimen was made and consolidated are left out, as in `snapshot::shear_frame`), and are
