@@ -2,9 +2,9 @@
 //! `--batch`) its run screen on that scene.
 //!
 //! The ui crate draws and handles keys; this module only sets it up, runs it and restores
-//! the terminal. The controller runs the tests in its own worker thread (`controller`), talking to the interface
-//! through two channels: telemetry at a fixed tick one way (`telemetry`), commands the
-//! other. Past runs come from `out/` (`past`); the form maps onto a scene in `scene_form`,
+//! the terminal. The controller runs the tests in its own worker thread (`controller`),
+//! talking to the interface through two channels: telemetry at a fixed tick one way (built
+//! from the engine's state by `engine_view`), commands the other. Past runs come from `out/` (`past`); the form maps onto a scene in `scene_form`,
 //! and the laboratory tests' forms onto their specs in `lab_form` (run by `lab`).
 
 mod controller;
