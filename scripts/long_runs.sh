@@ -21,3 +21,6 @@ cal=$out/calibration-standard
 "$bin" calibrate-joint --quality standard --normal-velocity 0.05 \
     --start-normal-stiffness 79.157 --start-shear-stiffness 40.6277 --start-friction 0.8063 \
     --work "$cal/work" --out "$cal/smooth-joint-standard.toml" || exit $?
+# The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
+# study's rock particle size and shear velocity, about an hour each.
+"$bin" study reference --out "$out/reference" || exit $?

@@ -24,6 +24,10 @@ pub const STUDIES: &[(&str, &str)] = &[
         "smooth-joint",
         include_str!("../../assets/studies/smooth-joint.toml"),
     ),
+    (
+        "reference",
+        include_str!("../../assets/studies/reference.toml"),
+    ),
     ("ci", include_str!("../../assets/studies/ci.toml")),
 ];
 
