@@ -39,6 +39,10 @@ fn compare(what: &str, sim: &Simulation, steps: u64) {
             t.records.as_secs_f64()
         )
     };
+    // Pair updates a step: every contact the law evaluates (touching) and every intact
+    // bond, as `shearbox bench` counts contacts.
+    let pairs = (sim.contacts.touching() + sim.intact_bonds()) as f64;
+    let n = sim.particles.len() as f64;
     println!(
         "{what:<28} {:>7} disks  1 thread {:>8.1} µs/step  2 threads {:>8.1} µs/step  ×{:.2}  {}",
         sim.particles.len(),
@@ -46,6 +50,14 @@ fn compare(what: &str, sim: &Simulation, steps: u64) {
         1e6 * t2 / steps as f64,
         t1 / t2,
         if same { "identical" } else { "DIFFER" }
+    );
+    println!(
+        "    {:.0} contacts + bonds a step: {:.1} / {:.1} M pair updates/s, {:.1} / {:.1} M particle-steps/s (1 / 2 threads)",
+        pairs,
+        pairs * steps as f64 / t1 / 1e6,
+        pairs * steps as f64 / t2 / 1e6,
+        n * steps as f64 / t1 / 1e6,
+        n * steps as f64 / t2 / 1e6
     );
     println!("    1: {}\n    2: {}", st(&a), st(&b));
 }
