@@ -2,8 +2,6 @@
 //! output slot, with per-chunk sums of the scalars (dissipation, strain energy, events).
 //! Chunks have a fixed size, so the sums do not depend on the thread count.
 
-use rayon::prelude::*;
-
 use crate::laws::{self, Breakage, JointRule, PairKinematics, SmoothJointProps};
 use crate::state::contacts::SideEntry;
 use crate::state::{
@@ -133,22 +131,7 @@ pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs
         }
         sums
     };
-    let parts: Vec<ChunkSums> = if super::parallel::serial(cs.contacts.len()) {
-        cs.contacts
-            .chunks_mut(chunk)
-            .zip(out.chunks_mut(chunk))
-            .enumerate()
-            .map(work)
-            .collect()
-    } else {
-        cs.contacts
-            .par_chunks_mut(chunk)
-            .zip(out.par_chunks_mut(chunk))
-            .with_min_len(super::parallel::min_chunks_per_task())
-            .enumerate()
-            .map(work)
-            .collect()
-    };
+    let parts = super::parallel::map_pair_chunks(&mut cs.contacts, out, work);
     sum_in_order(parts)
 }
 
@@ -344,22 +327,7 @@ pub fn bonds(
         }
         sums
     };
-    let parts: Vec<ChunkSums> = if super::parallel::serial(bs.bonds.len()) {
-        bs.bonds
-            .chunks_mut(chunk)
-            .zip(out.chunks_mut(chunk))
-            .enumerate()
-            .map(work)
-            .collect()
-    } else {
-        bs.bonds
-            .par_chunks_mut(chunk)
-            .zip(out.par_chunks_mut(chunk))
-            .with_min_len(super::parallel::min_chunks_per_task())
-            .enumerate()
-            .map(work)
-            .collect()
-    };
+    let parts = super::parallel::map_pair_chunks(&mut bs.bonds, out, work);
     sum_in_order(parts)
 }
 

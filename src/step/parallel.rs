@@ -47,3 +47,30 @@ pub fn serial(items: usize) -> bool {
         || rayon::current_thread_index().is_none()
         || rayon::current_num_threads() <= 1
 }
+
+/// `work` over the chunks of a pair list and its output array side by side, chunk index
+/// first, the results in chunk order: in parallel, or as a plain loop where `serial` says.
+pub fn map_pair_chunks<A: Send, B: Send, R: Send>(
+    items: &mut [A],
+    out: &mut [B],
+    work: impl Fn((usize, (&mut [A], &mut [B]))) -> R + Sync + Send,
+) -> Vec<R> {
+    use rayon::prelude::*;
+    let chunk = chunk();
+    if serial(items.len()) {
+        items
+            .chunks_mut(chunk)
+            .zip(out.chunks_mut(chunk))
+            .enumerate()
+            .map(work)
+            .collect()
+    } else {
+        items
+            .par_chunks_mut(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .with_min_len(min_chunks_per_task())
+            .enumerate()
+            .map(work)
+            .collect()
+    }
+}
