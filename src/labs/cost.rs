@@ -11,9 +11,10 @@
 //!   Ē_c for bonds): Δt = K · safety · R_min √(ρ / (E_c + λ̄Ē_c)), with K fitted to the
 //!   engine's own critical step on bonded Hawkesbury specimens at three particle sizes;
 //! - shear: exact, the distance over the velocity plus half the velocity ramp;
-//! - consolidation: the servo's settling, a number of its own steps (its gain is set per
-//!   step, `labs::servo`): 4 500–9 400 steps measured on the default scene at draft and
-//!   standard, 1 and 4 MPa (docs/cost.md), so the least certain phase;
+//! - consolidation: the servo's settling, counted in its own steps (its gain is set per
+//!   step, `labs::servo`), growing slowly with refinement: 5 650 · (0.8 mm / D_min)^0.4,
+//!   fitted to the default scene at draft, standard and paper, 1 and 4 MPa (docs/cost.md),
+//!   the least certain phase;
 //! - genesis: about 63 000 · (0.8 mm / D_min)^0.6 steps of every particle (two-block
 //!   genesis runs twice as many steps on half the particles each), fitted to runs at
 //!   draft and standard size;
@@ -29,9 +30,11 @@ use crate::material::BondModel;
 /// 1.26·10⁻⁷ s at 0.8 mm, safety 0.8).
 const TIMESTEP_K: f64 = 0.626;
 
-/// Steps of the servo's consolidation: the geometric mean of the four measured (7 100 and
-/// 4 500 at draft, 9 400 and 6 700 at standard, for 1 and 4 MPa), each within 1.5× of it.
-const CONSOLIDATION_STEPS: f64 = 6_700.0;
+/// Steps of the servo's consolidation at D_min = 0.8 mm, and how they grow with refinement:
+/// measured 7 100 and 4 500 at draft (1 and 4 MPa), 9 400 and 6 700 at standard, 14 000 at
+/// paper (1 MPa); the model is within 1.3× of each.
+const CONSOLIDATION_STEPS_DRAFT: f64 = 5_650.0;
+const CONSOLIDATION_GROWTH: f64 = 0.4;
 
 /// Genesis steps of every particle at D_min = 0.8 mm, and how they grow with refinement.
 const GENESIS_STEPS_DRAFT: f64 = 63_000.0;
@@ -77,7 +80,10 @@ impl RunCost {
             particles,
             timestep_s,
             genesis: phase(GENESIS_STEPS_DRAFT * refinement.powf(GENESIS_GROWTH)),
-            consolidation: phase(CONSOLIDATION_STEPS.min(spec.consolidation_max_steps as f64)),
+            consolidation: phase(
+                (CONSOLIDATION_STEPS_DRAFT * refinement.powf(CONSOLIDATION_GROWTH))
+                    .min(spec.consolidation_max_steps as f64),
+            ),
             shear: phase(shear_time_s(spec) / timestep_s),
         }
     }
@@ -240,16 +246,23 @@ mod tests {
         // Genesis and consolidation are the fitted, uncertain phases: a factor of 1.5.
         let within = |est: f64, real: f64| (est / real).max(real / est) < 1.5;
         assert!(within(c.genesis.steps, 118_301.0), "{c:?}");
-        // The consolidation since the servo's fix (b898ee5) and model revision 1: the
-        // default scene at standard settles in 9 400 steps at 1 MPa and 6 700 at 4 MPa
-        // (`consolidation_steps` of `shearbox run default --batch --quality standard
-        // --set test.max_shear_mm=0.001`, 2026-12-18, session 20).
-        for (sn, real) in [(1.0, 9_400.0), (4.0, 6_700.0)] {
+        // The consolidation since the servo's fix (b898ee5) and model revision 1, the
+        // default scene's `consolidation_steps` (`shearbox run default --batch --quality Q
+        // --set test.normal_stress_mpa=SN --set test.max_shear_mm=0.001`, 2026-12-18,
+        // session 20): asked within 1.3×, the fit's worst.
+        for (q, sn, real) in [
+            (Quality::Draft, 1.0, 7_100.0),
+            (Quality::Draft, 4.0, 4_500.0),
+            (Quality::Standard, 1.0, 9_400.0),
+            (Quality::Standard, 4.0, 6_700.0),
+            (Quality::Paper, 1.0, 14_000.0),
+        ] {
             let mut s = presets::preset("default").unwrap();
-            s.quality = Quality::Standard;
+            s.quality = q;
             s.test.normal_stress_mpa = sn;
             let e = RunCost::estimate(&s.resolve("default").unwrap());
-            assert!(within(e.consolidation.steps, real), "{sn} MPa: {e:?}");
+            let ratio = e.consolidation.steps / real;
+            assert!(ratio.max(1.0 / ratio) < 1.3, "{q:?} {sn} MPa: {e:?}");
         }
         // The README's main job at draft, 1 mm (`shearbox bench --what cost`, 2026-12-18):
         // 4 222 disks, Δt 1.2609e-7 s and 19 829 shear steps; the consolidation 7 100
