@@ -61,6 +61,25 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
     f - alpha * f.abs() * sign
 }
 
+/// Adds to particle `q`'s force and moment the terms of its pairs in `index`, in pair
+/// order (as `i`, then as `j`), whatever the chunking: the sum's order is fixed, so its
+/// bits are.
+#[inline(always)]
+fn gather(index: &PairIndex, out: &[PairOut], q: usize, f: &mut [f64; 2], m: &mut f64) {
+    for ci in index.as_i(q) {
+        let o = &out[ci];
+        f[0] -= o.f[0];
+        f[1] -= o.f[1];
+        *m += o.mi;
+    }
+    for &cj in index.as_j(q) {
+        let o = &out[cj as usize];
+        f[0] += o.f[0];
+        f[1] += o.f[1];
+        *m += o.mj;
+    }
+}
+
 pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
     let ParticleSet {
         pos,
@@ -96,31 +115,9 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
             let q = base + k;
             let mut f = inp.ext_f[q];
             let mut m = inp.ext_m[q];
-            for ci in inp.contacts.as_i(q) {
-                let o = &inp.contact_out[ci];
-                f[0] -= o.f[0];
-                f[1] -= o.f[1];
-                m += o.mi;
-            }
-            for &cj in inp.contacts.as_j(q) {
-                let o = &inp.contact_out[cj as usize];
-                f[0] += o.f[0];
-                f[1] += o.f[1];
-                m += o.mj;
-            }
+            gather(inp.contacts, inp.contact_out, q, &mut f, &mut m);
             if has_bonds {
-                for bi in inp.bonds.as_i(q) {
-                    let o = &inp.bond_out[bi];
-                    f[0] -= o.f[0];
-                    f[1] -= o.f[1];
-                    m += o.mi;
-                }
-                for &bj in inp.bonds.as_j(q) {
-                    let o = &inp.bond_out[bj as usize];
-                    f[0] += o.f[0];
-                    f[1] += o.f[1];
-                    m += o.mj;
-                }
+                gather(inp.bonds, inp.bond_out, q, &mut f, &mut m);
             }
             if let Some(g) = inp.gravity {
                 f[0] += mass[q] * g[0];
