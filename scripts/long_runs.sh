@@ -21,6 +21,8 @@ cal=$out/calibration-standard
 "$bin" calibrate-joint --quality standard --normal-velocity 0.05 \
     --start-normal-stiffness 79.157 --start-shear-stiffness 40.6277 --start-friction 0.8063 \
     --work "$cal/work" --out "$cal/smooth-joint-standard.toml" || exit $?
+# The README's JRC table on this model revision (60 runs, about 2 h alone).
+"$bin" study jrc --quality draft --out "$out/jrc-draft" || exit $?
 # The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
 # study's rock particle size and shear velocity, about an hour each.
 "$bin" study reference --out "$out/reference" || exit $?
