@@ -75,28 +75,23 @@ pub fn out_file(flag: &str, file: &Path) -> Result<()> {
     })
 }
 
-/// Dmin and Dmax of a generated sample: each in range, and a polydisperse band the
-/// packing can fill.
+/// Dmin and Dmax of a generated sample: the lab schema's own check
+/// (`labs::fields::check_particle_sizes`: each in range, a band the packing can fill),
+/// its message naming the flag.
 fn particle_sizes(dmin: Option<f64>, dmax: Option<f64>, defaults: (f64, f64)) -> Result<()> {
-    opt("--dmin-mm", dmin, limits::DMIN_MM)?;
-    opt("--dmax-mm", dmax, limits::DMAX_MM)?;
     let (a, b) = (dmin.unwrap_or(defaults.0), dmax.unwrap_or(defaults.1));
-    if b < a {
-        bail!(
-            "--dmax-mm {}: must be at least Dmin ({} mm)",
-            show(b),
-            show(a)
-        );
+    match shearbox::labs::fields::check_particle_sizes(a, b) {
+        Ok(()) => Ok(()),
+        Err(shearbox::labs::LabError::Invalid { field, value, why }) => {
+            let flag = if field == "dmin_mm" {
+                "--dmin-mm"
+            } else {
+                "--dmax-mm"
+            };
+            bail!("{flag} {value}: {why}")
+        }
+        Err(e) => Err(e.into()),
     }
-    if let Err(why) = limits::DMAX_OVER_DMIN.check(b / a) {
-        bail!(
-            "--dmin-mm {} with --dmax-mm {}: Dmax/Dmin = {} {why}",
-            show(a),
-            show(b),
-            show(b / a)
-        );
-    }
-    Ok(())
 }
 
 impl LabArgs {
