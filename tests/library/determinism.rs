@@ -124,3 +124,46 @@ fn one_genesis_serves_several_tests_exactly_as_fresh_ones() {
     assert_eq!(fresh, a);
     assert_eq!(a, b);
 }
+
+/// Outside any thread pool (a script's main thread, a test harness) a stage runs as a plain
+/// loop over the same chunks (`step::parallel::serial`), inside a two-thread pool in
+/// parallel: positions, velocities and the energy ledger agree to the bit.
+#[test]
+fn a_model_stepped_outside_any_pool_matches_two_threads_to_the_bit() {
+    let run = || {
+        let mut s = shearbox::bench::dense_packing(2_000, 3);
+        s.config.energy = true;
+        s.run(400).unwrap();
+        s
+    };
+    let inside = in_pool(2, run);
+    assert!(
+        rayon::current_thread_index().is_none(),
+        "the harness thread is outside"
+    );
+    let outside = run();
+    let bits = |s: &shearbox::Simulation| -> Vec<u64> {
+        let p = &s.particles;
+        p.pos
+            .iter()
+            .chain(&p.vel)
+            .flat_map(|v| [v[0].to_bits(), v[1].to_bits()])
+            .chain(p.omega.iter().map(|w| w.to_bits()))
+            .collect()
+    };
+    assert_eq!(bits(&inside), bits(&outside));
+    let e = |s: &shearbox::Simulation| {
+        [
+            s.energy.kinetic,
+            s.energy.strain,
+            s.energy.friction,
+            s.energy.damping,
+        ]
+        .map(f64::to_bits)
+    };
+    assert_eq!(e(&inside), e(&outside));
+    assert!(
+        outside.energy.friction > 0.0,
+        "the contacts slipped: the ledger was exercised"
+    );
+}
