@@ -236,12 +236,8 @@ pub struct CheckpointSchedule {
 }
 
 impl CheckpointSchedule {
-    /// From where `test` stands (a resumed test's next is after its shear so far).
-    pub fn new(test: &DirectShear, every_mm: f64) -> Self {
-        Self::from_mark(test.shear_disp_mm(), every_mm)
-    }
-
-    /// From a shear displacement (or any distance a schedule follows) of `mark`.
+    /// From a shear displacement (or any distance a schedule follows) of `mark`: a resumed
+    /// test's next checkpoint is after its shear so far.
     pub fn from_mark(mark: f64, every_mm: f64) -> Self {
         CheckpointSchedule {
             every_mm,
@@ -249,12 +245,8 @@ impl CheckpointSchedule {
         }
     }
 
-    /// True when a checkpoint is due now; the next one is then the multiple after it.
-    pub fn due(&mut self, test: &DirectShear) -> bool {
-        self.due_at(test.phase == Phase::Shearing, test.shear_disp_mm())
-    }
-
-    /// As `due`, for a test that is `shearing` at `u`.
+    /// True when a checkpoint is due for a test that is `shearing` at `u`; the next one is
+    /// then the multiple after it.
     pub fn due_at(&mut self, shearing: bool, u: f64) -> bool {
         if !shearing || u < self.next_mm {
             return false;
