@@ -26,3 +26,5 @@ cal=$out/calibration-standard
 # The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
 # study's rock particle size and shear velocity, about an hour each.
 "$bin" study reference --out "$out/reference" || exit $?
+# The speed–accuracy frontier against them (docs/frontier.md): 56 runs, cheapest first.
+"$bin" study frontier --out "$out/frontier" || exit $?

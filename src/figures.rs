@@ -14,6 +14,7 @@
 
 mod curves;
 mod fig22;
+mod frontier;
 mod study;
 
 use std::path::{Path, PathBuf};
@@ -25,6 +26,7 @@ use crate::output;
 
 pub use curves::{shear_curves, shear_curves_by_normal_stress};
 pub use fig22::{Snapshot, fig22};
+pub use frontier::{FrontierPoint, error_against_time};
 pub use study::{peak_dilation, peak_envelope};
 
 /// Why a figure could not be made.

@@ -244,6 +244,31 @@ fn write(plan: &Plan, out: &std::path::Path) -> Result<()> {
     if let Some(e) = &r.figures_error {
         eprintln!("  no figures: {e}");
     }
+    if !plan.spec.variants.is_empty() {
+        for v in &r.frontier {
+            let pct = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:+.1}%", 100.0 * x));
+            outln!(
+                "  {}: {} cases, {:.1} min a test{}, peak {}, dilation {}",
+                v.variant,
+                v.cases,
+                v.seconds_per_test / 60.0,
+                v.speedup.map_or(String::new(), |s| format!(
+                    " ({s:.2}× the reference's speed)"
+                )),
+                pct(v.peak_error),
+                v.peak_dilation_error_deg
+                    .map_or("—".into(), |x| format!("{x:+.2}°")),
+            );
+        }
+        outln!(
+            "{} of {} runs finished; {} variants against the reference → {}",
+            r.rows.len(),
+            plan.runs.len(),
+            r.frontier.len(),
+            out.join(report::REPORT).display()
+        );
+        return Ok(());
+    }
     let judged: Vec<_> = r
         .findings
         .iter()

@@ -173,7 +173,8 @@ pub fn critical_timestep(spec: &ShearSpec) -> f64 {
     };
     let modulus_pa = (m.ball_modulus_gpa + bond) * 1e9;
     let r_min = 0.5 * spec.specimen.dmin_mm * 1e-3;
-    TIMESTEP_K * r_min * (m.density_kg_m3 / modulus_pa).sqrt()
+    // The test's step, at its inertial (scaled) density.
+    TIMESTEP_K * r_min * (m.density_kg_m3 * spec.density_scale / modulus_pa).sqrt()
 }
 
 /// Each phase's particle-step rate over a dense unbonded packing's, same engine, machine

@@ -49,10 +49,40 @@ pub struct ShearSpec {
     /// The time step of the test (genesis always uses the automatic one).
     #[serde(default = "auto_timestep")]
     pub timestep: crate::TimeStep,
+    /// Density scaling: every particle's inertial mass and moment of inertia times this
+    /// factor for the test (1: none), so the automatic step grows by its square root.
+    /// Forces, stresses and strengths keep the true density's meaning only while the test
+    /// stays quasi-static at the raised inertia, which the inertial number (computed with
+    /// the scaled density) tells (docs/measurements.md, "Quasi-static check").
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub density_scale: f64,
+    /// The consolidation ends once σn is within this share of its target with the
+    /// assembly in balance (PFC users take 1%; a looser one starts the shear sooner).
+    #[serde(
+        default = "default_consolidation_tolerance",
+        skip_serializing_if = "is_default_consolidation_tolerance"
+    )]
+    pub consolidation_tolerance: f64,
 }
 
 fn auto_timestep() -> crate::TimeStep {
     crate::TimeStep::Auto { safety: 0.8 }
+}
+
+/// σn within 1% of its target ends the consolidation unless a scene says otherwise.
+pub const CONSOLIDATION_TOLERANCE: f64 = 0.01;
+
+fn one() -> f64 {
+    1.0
+}
+fn is_one(v: &f64) -> bool {
+    *v == 1.0
+}
+fn default_consolidation_tolerance() -> f64 {
+    CONSOLIDATION_TOLERANCE
+}
+fn is_default_consolidation_tolerance(v: &f64) -> bool {
+    *v == CONSOLIDATION_TOLERANCE
 }
 
 impl ShearSpec {
@@ -95,6 +125,12 @@ impl ShearSpec {
             "damping_frame_average_mm",
             self.damping_frame_average_mm,
             limits::DAMPING_FRAME_AVERAGE_MM,
+        )?;
+        check("density_scale", self.density_scale, limits::DENSITY_SCALE)?;
+        check(
+            "consolidation_tolerance",
+            self.consolidation_tolerance,
+            limits::CONSOLIDATION_TOLERANCE,
         )?;
         if let NormalLoading::Cns {
             stiffness_mpa_per_mm: k,
@@ -153,6 +189,9 @@ pub struct DirectShear {
     pub phase: Phase,
     pub history: Vec<ShearRecord>,
     pub genesis: Vec<GenesisReport>,
+    /// What the specimen's genesis took where it was built (s; `Specimen::genesis_seconds`).
+    #[serde(default)]
+    pub genesis_seconds: f64,
     /// The joint trace (m), for pictures.
     pub trace: Vec<[f64; 2]>,
     walls: RigWalls,
@@ -296,7 +335,13 @@ pub struct ShearSummary {
     pub bonds: usize,
     pub steps: u64,
     pub timestep_s: f64,
+    /// This run's wall time (s): in `shearbox run` from the genesis on, in a study, whose
+    /// runs share their specimens, from the mount on (consolidation and shear).
     pub wall_seconds: f64,
+    /// What the specimen's genesis took on the machine that built it (s), summed over its
+    /// blocks; a stored specimen mounted again keeps its builder's time.
+    #[serde(default)]
+    pub genesis_seconds: f64,
     pub method: String,
     pub profile: String,
     pub finished: bool,
@@ -353,7 +398,7 @@ impl ShearSpec {
             self.shear_band_mm() * 1e-3,
             self.specimen.mean_diameter_mm() * 1e-3,
             self.normal_stress_mpa * 1e6,
-            self.specimen.material.density_kg_m3,
+            self.specimen.material.density_kg_m3 * self.density_scale,
         )
     }
 }
@@ -380,6 +425,7 @@ impl DirectShear {
             sim,
             trace,
             genesis,
+            genesis_seconds,
         } = specimen;
         let (mut sim, kn, ks) = super::common::loaded_specimen(sim, &spec.specimen);
         let (l, h) = (
@@ -408,6 +454,15 @@ impl DirectShear {
         sim.config.energy = spec.energy;
         sim.config.timestep = spec.timestep;
         sim.config.rotation = true;
+        // Uniform density scaling: the inertia of every disk, never its weight (there is
+        // none in the rig) or its true mass (which the energy ledger keeps).
+        if spec.density_scale != 1.0 {
+            let p = &mut sim.particles;
+            for k in 0..p.len() {
+                p.inv_mass[k] /= spec.density_scale;
+                p.inv_inertia[k] /= spec.density_scale;
+            }
+        }
         sim.invalidate();
         let servo = Servo {
             wall: top,
@@ -424,6 +479,7 @@ impl DirectShear {
             phase: Phase::Consolidating,
             history: Vec::new(),
             genesis,
+            genesis_seconds,
             trace,
             walls: RigWalls {
                 bottom,
@@ -615,7 +671,8 @@ impl DirectShear {
         self.consolidation_steps += 1;
         if self.consolidation_steps.is_multiple_of(100) {
             let err = (self.normal_stress_mpa() / self.spec.normal_stress_mpa - 1.0).abs();
-            let settled = err < 0.01 && crate::genesis::relax::unbalanced_ratio(&self.sim) < 1e-3;
+            let settled = err < self.spec.consolidation_tolerance
+                && crate::genesis::relax::unbalanced_ratio(&self.sim) < 1e-3;
             if settled || self.consolidation_steps >= self.spec.consolidation_max_steps {
                 self.consolidation_end = Some(super::shear_warnings::ConsolidationEnd {
                     steps: self.consolidation_steps,
@@ -695,6 +752,7 @@ impl DirectShear {
         if let Some(c) = &self.consolidation_end {
             (s.consolidation_steps, s.consolidation_settled) = (c.steps, c.settled);
         }
+        s.genesis_seconds = self.genesis_seconds;
         s
     }
 

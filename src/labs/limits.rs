@@ -163,6 +163,13 @@ pub const DAMPING: Range = Range::below(0.0, 1.0, "");
 pub const DAMPING_FRAME_AVERAGE_MM: Range = Range::closed(0.0, 1.0, "mm");
 pub const CNS_STIFFNESS_MPA_PER_MM: Range = Range::above(0.0, 1e4, "MPa/mm");
 pub const CONSOLIDATION_MAX_STEPS: Range = Range::closed(1.0, 1e9, "steps");
+/// Below 0.1% the servo's own ripple under a settled load (about 0.3% SD at standard
+/// size, docs/cost.md) would keep it from ever ending; above 20% the shear would start
+/// under a load that is not the test's.
+pub const CONSOLIDATION_TOLERANCE: Range = Range::closed(1e-3, 0.2, "");
+/// 1 is the true density; beyond 10 000 the step is 100 times the critical one's scale
+/// and no quasi-static test is left to protect.
+pub const DENSITY_SCALE: Range = Range::closed(1.0, 1e4, "");
 /// The critical step of any disk this engine accepts (Dmin ≥ 0.05 mm) is above 1e-10 s.
 pub const TIMESTEP_S: Range = Range::below(1e-10, 1e-3, "s");
 pub const TIMESTEP_SAFETY: Range = Range::below(0.01, 1.0, "");

@@ -201,6 +201,21 @@ pub struct TestSection {
     pub timestep_s: Option<f64>,
     pub timestep_safety: f64,
     pub reduce_timestep: bool,
+    /// Inertial masses times this factor for the test (1: none; the step grows by its
+    /// square root). Left out of a file while 1, so older scenes keep their run id.
+    #[serde(skip_serializing_if = "is_one")]
+    pub density_scale: f64,
+    /// σn within this share of the target ends the consolidation. Left out of a file at
+    /// its default (1%).
+    #[serde(skip_serializing_if = "is_default_consolidation_tolerance")]
+    pub consolidation_tolerance: f64,
+}
+
+fn is_one(v: &f64) -> bool {
+    *v == 1.0
+}
+fn is_default_consolidation_tolerance(v: &f64) -> bool {
+    *v == crate::labs::direct_shear::CONSOLIDATION_TOLERANCE
 }
 
 impl Default for TestSection {
@@ -219,6 +234,8 @@ impl Default for TestSection {
             timestep_s: None,
             timestep_safety: 0.8,
             reduce_timestep: false,
+            density_scale: 1.0,
+            consolidation_tolerance: crate::labs::direct_shear::CONSOLIDATION_TOLERANCE,
         }
     }
 }
@@ -534,6 +551,9 @@ impl Scene {
             "test.consolidation_max_steps",
             t.consolidation_max_steps as f64,
         )?;
+        let density_scale = ck.num("test.density_scale", t.density_scale)?;
+        let consolidation_tolerance =
+            ck.num("test.consolidation_tolerance", t.consolidation_tolerance)?;
         Ok(ShearSpec {
             specimen,
             box_gap_mm: gap,
@@ -547,6 +567,8 @@ impl Scene {
             energy: self.output.energy,
             consolidation_max_steps: t.consolidation_max_steps,
             timestep,
+            density_scale,
+            consolidation_tolerance,
         })
     }
 

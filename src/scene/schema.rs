@@ -120,6 +120,16 @@ pub const NUMBERS: &[NumberField] = &[
         "consolidation step budget",
         limits::CONSOLIDATION_MAX_STEPS,
     ),
+    number(
+        "test.consolidation_tolerance",
+        "consolidation tolerance on σn",
+        limits::CONSOLIDATION_TOLERANCE,
+    ),
+    number(
+        "test.density_scale",
+        "density scaling factor",
+        limits::DENSITY_SCALE,
+    ),
     number("test.timestep_s", "time step", limits::TIMESTEP_S),
     number(
         "test.timestep_safety",

@@ -26,6 +26,8 @@ fn template() -> Scene {
     s.test.timestep_s = Some(0.0);
     // Left out of a file while 0 (it keeps old scenes' run ids), so set to be listed.
     s.output.vtk_every_mm = 1.0;
+    s.test.density_scale = 2.0;
+    s.test.consolidation_tolerance = 0.02;
     s
 }
 

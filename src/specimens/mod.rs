@@ -115,6 +115,11 @@ pub struct Specimen {
     /// The joint trace in metres, x from 0 to the length, mean height at mid-height.
     pub trace: Vec<[f64; 2]>,
     pub genesis: Vec<GenesisReport>,
+    /// Wall time of the genesis on the machine that built it (s): what the specimen cost,
+    /// for the speed–accuracy frontier. Not part of the state, which is a pure function
+    /// of the spec (a stored specimen keeps it beside, `study::specimens`).
+    #[serde(skip)]
+    pub genesis_seconds: f64,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -194,10 +199,13 @@ pub fn build(spec: &SpecimenSpec) -> Result<Specimen, SpecimenError> {
         ));
     }
     let tr = trace(&spec.profile, spec.length_mm, spec.height_mm)?;
-    match &spec.method {
+    let started = std::time::Instant::now();
+    let mut specimen = match &spec.method {
         JointMethod::Genesis => shear_box_genesis::build(spec, tr),
         JointMethod::SmoothJoint | JointMethod::BondRemoval { .. } => one_assembly::build(spec, tr),
-    }
+    }?;
+    specimen.genesis_seconds = started.elapsed().as_secs_f64();
+    Ok(specimen)
 }
 
 /// The genesis of one block (or of the one assembly) in `walls`.

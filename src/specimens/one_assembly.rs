@@ -103,6 +103,7 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
         sim,
         trace: tr,
         genesis: vec![report],
+        genesis_seconds: 0.0,
     })
 }
 

@@ -46,6 +46,7 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
         sim,
         trace: tr,
         genesis: vec![rl, ru],
+        genesis_seconds: 0.0,
     })
 }
 

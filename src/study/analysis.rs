@@ -135,6 +135,9 @@ pub fn criterion_curves(
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct RunRow {
     pub run: String,
+    /// The study variant ("" and left out of the file in a study without variants).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub variant: String,
     pub profile: String,
     pub method: String,
     pub normal_stress_mpa: f64,
@@ -193,6 +196,7 @@ pub fn run_row(r: &RunResult, c: &CriteriaInputs) -> RunRow {
     let clash = clash::box_clash_mm(&r.run.spec, &r.history);
     RunRow {
         run: r.run.name.clone(),
+        variant: r.run.variant.clone(),
         profile: r.run.profile.clone(),
         method: r.run.method.clone(),
         normal_stress_mpa: r.run.normal_stress_mpa,

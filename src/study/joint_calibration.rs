@@ -116,6 +116,7 @@ impl CalibrationRuns {
             method: scene.joint.method.name().to_string(),
             normal_stress_mpa: sn,
             seed: scene.seed,
+            variant: String::new(),
             scene,
             spec,
         })

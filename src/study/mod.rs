@@ -16,6 +16,8 @@ pub mod envelopes;
 #[cfg(feature = "figures")]
 pub mod figures;
 pub mod findings;
+pub mod frontier;
+mod frontier_report;
 pub mod joint_calibration;
 pub mod lock;
 pub mod merge;
@@ -31,6 +33,7 @@ pub mod shard;
 pub mod spec;
 pub mod specimens;
 pub mod tables;
+pub mod variants;
 
 pub use plan::{Plan, PlannedRun};
 pub use runner::{RunReport, RunnerOptions, StudyEvent, run_plan};

@@ -17,6 +17,8 @@ pub struct PlannedRun {
     pub method: String,
     pub normal_stress_mpa: f64,
     pub seed: u64,
+    /// The study variant this run belongs to ("" in a study without variants).
+    pub variant: String,
     pub scene: Scene,
     /// The lab spec the scene resolves to (checked when the plan was made).
     pub spec: ShearSpec,
@@ -47,21 +49,42 @@ impl Plan {
     pub fn new(spec: StudySpec, file: &str) -> Result<Plan, StudyError> {
         spec.validate(file)?;
         let mut runs = Vec::with_capacity(spec.run_count());
-        for profile in &spec.profiles {
-            for method in &spec.methods {
-                for &sn in &spec.normal_stresses_mpa {
-                    for &seed in &spec.seeds {
-                        let scene = scene_for(&spec, profile, method, sn, seed);
-                        let lab = scene.resolve(file)?;
-                        runs.push(PlannedRun {
-                            name: run_name(profile, method, sn, seed),
-                            profile: profile.clone(),
-                            method: method.clone(),
-                            normal_stress_mpa: sn,
-                            seed,
-                            scene,
-                            spec: lab,
-                        });
+        // A study without variants is one unnamed variant whose runs keep their old names.
+        let none = [None];
+        let variants: Vec<Option<&super::variants::Variant>> = if spec.variants.is_empty() {
+            none.to_vec()
+        } else {
+            spec.variants.iter().map(Some).collect()
+        };
+        for variant in variants {
+            for profile in &spec.profiles {
+                for method in &spec.methods {
+                    for &sn in &spec.normal_stresses_mpa {
+                        for &seed in &spec.seeds {
+                            let mut scene = scene_for(&spec, profile, method, sn, seed);
+                            let mut name = run_name(profile, method, sn, seed);
+                            // A variant's value out of range names the variant.
+                            let mut source = file.to_string();
+                            if let Some(v) = variant {
+                                source = format!("{file}: variants.{}", v.name);
+                                v.apply(&mut scene, file)?;
+                                name = format!("{name}-{}", v.name);
+                                scene.name = name.clone();
+                                scene.description =
+                                    format!("{}, variant {}", scene.description, v.name);
+                            }
+                            let lab = scene.resolve(&source)?;
+                            runs.push(PlannedRun {
+                                name,
+                                profile: profile.clone(),
+                                method: method.clone(),
+                                normal_stress_mpa: sn,
+                                seed,
+                                variant: variant.map(|v| v.name.clone()).unwrap_or_default(),
+                                scene,
+                                spec: lab,
+                            });
+                        }
                     }
                 }
             }

@@ -28,6 +28,10 @@ pub const STUDIES: &[(&str, &str)] = &[
         "reference",
         include_str!("../../assets/studies/reference.toml"),
     ),
+    (
+        "frontier",
+        include_str!("../../assets/studies/frontier.toml"),
+    ),
     ("ci", include_str!("../../assets/studies/ci.toml")),
 ];
 

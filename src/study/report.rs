@@ -29,9 +29,14 @@ pub struct StudyReport {
     pub files: Vec<PathBuf>,
     /// Why the figures are missing, if they are.
     pub figures_error: Option<String>,
+    /// A study of variants: one row per variant against the reference (`frontier`).
+    pub frontier: Vec<super::frontier::VariantRow>,
 }
 
 pub fn write_report(plan: &Plan, out: &Path) -> Result<StudyReport, StudyError> {
+    if super::frontier_report::is_frontier(plan) {
+        return super::frontier_report::write_frontier_report(plan, out);
+    }
     let (results, missing) = results::collect(plan, out)?;
     let c = &plan.spec.criteria;
     let rows: Vec<RunRow> = results.iter().map(|r| run_row(r, c)).collect();
@@ -69,6 +74,7 @@ pub fn write_report(plan: &Plan, out: &Path) -> Result<StudyReport, StudyError> 
         missing,
         files,
         figures_error,
+        frontier: Vec::new(),
     };
     let text = markdown(plan, &report, &results_md, &envelopes_md, &figs);
     output::atomic_write(&out.join(REPORT), text.as_bytes())?;

@@ -50,6 +50,12 @@ pub struct StudySpec {
     pub joint: JointOverrides,
     #[serde(default)]
     pub criteria: CriteriaInputs,
+    /// Settings to compare, the whole sweep once each (`variants`); none: one setting.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub variants: Vec<super::variants::Variant>,
+    /// What the variants are measured against (the speed–accuracy frontier).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frontier: Option<super::variants::FrontierSpec>,
 }
 
 fn default_quality() -> String {
@@ -180,7 +186,11 @@ impl StudySpec {
     }
 
     pub fn run_count(&self) -> usize {
-        self.profiles.len() * self.methods.len() * self.normal_stresses_mpa.len() * self.seeds.len()
+        self.profiles.len()
+            * self.methods.len()
+            * self.normal_stresses_mpa.len()
+            * self.seeds.len()
+            * self.variants.len().max(1)
     }
 
     /// Checks the study's own fields; the scene fields are checked when the plan resolves
@@ -277,6 +287,7 @@ impl StudySpec {
                 &format!("the sweep has {n} runs, more than the {MAX_RUNS} a study may have"),
             ));
         }
+        super::variants::validate(&self.variants, self.frontier.as_ref(), file)?;
         self.validate_criteria(file)
     }
 

@@ -44,6 +44,9 @@ struct Stored {
     engine: String,
     spec: SpecimenSpec,
     specimen: Specimen,
+    /// The builder's genesis time (s), which the specimen's state leaves out.
+    #[serde(default)]
+    genesis_seconds: f64,
 }
 
 fn engine() -> String {
@@ -152,7 +155,9 @@ impl SpecimenStore {
             && loaded.state.specimen.sim.validate().is_ok()
         {
             self.loaded.fetch_add(1, Ordering::Relaxed);
-            return Ok(loaded.state.specimen);
+            let mut specimen = loaded.state.specimen;
+            specimen.genesis_seconds = loaded.state.genesis_seconds;
+            return Ok(specimen);
         }
         self.built.fetch_add(1, Ordering::Relaxed);
         let specimen = specimens::build(spec).map_err(|e| format!("specimen: {e}"))?;
@@ -160,6 +165,7 @@ impl SpecimenStore {
         let stored = Stored {
             engine: engine(),
             spec: spec.clone(),
+            genesis_seconds: specimen.genesis_seconds,
             specimen,
         };
         let text = checkpoint::encode(KIND, key, &stored)

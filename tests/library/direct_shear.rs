@@ -340,3 +340,38 @@ fn the_platen_servo_settles_at_a_small_time_step() {
         );
     }
 }
+
+#[test]
+fn density_scaling_stretches_the_step_by_its_square_root_and_keeps_a_slow_slide() {
+    // Every inertial mass and moment ×4: the critical step, √(m/k), doubles exactly (the
+    // automatic step is 0.8 of it either way), and so does the inertial number, which takes
+    // the scaled density. A planar joint sliding at 0.1 m/s (I = 2.1·10⁻³, 4.3·10⁻³ scaled)
+    // is quasi-static either way: its plateau over 0.4–0.8 mm measured 0.1% apart. 1% is the
+    // accuracy the quasi-static flag promises below I = 10⁻² (direct_shear.rs,
+    // DYNAMIC_INERTIAL_NUMBER).
+    let slow = |s: &mut shearbox::scene::Scene| s.test.shear_velocity_m_s = Some(0.1);
+    let mut plain = mounted("planar-genesis", 1.0, 0.8, slow);
+    let mut scaled = mounted("planar-genesis", 1.0, 0.8, |s| {
+        slow(s);
+        s.test.density_scale = 4.0;
+    });
+    assert!(
+        (scaled.sim.dt / plain.sim.dt - 2.0).abs() < 1e-12,
+        "{} vs {}",
+        scaled.sim.dt,
+        plain.sim.dt
+    );
+    for t in [&mut plain, &mut scaled] {
+        while t.advance(1_000_000).unwrap() != Phase::Finished {}
+    }
+    let (a, b) = (plain.summary(), scaled.summary());
+    assert!((b.inertial_number / a.inertial_number - 2.0).abs() < 1e-12);
+    let tau = |h: &[ShearRecord]| mean(h, 0.4, 0.8, |r| r.shear_stress_mpa);
+    let (ta, tb) = (tau(&plain.history), tau(&scaled.history));
+    assert!((tb / ta - 1.0).abs() < 0.01, "plateau {ta} vs {tb} MPa");
+    // The shear itself took about half the steps.
+    let shear_steps =
+        |t: &DirectShear| t.history.last().unwrap().step - t.history.first().unwrap().step;
+    let ratio = shear_steps(&scaled) as f64 / shear_steps(&plain) as f64;
+    assert!((ratio - 0.5).abs() < 0.02, "shear steps ratio {ratio}");
+}

@@ -26,5 +26,6 @@ mod scenes;
 mod smooth_joint_stiffness;
 mod stability;
 mod study_ci;
+mod study_frontier;
 mod study_resume;
 mod study_specimens;

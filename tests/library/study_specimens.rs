@@ -107,6 +107,9 @@ fn a_stored_specimen_loads_back_exactly_and_a_damaged_file_is_rebuilt() {
     let rebuilt = after_damage.get(&spec.specimen).unwrap();
     assert_eq!(after_damage.counts(), (1, 0));
     assert!(json(&rebuilt) == original);
-    assert_eq!(std::fs::read_to_string(&file).unwrap().len(), text.len());
+    // Rewritten whole: a fresh store reads it back instead of building again.
+    let reread = SpecimenStore::new(&dir);
+    assert!(json(&reread.get(&spec.specimen).unwrap()) == original);
+    assert_eq!(reread.counts(), (0, 1));
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1,0 +1,271 @@
+//! The speed–accuracy frontier: each variant of a study measured against a reference, case
+//! by case (profile, method, normal stress; the mean over seeds), beside the reference's
+//! own seed scatter and the wall time a test costs. docs/frontier.md says how to read it.
+//!
+//! A case's error is the variant's seed mean against the reference's: relative for peak
+//! strength, residual strength and crack count, absolute for the displacement at the peak
+//! (mm) and the peak dilation angle (degrees). A variant's row keeps the worst case of
+//! each, signed. A test costs its own wall time plus its specimen's genesis, as a user
+//! running that one test pays both.
+
+use serde::Serialize;
+
+use super::results::RunResult;
+
+/// The numbers a case is compared by, for one run.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Numbers {
+    pub peak_mpa: f64,
+    pub disp_at_peak_mm: f64,
+    pub peak_dilation_deg: f64,
+    pub residual_mpa: f64,
+    pub cracks: f64,
+    pub seconds: f64,
+    pub genesis_seconds: f64,
+    pub particles: f64,
+}
+
+impl Numbers {
+    pub fn of(r: &RunResult) -> Numbers {
+        let s = &r.summary;
+        Numbers {
+            peak_mpa: s.peak_shear_stress_mpa,
+            disp_at_peak_mm: s.shear_disp_at_peak_mm,
+            peak_dilation_deg: s.peak_dilation_deg,
+            residual_mpa: s.residual_shear_stress_mpa,
+            cracks: (s.cracks_tensile + s.cracks_shear) as f64,
+            seconds: s.wall_seconds,
+            genesis_seconds: s.genesis_seconds,
+            particles: s.particles as f64,
+        }
+    }
+}
+
+/// Mean and sample standard deviation (None below two values).
+fn mean_sd(values: &[f64]) -> (f64, Option<f64>) {
+    let n = values.len() as f64;
+    let mean = values.iter().sum::<f64>() / n;
+    let sd = (values.len() > 1)
+        .then(|| (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt());
+    (mean, sd)
+}
+
+fn relative(model: f64, reference: f64) -> Option<f64> {
+    (reference.abs() > 1e-12).then(|| (model - reference) / reference)
+}
+
+/// One case of one variant against the reference. Relative errors and scatters are
+/// fractions (docs/outputs.md, "Conventions"); the Markdown shows them in %.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct CaseRow {
+    pub variant: String,
+    pub profile: String,
+    pub method: String,
+    pub normal_stress_mpa: f64,
+    pub seeds: usize,
+    pub reference_seeds: usize,
+    pub peak_shear_stress_mpa: f64,
+    pub reference_peak_shear_stress_mpa: f64,
+    pub reference_peak_scatter: Option<f64>,
+    pub peak_error: Option<f64>,
+    pub shear_disp_at_peak_mm: f64,
+    pub reference_shear_disp_at_peak_mm: f64,
+    pub reference_disp_scatter_mm: Option<f64>,
+    pub disp_at_peak_error_mm: f64,
+    pub peak_dilation_deg: f64,
+    pub reference_peak_dilation_deg: f64,
+    pub reference_dilation_scatter_deg: Option<f64>,
+    pub peak_dilation_error_deg: f64,
+    pub residual_shear_stress_mpa: f64,
+    pub reference_residual_shear_stress_mpa: f64,
+    pub reference_residual_scatter: Option<f64>,
+    pub residual_error: Option<f64>,
+    pub cracks: f64,
+    pub reference_cracks: f64,
+    pub reference_cracks_scatter: Option<f64>,
+    pub cracks_error: Option<f64>,
+    pub particles: f64,
+    /// Mean over the case's seeds of the test's wall time plus its genesis (s).
+    pub seconds_per_test: f64,
+    /// The genesis's share of it (s).
+    pub genesis_seconds: f64,
+    pub reference_seconds_per_test: f64,
+}
+
+/// One variant over all its cases: the worst case of each error (signed), the largest
+/// reference scatter beside it, and the mean cost of a test.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct VariantRow {
+    pub variant: String,
+    pub description: String,
+    /// Cases compared (with runs on both sides) and runs finished.
+    pub cases: usize,
+    pub runs: usize,
+    pub particles: f64,
+    pub seconds_per_test: f64,
+    pub genesis_seconds: f64,
+    /// The reference's over the same cases.
+    pub reference_seconds_per_test: f64,
+    /// Reference's seconds per test over this variant's seconds per test.
+    pub speedup: Option<f64>,
+    pub peak_error: Option<f64>,
+    pub reference_peak_scatter: Option<f64>,
+    pub disp_at_peak_error_mm: Option<f64>,
+    pub peak_dilation_error_deg: Option<f64>,
+    pub reference_dilation_scatter_deg: Option<f64>,
+    pub residual_error: Option<f64>,
+    pub cracks_error: Option<f64>,
+}
+
+/// The case key of a run.
+fn key(r: &RunResult) -> (String, String, u64) {
+    (
+        r.run.profile.clone(),
+        r.run.method.clone(),
+        r.run.normal_stress_mpa.to_bits(),
+    )
+}
+
+/// Compares `variant`'s runs case by case with `reference`'s (same profile, method and
+/// normal stress; any seeds). A case without reference runs is left out.
+pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Vec<CaseRow> {
+    let mut keys: Vec<(String, String, u64)> = Vec::new();
+    for r in runs {
+        if !keys.contains(&key(r)) {
+            keys.push(key(r));
+        }
+    }
+    let mut out = Vec::new();
+    for k in keys {
+        let mine: Vec<Numbers> = runs
+            .iter()
+            .filter(|r| key(r) == k)
+            .map(|r| Numbers::of(r))
+            .collect();
+        let theirs: Vec<Numbers> = reference
+            .iter()
+            .filter(|r| key(r) == k)
+            .map(|r| Numbers::of(r))
+            .collect();
+        if theirs.is_empty() {
+            continue;
+        }
+        let stat = |set: &[Numbers], f: fn(&Numbers) -> f64| {
+            mean_sd(&set.iter().map(f).collect::<Vec<_>>())
+        };
+        let both = |f: fn(&Numbers) -> f64| (stat(&mine, f), stat(&theirs, f));
+        let pct = |sd: Option<f64>, m: f64| sd.and_then(|s| relative(m + s, m));
+        let ((peak, _), (rpeak, rpeak_sd)) = both(|n| n.peak_mpa);
+        let ((disp, _), (rdisp, rdisp_sd)) = both(|n| n.disp_at_peak_mm);
+        let ((dil, _), (rdil, rdil_sd)) = both(|n| n.peak_dilation_deg);
+        let ((res, _), (rres, rres_sd)) = both(|n| n.residual_mpa);
+        let ((cr, _), (rcr, rcr_sd)) = both(|n| n.cracks);
+        let cost = |n: &Numbers| n.seconds + n.genesis_seconds;
+        let ((secs, _), (rsecs, _)) = (
+            mean_sd(&mine.iter().map(cost).collect::<Vec<_>>()),
+            mean_sd(&theirs.iter().map(cost).collect::<Vec<_>>()),
+        );
+        out.push(CaseRow {
+            variant: variant.to_string(),
+            profile: k.0.clone(),
+            method: k.1.clone(),
+            normal_stress_mpa: f64::from_bits(k.2),
+            seeds: mine.len(),
+            reference_seeds: theirs.len(),
+            peak_shear_stress_mpa: peak,
+            reference_peak_shear_stress_mpa: rpeak,
+            reference_peak_scatter: pct(rpeak_sd, rpeak),
+            peak_error: relative(peak, rpeak),
+            shear_disp_at_peak_mm: disp,
+            reference_shear_disp_at_peak_mm: rdisp,
+            reference_disp_scatter_mm: rdisp_sd,
+            disp_at_peak_error_mm: disp - rdisp,
+            peak_dilation_deg: dil,
+            reference_peak_dilation_deg: rdil,
+            reference_dilation_scatter_deg: rdil_sd,
+            peak_dilation_error_deg: dil - rdil,
+            residual_shear_stress_mpa: res,
+            reference_residual_shear_stress_mpa: rres,
+            reference_residual_scatter: pct(rres_sd, rres),
+            residual_error: relative(res, rres),
+            cracks: cr,
+            reference_cracks: rcr,
+            reference_cracks_scatter: pct(rcr_sd, rcr),
+            cracks_error: relative(cr, rcr),
+            particles: stat(&mine, |n| n.particles).0,
+            seconds_per_test: secs,
+            genesis_seconds: stat(&mine, |n| n.genesis_seconds).0,
+            reference_seconds_per_test: rsecs,
+        });
+    }
+    out
+}
+
+/// The value of largest magnitude, sign kept.
+fn worst(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    values
+        .flatten()
+        .filter(|v| v.is_finite())
+        .fold(None, |w: Option<f64>, v| match w {
+            Some(b) if b.abs() >= v.abs() => Some(b),
+            _ => Some(v),
+        })
+}
+
+fn largest(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    values.flatten().filter(|v| v.is_finite()).reduce(f64::max)
+}
+
+/// A variant's row from its cases (`runs`: its finished runs).
+pub fn variant_row(name: &str, description: &str, runs: usize, cases: &[CaseRow]) -> VariantRow {
+    let n = cases.len() as f64;
+    let mean = |f: fn(&CaseRow) -> f64| {
+        if cases.is_empty() {
+            0.0
+        } else {
+            cases.iter().map(f).sum::<f64>() / n
+        }
+    };
+    let seconds = mean(|c| c.seconds_per_test);
+    let reference = mean(|c| c.reference_seconds_per_test);
+    VariantRow {
+        variant: name.to_string(),
+        description: description.to_string(),
+        cases: cases.len(),
+        runs,
+        particles: mean(|c| c.particles),
+        seconds_per_test: seconds,
+        genesis_seconds: mean(|c| c.genesis_seconds),
+        reference_seconds_per_test: reference,
+        speedup: (seconds > 0.0 && !cases.is_empty()).then(|| reference / seconds),
+        peak_error: worst(cases.iter().map(|c| c.peak_error)),
+        reference_peak_scatter: largest(cases.iter().map(|c| c.reference_peak_scatter)),
+        disp_at_peak_error_mm: worst(cases.iter().map(|c| Some(c.disp_at_peak_error_mm))),
+        peak_dilation_error_deg: worst(cases.iter().map(|c| Some(c.peak_dilation_error_deg))),
+        reference_dilation_scatter_deg: largest(
+            cases.iter().map(|c| c.reference_dilation_scatter_deg),
+        ),
+        residual_error: worst(cases.iter().map(|c| c.residual_error)),
+        cracks_error: worst(cases.iter().map(|c| c.cracks_error)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scatter_is_the_sample_deviation_and_the_worst_error_keeps_its_sign() {
+        // 1, 2, 3: mean 2, sample SD 1.
+        let (m, sd) = mean_sd(&[1.0, 2.0, 3.0]);
+        assert_eq!((m, sd), (2.0, Some(1.0)));
+        assert_eq!(mean_sd(&[4.0]).1, None);
+        assert_eq!(worst([Some(3.0), Some(-5.0), None].into_iter()), Some(-5.0));
+        assert_eq!(worst(std::iter::empty()), None);
+        assert_eq!(
+            relative(1.1, 1.0).map(|e| (e * 1e9).round() / 1e9),
+            Some(0.1)
+        );
+        assert_eq!(relative(1.0, 0.0), None);
+    }
+}

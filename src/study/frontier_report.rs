@@ -1,0 +1,370 @@
+//! The report of a study of variants: `results.csv` of every run, `frontier.csv` (one row
+//! per variant), `frontier-cases.csv` (per variant and case), the same as Markdown, the
+//! error-against-time figures and `REPORT.md`. The criteria's envelopes and findings are
+//! left out: they would mix settings.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use super::analysis::{RunRow, run_row};
+use super::frontier::{CaseRow, VariantRow, cases, variant_row};
+use super::plan::Plan;
+use super::report::{REPORT, StudyReport};
+use super::results::{self, RunResult};
+use super::spec::StudySpec;
+use super::{StudyError, io_error};
+use crate::output;
+
+/// The reference's runs: another study's folder or one of this study's variants.
+fn reference_runs(
+    plan: &Plan,
+    results: &[RunResult],
+) -> Result<(String, Vec<RunResult>), StudyError> {
+    let f = plan.spec.frontier.clone().unwrap_or_default();
+    if let Some(name) = &f.reference_variant {
+        let runs = results
+            .iter()
+            .filter(|r| &r.run.variant == name)
+            .cloned()
+            .collect();
+        return Ok((format!("variant `{name}` of this study"), runs));
+    }
+    let Some(dir) = &f.reference_study else {
+        return Ok(("none (the study file has no [frontier])".into(), Vec::new()));
+    };
+    let dir = Path::new(dir);
+    let file = dir.join("study.toml");
+    let text = std::fs::read_to_string(&file).map_err(|e| {
+        io_error(
+            &file,
+            format!("{e}: frontier.reference_study must be the folder of a study run with `shearbox study … --out DIR`"),
+        )
+    })?;
+    let spec = StudySpec::parse(&text, &file.display().to_string())?;
+    let reference = Plan::new(spec, &file.display().to_string())?;
+    let (runs, _) = results::collect(&reference, dir)?;
+    Ok((
+        format!("study `{}` in {}", reference.spec.name, dir.display()),
+        runs,
+    ))
+}
+
+pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, StudyError> {
+    let (results, missing) = results::collect(plan, out)?;
+    let c = &plan.spec.criteria;
+    let rows: Vec<RunRow> = results.iter().map(|r| run_row(r, c)).collect();
+    let (reference_name, reference) = reference_runs(plan, &results)?;
+    let reference: Vec<&RunResult> = reference.iter().collect();
+    let mut all_cases: Vec<CaseRow> = Vec::new();
+    let mut variants: Vec<VariantRow> = Vec::new();
+    for v in &plan.spec.variants {
+        let mine: Vec<&RunResult> = results.iter().filter(|r| r.run.variant == v.name).collect();
+        let c = cases(&v.name, &mine, &reference);
+        variants.push(variant_row(&v.name, &v.description, mine.len(), &c));
+        all_cases.extend(c);
+    }
+    let mut files = vec![out.join(REPORT)];
+    for (name, res) in [
+        (
+            "results.csv",
+            output::write_csv(&out.join("results.csv"), &rows),
+        ),
+        (
+            "frontier.csv",
+            output::write_csv(&out.join("frontier.csv"), &variants),
+        ),
+        (
+            "frontier-cases.csv",
+            output::write_csv(&out.join("frontier-cases.csv"), &all_cases),
+        ),
+    ] {
+        res?;
+        files.push(out.join(name));
+    }
+    let table = variants_markdown(&variants);
+    output::atomic_write(&out.join("frontier.md"), table.as_bytes())?;
+    files.push(out.join("frontier.md"));
+    let (figs, figures_error) = figures(plan, out, &variants, &mut files);
+    let text = markdown(
+        plan,
+        &reference_name,
+        reference.len(),
+        &rows,
+        &missing,
+        &table,
+        &all_cases,
+        &figs,
+        figures_error.as_deref(),
+    );
+    output::atomic_write(&out.join(REPORT), text.as_bytes())?;
+    Ok(StudyReport {
+        rows,
+        envelopes: Vec::new(),
+        findings: Vec::new(),
+        missing,
+        files,
+        figures_error,
+        frontier: variants,
+    })
+}
+
+/// A fraction in %, signed.
+fn pct(v: Option<f64>, digits: usize) -> String {
+    cell(v.map(|x| 100.0 * x), digits)
+}
+
+fn cell(v: Option<f64>, digits: usize) -> String {
+    v.filter(|x| x.is_finite())
+        .map_or("—".into(), |x| format!("{x:+.digits$}"))
+}
+
+fn minutes(s: f64) -> String {
+    format!("{:.1}", s / 60.0)
+}
+
+pub fn variants_markdown(rows: &[VariantRow]) -> String {
+    let mut m = String::from(
+        "| variant | cases | runs | particles | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | residual err % | cracks err % |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        let _ = writeln!(
+            m,
+            "| {} | {} | {} | {:.0} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} |",
+            r.variant,
+            r.cases,
+            r.runs,
+            r.particles,
+            minutes(r.seconds_per_test),
+            r.speedup.map_or("—".into(), |s| format!("{s:.2}×")),
+            pct(r.peak_error, 1),
+            r.reference_peak_scatter
+                .map_or("—".into(), |s| format!("{:.1}", 100.0 * s)),
+            cell(r.disp_at_peak_error_mm, 3),
+            cell(r.peak_dilation_error_deg, 2),
+            r.reference_dilation_scatter_deg
+                .map_or("—".into(), |s| format!("{s:.2}")),
+            pct(r.residual_error, 1),
+            pct(r.cracks_error, 0),
+        );
+    }
+    m
+}
+
+fn cases_markdown(rows: &[CaseRow]) -> String {
+    let mut m = String::from(
+        "| variant | profile | method | σn MPa | seeds (ref) | τp MPa (ref) | err % | u at peak mm (ref) | dilation ° (ref) | residual MPa (ref) | cracks (ref) | min/test (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in rows {
+        let _ = writeln!(
+            m,
+            "| {} | {} | {} | {} | {} ({}) | {:.3} ({:.3}) | {} | {:.3} ({:.3}) | {:.2} ({:.2}) | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) |",
+            c.variant,
+            c.profile,
+            c.method,
+            c.normal_stress_mpa,
+            c.seeds,
+            c.reference_seeds,
+            c.peak_shear_stress_mpa,
+            c.reference_peak_shear_stress_mpa,
+            pct(c.peak_error, 1),
+            c.shear_disp_at_peak_mm,
+            c.reference_shear_disp_at_peak_mm,
+            c.peak_dilation_deg,
+            c.reference_peak_dilation_deg,
+            c.residual_shear_stress_mpa,
+            c.reference_residual_shear_stress_mpa,
+            c.cracks,
+            c.reference_cracks,
+            minutes(c.seconds_per_test),
+            minutes(c.reference_seconds_per_test),
+        );
+    }
+    m
+}
+
+/// (caption, path relative to the study folder) of each figure written.
+type Figures = Vec<(String, String)>;
+
+#[cfg(feature = "figures")]
+fn figures(
+    plan: &Plan,
+    out: &Path,
+    variants: &[VariantRow],
+    files: &mut Vec<PathBuf>,
+) -> (Figures, Option<String>) {
+    use crate::figures::{FigureOptions, FrontierPoint, error_against_time, write_plot_png_svg};
+    if !plan.spec.figures || variants.iter().all(|v| v.cases == 0) {
+        return (Vec::new(), None);
+    }
+    let dir = out.join(super::figures::FOLDER);
+    let opts = FigureOptions::default();
+    let mut list = Vec::new();
+    // (file, title, axis label, the error, the reference's scatter in the same unit)
+    type Pick = fn(&VariantRow) -> Option<f64>;
+    let panels: [(&str, &str, &str, Pick, Pick); 2] = [
+        (
+            "frontier_peak.png",
+            "Peak strength against the reference",
+            "Worst-case |error| in peak shear strength (%)",
+            |v| v.peak_error.map(|e| 100.0 * e),
+            |v| v.reference_peak_scatter.map(|s| 100.0 * s),
+        ),
+        (
+            "frontier_dilation.png",
+            "Peak dilation against the reference",
+            "Worst-case |error| in peak dilation angle (°)",
+            |v| v.peak_dilation_error_deg,
+            |v| v.reference_dilation_scatter_deg,
+        ),
+    ];
+    for (name, title, label, error, scatter) in panels {
+        let mut points: Vec<FrontierPoint> = variants
+            .iter()
+            .filter_map(|v| {
+                error(v).map(|e| FrontierPoint {
+                    name: v.variant.clone(),
+                    minutes: v.seconds_per_test / 60.0,
+                    error: e.abs(),
+                })
+            })
+            .collect();
+        // The reference itself, at no error, where its tests' time puts it.
+        let compared: Vec<&VariantRow> = variants.iter().filter(|v| v.cases > 0).collect();
+        if !compared.is_empty() {
+            let s = compared
+                .iter()
+                .map(|v| v.reference_seconds_per_test)
+                .sum::<f64>();
+            points.insert(
+                0,
+                FrontierPoint {
+                    name: "reference".into(),
+                    minutes: s / compared.len() as f64 / 60.0,
+                    error: 0.0,
+                },
+            );
+        }
+        let sd = variants.iter().filter_map(scatter).reduce(f64::max);
+        let written = error_against_time(title, label, &points, sd)
+            .and_then(|plot| write_plot_png_svg(&dir, name, &plot, &opts));
+        match written {
+            Ok(paths) => {
+                files.extend(paths.iter().cloned());
+                list.push((
+                    title.to_string(),
+                    format!("{}/{name}", super::figures::FOLDER),
+                ));
+            }
+            Err(e) => return (list, Some(e.to_string())),
+        }
+    }
+    (list, None)
+}
+
+#[cfg(not(feature = "figures"))]
+fn figures(
+    plan: &Plan,
+    _: &Path,
+    _: &[VariantRow],
+    _: &mut Vec<PathBuf>,
+) -> (Figures, Option<String>) {
+    let why = plan
+        .spec
+        .figures
+        .then(|| "built without the `figures` feature".to_string());
+    (Vec::new(), why)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn markdown(
+    plan: &Plan,
+    reference_name: &str,
+    reference_runs: usize,
+    rows: &[RunRow],
+    missing: &[String],
+    table: &str,
+    cases: &[CaseRow],
+    figs: &Figures,
+    figures_error: Option<&str>,
+) -> String {
+    let s = &plan.spec;
+    let mut m = String::new();
+    let _ = writeln!(m, "# Frontier `{}`\n", s.name);
+    if !s.description.is_empty() {
+        let _ = writeln!(m, "{}\n", s.description);
+    }
+    let _ = writeln!(
+        m,
+        "Each variant runs the sweep (profiles {}; methods {}; σn {} MPa; seeds {}; {} mm of shear) with one setting changed, and is measured against the reference, {reference_name} ({reference_runs} finished runs). Rebuild with `shearbox study {} --out DIR` (finished runs are kept; docs/frontier.md).\n",
+        s.profiles.join(", "),
+        s.methods.join(", "),
+        s.normal_stresses_mpa
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+        s.seeds
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+        s.max_shear_mm,
+        if crate::study::presets::names().contains(&s.name.as_str()) {
+            s.name.clone()
+        } else {
+            plan.file.clone()
+        },
+    );
+    let _ = writeln!(
+        m,
+        "- runs finished: {} of {}{}",
+        rows.len(),
+        plan.runs.len(),
+        if missing.is_empty() {
+            String::new()
+        } else {
+            format!(" ({} still to run)", missing.len())
+        }
+    );
+    for v in &s.variants {
+        let _ = writeln!(
+            m,
+            "- `{}`: {}{}",
+            v.name,
+            if v.set.is_empty() {
+                "the study's own settings".to_string()
+            } else {
+                v.set.join("; ")
+            },
+            if v.description.is_empty() {
+                String::new()
+            } else {
+                format!(" — {}", v.description)
+            }
+        );
+    }
+    let _ = writeln!(m, "\n## Variants\n");
+    let _ = writeln!(
+        m,
+        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper); a case compares seed means. The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. Speed-up is the reference's wall time per test over the variant's; wall times are of a shared machine and vary by about 15% (README, \"Speed\").\n"
+    );
+    m.push_str(table);
+    let _ = writeln!(m, "\n## Figures\n");
+    if let Some(e) = figures_error {
+        let _ = writeln!(m, "No figures: {e}.\n");
+    }
+    for (caption, path) in figs {
+        let _ = writeln!(
+            m,
+            "![{caption}]({path})\n\n*{caption}: worst-case error against wall time per test; dashed, the reference's seed scatter.*\n"
+        );
+    }
+    let _ = writeln!(m, "## Cases\n");
+    m.push_str(&cases_markdown(cases));
+    m
+}
+
+/// Lets `report::write_report` hand a study of variants over.
+pub(super) fn is_frontier(plan: &Plan) -> bool {
+    !plan.spec.variants.is_empty()
+}

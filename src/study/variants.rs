@@ -1,0 +1,148 @@
+//! Variants of a study: the same sweep run once per named setting, each a list of scene
+//! fields set by path (`test.damping = 0.5`, `quality = "draft"`), as `shearbox run --set`
+//! takes them. A study of variants compares settings against a reference (`frontier`), one
+//! knob at a time, instead of judging one setting against the criteria.
+
+use serde::{Deserialize, Serialize};
+
+use super::StudyError;
+use crate::scene::Scene;
+
+/// One setting: a name (it ends the runs' folder names) and the fields it sets.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Variant {
+    /// Letters, digits, `.` and `_` (no `-`, which separates a run name's parts).
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    /// `path = value` in TOML syntax, applied in order over the study's own settings.
+    #[serde(default)]
+    pub set: Vec<String>,
+}
+
+/// What the variants are measured against: a finished study's folder (whose plan holds the
+/// same profiles, methods and normal stresses), or one of this study's own variants.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrontierSpec {
+    /// A study folder (`--out` of `shearbox study`), relative to the working directory.
+    #[serde(default)]
+    pub reference_study: Option<String>,
+    #[serde(default)]
+    pub reference_variant: Option<String>,
+}
+
+/// Fields a variant may not set: the sweep's own axes and what the study sets for every
+/// run, which a comparison needs equal on both sides.
+const FIXED: [&str; 7] = [
+    "name",
+    "description",
+    "seed",
+    "test.normal_stress_mpa",
+    "test.max_shear_mm",
+    "joint.profile",
+    "joint.method",
+];
+
+impl Variant {
+    /// Each `set` line as (path, value).
+    pub fn assignments(&self) -> Vec<(&str, &str)> {
+        self.set
+            .iter()
+            .map(|line| match line.split_once('=') {
+                Some((p, v)) => (p.trim(), v.trim()),
+                None => (line.trim(), ""),
+            })
+            .collect()
+    }
+
+    /// Sets the variant's fields on a run's scene; a refusal names the variant's line.
+    pub fn apply(&self, scene: &mut Scene, file: &str) -> Result<(), StudyError> {
+        for (k, (path, value)) in self.assignments().into_iter().enumerate() {
+            let source = format!("{file}: variants.{}.set[{k}]", self.name);
+            scene.set_from(&source, path, value)?;
+        }
+        Ok(())
+    }
+}
+
+/// Checks names and lines before any scene is built (the values are checked by applying
+/// them, `Plan::new`).
+pub fn validate(
+    variants: &[Variant],
+    frontier: Option<&FrontierSpec>,
+    file: &str,
+) -> Result<(), StudyError> {
+    let err = |field: String, value: &str, why: &str| StudyError::Field {
+        file: file.to_string(),
+        field,
+        value: value.to_string(),
+        why: why.to_string(),
+    };
+    for (k, v) in variants.iter().enumerate() {
+        let plain = !v.name.is_empty()
+            && v.name.len() <= 32
+            && v.name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_'));
+        if !plain {
+            return Err(err(
+                format!("variants[{k}].name"),
+                &format!("{:?}", v.name),
+                "must be 1 to 32 letters, digits, '.' or '_'",
+            ));
+        }
+        if variants[..k].iter().any(|o| o.name == v.name) {
+            return Err(err(
+                format!("variants[{k}].name"),
+                &format!("{:?}", v.name),
+                "is listed twice",
+            ));
+        }
+        for (j, (path, value)) in v.assignments().into_iter().enumerate() {
+            let field = format!("variants.{}.set[{j}]", v.name);
+            if value.is_empty() {
+                return Err(err(field, &v.set[j], "must read `path = value`"));
+            }
+            if FIXED.contains(&path) || path.starts_with("output.") {
+                return Err(err(
+                    field,
+                    path,
+                    "is set by the study for every run (its sweep or its outputs), so a variant may not change it",
+                ));
+            }
+        }
+    }
+    let Some(f) = frontier else {
+        return Ok(());
+    };
+    if variants.is_empty() {
+        return Err(err(
+            "frontier".into(),
+            "[frontier]",
+            "compares variants: list at least one [[variants]]",
+        ));
+    }
+    match (&f.reference_study, &f.reference_variant) {
+        (Some(_), None) => Ok(()),
+        (None, Some(r)) if variants.iter().any(|v| &v.name == r) => Ok(()),
+        (None, Some(r)) => Err(err(
+            "frontier.reference_variant".into(),
+            &format!("{r:?}"),
+            &format!(
+                "must name one of the variants: {}",
+                variants
+                    .iter()
+                    .map(|v| v.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        )),
+        _ => Err(err(
+            "frontier".into(),
+            "[frontier]",
+            "give exactly one of reference_study (a finished study's folder) and reference_variant",
+        )),
+    }
+}

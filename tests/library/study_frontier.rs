@@ -1,0 +1,169 @@
+//! A study of variants against a reference (the speed–accuracy frontier, docs/frontier.md):
+//! a variant with the reference's own settings comes out with no error at all, another's
+//! errors are its seed means against the reference's, case by case, and a variant that
+//! would change the sweep, or a reference that is not there, is refused before any run.
+
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+
+use shearbox::study::{Plan, RunnerOptions, StudySpec, report, run_plan};
+
+use crate::common::scratch_dir;
+
+/// Draft particles in the CI study's 60 × 24 mm specimen, 0.5 mm of a 15° saw-tooth (to
+/// about its peak at this size): the machinery is under test, not the physics.
+fn spec_text(name: &str, extra: &str) -> String {
+    format!(
+        r#"
+name = "{name}"
+quality = "draft"
+profiles = ["sawtooth15"]
+methods = ["genesis"]
+normal_stresses_mpa = [1.0]
+seeds = [1]
+max_shear_mm = 0.5
+checkpoint_every_mm = 0.0
+figures = true
+[specimen]
+length_mm = 60.0
+height_mm = 24.0
+{extra}
+"#
+    )
+}
+
+fn run(plan: &Plan, out: &Path) {
+    let stop = AtomicBool::new(false);
+    let r = run_plan(plan, out, &RunnerOptions::default(), &stop, &|_| {}).unwrap();
+    assert!(r.failed.is_empty(), "{:?}", r.failed);
+}
+
+fn plan(text: &str) -> Plan {
+    Plan::new(StudySpec::parse(text, "test.toml").unwrap(), "test.toml").unwrap()
+}
+
+#[test]
+fn each_variant_is_measured_case_by_case_against_the_reference_study() {
+    let base = scratch_dir("frontier");
+    let reference_dir = base.join("reference");
+    let reference = plan(&spec_text("ref", ""));
+    run(&reference, &reference_dir);
+    std::fs::write(
+        reference_dir.join("study.toml"),
+        toml::to_string(&reference.spec).unwrap(),
+    )
+    .unwrap();
+    report::write_report(&reference, &reference_dir).unwrap();
+
+    let variants = format!(
+        r#"
+[[variants]]
+name = "same"
+[[variants]]
+name = "fast"
+set = ["test.shear_velocity_m_s = 2.0"]
+[frontier]
+reference_study = "{}"
+"#,
+        reference_dir.display()
+    );
+    let frontier = plan(&spec_text("fr", &variants));
+    assert_eq!(frontier.runs.len(), 2);
+    assert_eq!(frontier.runs[0].name, "sawtooth15-genesis-sn1-seed1-same");
+    assert_eq!(frontier.runs[1].spec.shear_velocity_m_s, 2.0);
+    let out = base.join("frontier");
+    run(&frontier, &out);
+    let rep = report::write_report(&frontier, &out).unwrap();
+    assert_eq!(rep.frontier.len(), 2);
+    // The reference's own settings, the same seed: the same numbers to the bit, so every
+    // error is exactly zero (determinism, not a tolerance).
+    let same = &rep.frontier[0];
+    assert_eq!(same.cases, 1);
+    assert_eq!(same.peak_error, Some(0.0));
+    assert_eq!(same.peak_dilation_error_deg, Some(0.0));
+    assert_eq!(same.disp_at_peak_error_mm, Some(0.0));
+    // The fast variant's errors are its summary's numbers against the reference run's.
+    let read = |dir: &Path| -> shearbox::labs::direct_shear::ShearSummary {
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+    };
+    let r = read(&reference.run_dir(&reference_dir, &reference.runs[0]));
+    let f = read(&frontier.run_dir(&out, &frontier.runs[1]));
+    let fast = &rep.frontier[1];
+    let expect = (f.peak_shear_stress_mpa - r.peak_shear_stress_mpa) / r.peak_shear_stress_mpa;
+    assert!((fast.peak_error.unwrap() - expect).abs() < 1e-9, "{fast:?}");
+    assert_eq!(
+        fast.peak_dilation_error_deg,
+        Some(f.peak_dilation_deg - r.peak_dilation_deg)
+    );
+    assert!(
+        f.peak_shear_stress_mpa != r.peak_shear_stress_mpa,
+        "a 20× faster shear changed nothing"
+    );
+    // A test's cost includes its specimen's genesis, timed where it was built.
+    assert!(f.genesis_seconds > 0.0 && r.genesis_seconds > 0.0);
+    assert!(fast.seconds_per_test > fast.genesis_seconds && fast.genesis_seconds > 0.0);
+    // One seed: no scatter to show.
+    assert_eq!(fast.reference_peak_scatter, None);
+    for name in [
+        "REPORT.md",
+        "frontier.csv",
+        "frontier-cases.csv",
+        "frontier.md",
+        "results.csv",
+    ] {
+        assert!(out.join(name).is_file(), "{name}");
+    }
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    assert!(csv.starts_with("run,variant,profile"), "{csv}");
+    #[cfg(feature = "figures")]
+    for name in ["frontier_peak.png", "frontier_dilation.svg"] {
+        assert!(out.join("figures").join(name).is_file(), "{name}");
+    }
+    let md = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    assert!(
+        md.contains("| fast |") && md.contains("study `ref`"),
+        "{md}"
+    );
+    let _ = std::fs::remove_dir_all(&base);
+}
+
+#[test]
+fn a_variant_that_would_change_the_sweep_or_a_missing_reference_is_refused_by_name() {
+    let bad = |extra: &str| {
+        let text = spec_text("fr", extra);
+        match StudySpec::parse(&text, "test.toml") {
+            Err(e) => e.to_string(),
+            Ok(spec) => Plan::new(spec, "test.toml").err().unwrap().to_string(),
+        }
+    };
+    let e = bad("[[variants]]\nname = \"x\"\nset = [\"test.normal_stress_mpa = 2\"]");
+    assert!(
+        e.contains("variants.x.set[0]") && e.contains("test.normal_stress_mpa"),
+        "{e}"
+    );
+    let e = bad("[[variants]]\nname = \"x\"\nset = [\"test.damping = 2\"]");
+    assert!(
+        e.contains("variants.x") && e.contains("test.damping"),
+        "{e}"
+    );
+    let e = bad("[[variants]]\nname = \"x\"\nset = [\"test.no_such = 1\"]");
+    assert!(e.contains("no such field"), "{e}");
+    let e = bad("[[variants]]\nname = \"a-b\"");
+    assert!(e.contains("variants[0].name"), "{e}");
+    let e = bad("[[variants]]\nname = \"x\"\n[frontier]\nreference_variant = \"y\"");
+    assert!(
+        e.contains("frontier.reference_variant") && e.contains("x"),
+        "{e}"
+    );
+    let e = bad("[frontier]\nreference_variant = \"y\"");
+    assert!(e.contains("list at least one [[variants]]"), "{e}");
+    // A reference folder that holds no study is named when the report is made.
+    let out = scratch_dir("frontier-missing");
+    let p = plan(&spec_text(
+        "fr",
+        "[[variants]]\nname = \"x\"\n[frontier]\nreference_study = \"/nonexistent/ref\"",
+    ));
+    let e = report::write_report(&p, &out).err().unwrap().to_string();
+    assert!(e.contains("/nonexistent/ref/study.toml"), "{e}");
+    let _ = std::fs::remove_dir_all(&out);
+}
