@@ -5,6 +5,7 @@
 
 pub mod bonding;
 pub mod floaters;
+pub mod grading;
 pub mod placement;
 pub mod polygon;
 pub mod relax;
@@ -37,6 +38,10 @@ pub struct GenesisSpec {
     pub seed: u64,
     /// Group tag of every particle made (the block).
     pub group: u16,
+    /// Graded resolution: [dmin_m, dmax_m] is the fine range, scaled by the field where
+    /// a disk lies (none: uniform).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size_field: Option<grading::SizeField>,
 }
 
 impl GenesisSpec {
@@ -61,6 +66,26 @@ impl GenesisSpec {
             install_bonds: true,
             seed,
             group: 0,
+            size_field: None,
+        }
+    }
+
+    /// The largest diameter any disk may be drawn with.
+    pub fn largest_diameter_m(&self) -> f64 {
+        self.dmax_m * self.size_field.as_ref().map_or(1.0, |f| f.coarse_factor)
+    }
+
+    /// Disks the vessel holds at the porosity (`area` its area).
+    pub fn particle_count(&self, area: f64) -> usize {
+        match &self.size_field {
+            None => particle_count(area, self.porosity, self.dmin_m, self.dmax_m),
+            Some(f) => grading::particle_count(
+                &self.polygon(),
+                f,
+                self.porosity,
+                self.dmin_m,
+                self.dmax_m,
+            ),
         }
     }
 
@@ -235,7 +260,31 @@ pub fn validate(spec: &GenesisSpec) -> Result<f64, GenesisError> {
             "list the vessel anticlockwise (material on the left)",
         ));
     }
-    let n = particle_count(area, spec.porosity, spec.dmin_m, spec.dmax_m);
+    if let Some(f) = &spec.size_field {
+        let ok = |v: f64| v.is_finite() && v >= 0.0;
+        if !(f.coarse_factor.is_finite() && (1.0..=4.0).contains(&f.coarse_factor)) {
+            return Err(invalid(
+                "size_field.coarse_factor",
+                f.coarse_factor,
+                "must lie in [1, 4]",
+            ));
+        }
+        if !ok(f.fine_half_width_m) || !ok(f.transition_m) {
+            return Err(invalid(
+                "size_field",
+                format!("{} m, {} m", f.fine_half_width_m, f.transition_m),
+                "the fine band and the transition must be lengths ≥ 0",
+            ));
+        }
+        if f.trace.len() < 2 || f.trace.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(invalid(
+                "size_field.trace",
+                f.trace.len(),
+                "needs at least two finite points",
+            ));
+        }
+    }
+    let n = spec.particle_count(area);
     if n == 0 {
         return Err(invalid(
             "dmin_m",
@@ -258,21 +307,35 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
     let area = validate(spec)?;
     let poly = spec.polygon();
     let mut rng = crate::rng::Rng::stream(spec.seed, "genesis");
-    let n = particle_count(area, spec.porosity, spec.dmin_m, spec.dmax_m);
+    let n = spec.particle_count(area);
     let ball = spec.material.ball();
     let frictionless = crate::state::BallMaterial {
         friction: 0.0,
         ..ball
     };
-    let particles = placement::place(
-        &poly,
-        n,
-        spec.dmin_m,
-        spec.dmax_m,
-        frictionless,
-        spec.group,
-        &mut rng,
-    );
+    let particles = match &spec.size_field {
+        None => placement::place(
+            &poly,
+            n,
+            spec.dmin_m,
+            spec.dmax_m,
+            frictionless,
+            spec.group,
+            &mut rng,
+        ),
+        Some(field) => placement::place_graded(
+            &poly,
+            n,
+            spec.dmin_m,
+            spec.dmax_m,
+            field,
+            frictionless,
+            spec.group,
+            &mut rng,
+        ),
+    };
+    // Neighbour searches and caps reach as far as the largest disk.
+    let dmax = spec.largest_diameter_m();
     let kw = 1.1 * ball.kn;
     let mut walls = WallSet::default();
     for (k, w) in spec.walls.iter().enumerate() {
@@ -313,7 +376,7 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
 
     // Floater elimination raises the stress a little; the two phases alternate until
     // both hold (usually one or two rounds).
-    let circles = measurement_circles(&poly, spec.dmax_m);
+    let circles = measurement_circles(&poly, dmax);
     let mut sigma = 0.0;
     for round in 0..6 {
         let (s, iters) = relax::reach_isotropic_stress(
@@ -332,13 +395,8 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
                 s / 1e6
             ),
         );
-        let (fixed, left) = floaters::eliminate(
-            &mut sim,
-            &poly,
-            spec.dmax_m,
-            spec.floater_min_contacts,
-            spec.dmax_m,
-        )?;
+        let (fixed, left) =
+            floaters::eliminate(&mut sim, &poly, dmax, spec.floater_min_contacts, dmax)?;
         report.floaters_fixed += fixed;
         report.floaters_left = left;
         report.escaped_removed += placement::remove_escaped(&mut sim, &poly);
@@ -359,14 +417,14 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
     }
     // A disk that growth could not wedge in sits alone in a pore far larger than itself:
     // it carries nothing and would only be a loose grain. It goes, and the report says so.
-    let stuck = floaters::floaters(&sim, &poly, spec.dmax_m, spec.floater_min_contacts);
+    let stuck = floaters::floaters(&sim, &poly, dmax, spec.floater_min_contacts);
     if !stuck.is_empty() {
         let set: std::collections::BTreeSet<usize> = stuck.iter().copied().collect();
         bonding::remove_particles(&mut sim, |k| set.contains(&k));
         sim.run(1)?;
         report.floaters_removed = set.len();
         report.floaters_left =
-            floaters::floaters(&sim, &poly, spec.dmax_m, spec.floater_min_contacts).len();
+            floaters::floaters(&sim, &poly, dmax, spec.floater_min_contacts).len();
         let line = format!(
             "{} unfixable floaters removed, {} left",
             set.len(),

@@ -145,8 +145,23 @@ pub fn remaining_steps(test: &DirectShear, cost: &RunCost) -> f64 {
 
 /// The disks a specimen's genesis will make: its area at its porosity over the mean disk.
 pub fn particles(s: &crate::specimens::SpecimenSpec) -> usize {
-    crate::genesis::particle_count(
-        s.length_mm * s.height_mm * 1e-6,
+    let (l, h) = (s.length_mm * 1e-3, s.height_mm * 1e-3);
+    let Some(g) = s.grading else {
+        return crate::genesis::particle_count(l * h, s.porosity, s.dmin_mm * 1e-3, s.dmax_mm * 1e-3);
+    };
+    // The size field of the genesis over the whole specimen (both blocks together).
+    let trace = crate::specimens::trace(&s.profile, s.length_mm, s.height_mm)
+        .unwrap_or_else(|_| vec![[0.0, 0.5 * h], [l, 0.5 * h]]);
+    let field = crate::genesis::grading::SizeField {
+        trace,
+        fine_half_width_m: g.fine_band_mm * 1e-3,
+        transition_m: g.grading_mm * 1e-3,
+        coarse_factor: g.far_field_scale,
+    };
+    let poly = crate::genesis::polygon::rectangle(0.0, 0.0, l, h);
+    crate::genesis::grading::particle_count(
+        &poly,
+        &field,
         s.porosity,
         s.dmin_mm * 1e-3,
         s.dmax_mm * 1e-3,

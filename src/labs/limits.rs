@@ -174,6 +174,13 @@ pub const DENSITY_SCALE: Range = Range::closed(1.0, 1e4, "");
 pub const TIMESTEP_S: Range = Range::below(1e-10, 1e-3, "s");
 pub const TIMESTEP_SAFETY: Range = Range::below(0.01, 1.0, "");
 
+/// 1 is a uniform specimen; beyond 4 the far field's disks are too few across a block of
+/// the study's size to carry its stress as a continuum does.
+pub const FAR_FIELD_SCALE: Range = Range::closed(1.0, 4.0, "");
+/// Open at 0 (the joint's own disks are fine); the upper end is half the specimen's
+/// height (`up_to`).
+pub const FINE_BAND_MM: Range = Range::above(0.0, f64::INFINITY, "mm");
+pub const GRADING_MM: Range = Range::closed(0.0, f64::INFINITY, "mm");
 pub const SPECIMEN_LENGTH_MM: Range = Range::closed(5.0, 2000.0, "mm");
 pub const SPECIMEN_HEIGHT_MM: Range = Range::closed(2.0, 2000.0, "mm");
 pub const DMIN_MM: Range = Range::closed(0.05, 20.0, "mm");

@@ -110,6 +110,19 @@ pub struct SpecimenSection {
     pub material: String,
     /// Isotropic stress of the genesis, MPa (the study: 1% of the UCS).
     pub isotropic_stress_mpa: f64,
+    /// Graded resolution (docs/model.md, "Graded resolution"): the particles beyond the
+    /// joint's fine band are this many times the fine ones (1: uniform). Left out of a
+    /// file while 1, as are the two below while unset, so older scenes keep their run id.
+    #[serde(skip_serializing_if = "is_one")]
+    pub far_field_scale: f64,
+    /// Half-thickness of the fine band from the joint trace (mm). Default: the profile's
+    /// peak-to-valley height plus five fine Dmax.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fine_band_mm: Option<f64>,
+    /// Width over which the size grades from fine to coarse (mm). Default: three coarse
+    /// Dmax.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grading_mm: Option<f64>,
 }
 
 impl Default for SpecimenSection {
@@ -122,6 +135,9 @@ impl Default for SpecimenSection {
             porosity: 0.16,
             material: crate::assets::DEFAULT_MATERIAL.to_string(),
             isotropic_stress_mpa: 0.274,
+            far_field_scale: 1.0,
+            fine_band_mm: None,
+            grading_mm: None,
         }
     }
 }
@@ -429,6 +445,7 @@ impl Scene {
                     .replace(&format!("profile = {} is invalid: ", profile.name), ""),
             )
         })?;
+        let grading = self.resolve_grading(&ck, &profile, height, dmax)?;
         let (method, smooth_joint, window) = self.resolve_joint(&ck, length, height, dmax)?;
         self.check_output(&ck)?;
         let specimen = SpecimenSpec {
@@ -444,8 +461,52 @@ impl Scene {
             sj_orientation_window_mm: window,
             isotropic_stress_pa: iso * 1e6,
             seed: self.seed,
+            grading,
         };
         self.resolve_test(&ck, specimen)
+    }
+
+    /// The graded resolution's band and grading with their defaults, or none (uniform).
+    fn resolve_grading(
+        &self,
+        ck: &Check,
+        profile: &crate::joints::Profile,
+        height: f64,
+        dmax: f64,
+    ) -> Result<Option<crate::specimens::Grading>, SceneError> {
+        let sp = &self.specimen;
+        let scale = ck.num("specimen.far_field_scale", sp.far_field_scale)?;
+        if scale == 1.0 {
+            return Ok(None);
+        }
+        if height < 10.0 * scale * dmax {
+            return Err(ck.field(
+                "specimen.far_field_scale",
+                &scale,
+                &format!(
+                    "the far field's Dmax {:.3} mm leaves fewer than ten particles in the {height} mm specimen's height",
+                    scale * dmax
+                ),
+            ));
+        }
+        // The asperities' whole height and five disks beyond it: the study's cracks stay
+        // within a few particles of the surface they break from.
+        let amplitude = (profile.max_height_mm() - profile.min_height_mm()).max(0.0);
+        let band = sp.fine_band_mm.unwrap_or(amplitude + 5.0 * dmax);
+        let band = ck.num_in(
+            "specimen.fine_band_mm",
+            band,
+            limits::FINE_BAND_MM.up_to(0.5 * height),
+        )?;
+        let grading = ck.num(
+            "specimen.grading_mm",
+            sp.grading_mm.unwrap_or(3.0 * scale * dmax),
+        )?;
+        Ok(Some(crate::specimens::Grading {
+            fine_band_mm: band,
+            grading_mm: grading,
+            far_field_scale: scale,
+        }))
     }
 
     fn resolve_joint(

@@ -84,6 +84,21 @@ pub const NUMBERS: &[NumberField] = &[
         limits::SJ_ORIENTATION_MM,
     ),
     number(
+        "specimen.far_field_scale",
+        "far field's particle scale",
+        limits::FAR_FIELD_SCALE,
+    ),
+    number(
+        "specimen.fine_band_mm",
+        "fine band half-thickness",
+        limits::FINE_BAND_MM,
+    ),
+    number(
+        "specimen.grading_mm",
+        "fine-to-coarse grading width",
+        limits::GRADING_MM,
+    ),
+    number(
         "test.normal_stress_mpa",
         "normal stress",
         limits::NORMAL_STRESS_MPA,

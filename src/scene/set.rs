@@ -27,6 +27,9 @@ fn template() -> Scene {
     // Left out of a file while 0 (it keeps old scenes' run ids), so set to be listed.
     s.output.vtk_every_mm = 1.0;
     s.test.density_scale = 2.0;
+    s.specimen.far_field_scale = 2.0;
+    s.specimen.fine_band_mm = Some(0.0);
+    s.specimen.grading_mm = Some(0.0);
     s.test.consolidation_tolerance = 0.02;
     s
 }

@@ -99,6 +99,21 @@ pub struct SpecimenSpec {
     pub sj_orientation_window_mm: f64,
     pub isotropic_stress_pa: f64,
     pub seed: u64,
+    /// Graded resolution: fine disks [dmin, dmax] in a band along the joint, coarser ones
+    /// beyond (none: uniform).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grading: Option<Grading>,
+}
+
+/// Graded resolution of a specimen (docs/model.md, "Graded resolution").
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Grading {
+    /// Half-thickness of the fine band from the joint trace (mm).
+    pub fine_band_mm: f64,
+    /// Width over which the diameters grade from fine to coarse (mm).
+    pub grading_mm: f64,
+    /// The far field's diameters over the fine ones.
+    pub far_field_scale: f64,
 }
 
 impl SpecimenSpec {
@@ -209,9 +224,11 @@ pub fn build(spec: &SpecimenSpec) -> Result<Specimen, SpecimenError> {
 }
 
 /// The genesis of one block (or of the one assembly) in `walls`.
+/// `trace` (m) is what a graded specimen's fine band follows.
 fn genesis_spec(
     spec: &SpecimenSpec,
     walls: Vec<Vec<[f64; 2]>>,
+    trace: &[[f64; 2]],
     seed: u64,
     group: u16,
     bonds: bool,
@@ -227,5 +244,11 @@ fn genesis_spec(
     g.isotropic_stress_pa = spec.isotropic_stress_pa;
     g.group = group;
     g.install_bonds = bonds;
+    g.size_field = spec.grading.map(|gr| crate::genesis::grading::SizeField {
+        trace: trace.to_vec(),
+        fine_half_width_m: gr.fine_band_mm * 1e-3,
+        transition_m: gr.grading_mm * 1e-3,
+        coarse_factor: gr.far_field_scale,
+    });
     g
 }

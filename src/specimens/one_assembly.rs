@@ -15,7 +15,7 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
     let (l, h) = (spec.length_mm * 1e-3, spec.height_mm * 1e-3);
     let poly = polygon::rectangle(0.0, 0.0, l, h);
     let walls = (0..4).map(|k| vec![poly[k], poly[(k + 1) % 4]]).collect();
-    let (mut sim, report) = genesis::generate(&genesis_spec(spec, walls, spec.seed, LOWER, false))?;
+    let (mut sim, report) = genesis::generate(&genesis_spec(spec, walls, &tr, spec.seed, LOWER, false))?;
     // Blocks by the side of the trace each centre lies on.
     for k in 0..sim.particles.len() {
         let p = sim.particles.pos[k];
@@ -108,8 +108,5 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
 }
 
 pub fn distance_to_trace(tr: &[[f64; 2]], p: [f64; 2]) -> f64 {
-    tr.windows(2)
-        .map(|w| crate::step::neighbours::point_segment_dist2(p, w[0], w[1]))
-        .fold(f64::INFINITY, f64::min)
-        .sqrt()
+    crate::polyline::distance(tr, p)
 }

@@ -14,6 +14,7 @@ mod determinism;
 mod direct_shear;
 mod engine_core;
 mod engine_precision;
+mod graded_resolution;
 mod joint_calibration_resume;
 mod lab_interface;
 mod profiles_builtin;
