@@ -23,8 +23,16 @@ cal=$out/calibration-standard
     --work "$cal/work" --out "$cal/smooth-joint-standard.toml" || exit $?
 # The README's JRC table on this model revision (60 runs, about 2 h alone).
 "$bin" study jrc --quality draft --out "$out/jrc-draft" || exit $?
+# Everything below runs shear box genesis with the scenes' smooth-joint defaults: run on
+# the draft calibration's values, its runs would be stale the moment the defaults take
+# the standard calibration's. A session that has put them into the scenes
+# (src/scene/mod.rs, SJ_*) says so with this file.
+if [ ! -e "$cal/presets-updated" ]; then
+    echo "stop: put $cal/smooth-joint-standard.toml into the scenes' smooth-joint defaults, then touch $cal/presets-updated and rerun"
+    exit 0
+fi
 # The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
 # study's rock particle size and shear velocity, about an hour each.
 "$bin" study reference --out "$out/reference" || exit $?
-# The speed–accuracy frontier against them (docs/frontier.md): 56 runs, cheapest first.
+# The speed–accuracy frontier against them (docs/frontier.md): 68 runs, cheapest first.
 "$bin" study frontier --out "$out/frontier" || exit $?
