@@ -55,7 +55,10 @@ pub fn particle_count(
     let mut n = 0.0;
     for iy in 0..ny {
         for ix in 0..nx {
-            let p = [lo[0] + (ix as f64 + 0.5) * cx, lo[1] + (iy as f64 + 0.5) * cy];
+            let p = [
+                lo[0] + (ix as f64 + 0.5) * cx,
+                lo[1] + (iy as f64 + 0.5) * cy,
+            ];
             if polygon::contains(poly, p) {
                 let s = field.scale(p);
                 n += cx * cy * (1.0 - porosity) / (per_disk * s * s);

@@ -79,13 +79,9 @@ impl GenesisSpec {
     pub fn particle_count(&self, area: f64) -> usize {
         match &self.size_field {
             None => particle_count(area, self.porosity, self.dmin_m, self.dmax_m),
-            Some(f) => grading::particle_count(
-                &self.polygon(),
-                f,
-                self.porosity,
-                self.dmin_m,
-                self.dmax_m,
-            ),
+            Some(f) => {
+                grading::particle_count(&self.polygon(), f, self.porosity, self.dmin_m, self.dmax_m)
+            }
         }
     }
 

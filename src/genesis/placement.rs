@@ -28,10 +28,7 @@ pub fn place(
         let mut chosen = None;
         let mut fallback = None;
         for _ in 0..400 {
-            let p = [
-                rng.uniform_in(vessel.lo[0], vessel.hi[0]),
-                rng.uniform_in(vessel.lo[1], vessel.hi[1]),
-            ];
+            let p = vessel.random_point(rng);
             if !vessel.room(p, rh) {
                 continue;
             }
@@ -69,10 +66,7 @@ pub fn place_graded(
         let mut chosen = None;
         let mut fallback = None;
         for _ in 0..400 {
-            let p = [
-                rng.uniform_in(vessel.lo[0], vessel.hi[0]),
-                rng.uniform_in(vessel.lo[1], vessel.hi[1]),
-            ];
+            let p = vessel.random_point(rng);
             let s = field.scale(p);
             if rng.uniform() * s * s > 1.0 {
                 continue;
@@ -132,6 +126,14 @@ impl<'a> Vessel<'a> {
             ps,
             material,
         }
+    }
+
+    /// A point uniform in the vessel's bounding box (x drawn first).
+    fn random_point(&self, rng: &mut Rng) -> [f64; 2] {
+        [
+            rng.uniform_in(self.lo[0], self.hi[0]),
+            rng.uniform_in(self.lo[1], self.hi[1]),
+        ]
     }
 
     fn cell_of(&self, p: [f64; 2]) -> (usize, usize) {

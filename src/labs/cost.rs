@@ -147,7 +147,12 @@ pub fn remaining_steps(test: &DirectShear, cost: &RunCost) -> f64 {
 pub fn particles(s: &crate::specimens::SpecimenSpec) -> usize {
     let (l, h) = (s.length_mm * 1e-3, s.height_mm * 1e-3);
     let Some(g) = s.grading else {
-        return crate::genesis::particle_count(l * h, s.porosity, s.dmin_mm * 1e-3, s.dmax_mm * 1e-3);
+        return crate::genesis::particle_count(
+            l * h,
+            s.porosity,
+            s.dmin_mm * 1e-3,
+            s.dmax_mm * 1e-3,
+        );
     };
     // The size field of the genesis over the whole specimen (both blocks together).
     let trace = crate::specimens::trace(&s.profile, s.length_mm, s.height_mm)

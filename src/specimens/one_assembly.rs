@@ -15,7 +15,8 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
     let (l, h) = (spec.length_mm * 1e-3, spec.height_mm * 1e-3);
     let poly = polygon::rectangle(0.0, 0.0, l, h);
     let walls = (0..4).map(|k| vec![poly[k], poly[(k + 1) % 4]]).collect();
-    let (mut sim, report) = genesis::generate(&genesis_spec(spec, walls, &tr, spec.seed, LOWER, false))?;
+    let (mut sim, report) =
+        genesis::generate(&genesis_spec(spec, walls, &tr, spec.seed, LOWER, false))?;
     // Blocks by the side of the trace each centre lies on.
     for k in 0..sim.particles.len() {
         let p = sim.particles.pos[k];

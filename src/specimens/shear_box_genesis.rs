@@ -25,7 +25,14 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
         vec![[l, h], [0.0, h]],
         vec![[0.0, h], first],
     ];
-    let (lower, rl) = genesis::generate(&genesis_spec(spec, lower_walls, &tr, spec.seed, LOWER, true))?;
+    let (lower, rl) = genesis::generate(&genesis_spec(
+        spec,
+        lower_walls,
+        &tr,
+        spec.seed,
+        LOWER,
+        true,
+    ))?;
     let (upper, ru) = genesis::generate(&genesis_spec(
         spec,
         upper_walls,

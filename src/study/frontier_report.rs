@@ -12,6 +12,7 @@ use super::plan::Plan;
 use super::report::{REPORT, StudyReport};
 use super::results::{self, RunResult};
 use super::spec::StudySpec;
+use super::tables;
 use super::{StudyError, io_error};
 use crate::output;
 
@@ -298,16 +299,8 @@ fn markdown(
         "Each variant runs the sweep (profiles {}; methods {}; σn {} MPa; seeds {}; {} mm of shear) with one setting changed, and is measured against the reference, {reference_name} ({reference_runs} finished runs). Rebuild with `shearbox study {} --out DIR` (finished runs are kept; docs/frontier.md).\n",
         s.profiles.join(", "),
         s.methods.join(", "),
-        s.normal_stresses_mpa
-            .iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(", "),
-        s.seeds
-            .iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(", "),
+        tables::joined(&s.normal_stresses_mpa),
+        tables::joined(&s.seeds),
         s.max_shear_mm,
         if crate::study::presets::names().contains(&s.name.as_str()) {
             s.name.clone()

@@ -199,16 +199,8 @@ fn markdown(
     let _ = writeln!(
         m,
         "- normal stresses: {} MPa; seeds: {}; shear up to {} mm",
-        s.normal_stresses_mpa
-            .iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(", "),
-        s.seeds
-            .iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(", "),
+        tables::joined(&s.normal_stresses_mpa),
+        tables::joined(&s.seeds),
         s.max_shear_mm
     );
     if let Some(run) = first {

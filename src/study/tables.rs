@@ -23,6 +23,14 @@ fn cell(s: &str) -> String {
 }
 
 /// "Patton 1.309 (+4.6%); L–A 1.452 (−5.2%)": each applicable criterion and its error.
+/// A list as the reports print it: `0.5, 1, 2`.
+pub fn joined<T: ToString>(xs: &[T]) -> String {
+    xs.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 pub fn criteria_cell(r: &RunRow) -> String {
     let mut parts = Vec::new();
     let mut add = |name: &str, v: Option<f64>, e: Option<f64>, unit: &str| {
