@@ -44,6 +44,17 @@ fn reference_runs(
     let spec = StudySpec::parse(&text, &file.display().to_string())?;
     let reference = Plan::new(spec, &file.display().to_string())?;
     let (runs, _) = results::collect(&reference, dir)?;
+    // A reference run of another scene than its study now gives (the scenes' defaults
+    // changed since it ran) would be compared with variants of the new one.
+    for r in &runs {
+        let at = reference.run_dir(dir, &r.run);
+        if let Err(StudyError::Stale { .. }) = super::run_files::status(&at, &r.run.scene) {
+            return Err(StudyError::Io {
+                path: at.display().to_string(),
+                why: "this reference run was made with another scene than its study file gives now (the scenes' defaults changed since): run the reference study again into a new folder".into(),
+            });
+        }
+    }
     Ok((
         format!("study `{}` in {}", reference.spec.name, dir.display()),
         runs,

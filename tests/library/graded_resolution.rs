@@ -40,11 +40,19 @@ fn a_graded_specimen_is_fine_at_the_joint_coarse_beyond_and_as_dense_as_a_unifor
     // The cost model counts the same field: the genesis removes floaters and escaped
     // disks, about 1%.
     let predicted = cost::particles(&graded_spec) as f64;
-    assert!((ng as f64 / predicted - 1.0).abs() < 0.02, "{ng} vs {predicted}");
+    assert!(
+        (ng as f64 / predicted - 1.0).abs() < 0.02,
+        "{ng} vs {predicted}"
+    );
     // Each block is one bonded assembly at the target porosity, graded or not (the
     // genesis reaches its porosity to within the floaters it fixes: 0.01).
     for (u, g) in uniform.genesis.iter().zip(&graded.genesis) {
-        assert!((g.porosity - u.porosity).abs() < 0.01, "{} vs {}", g.porosity, u.porosity);
+        assert!(
+            (g.porosity - u.porosity).abs() < 0.01,
+            "{} vs {}",
+            g.porosity,
+            u.porosity
+        );
         assert!(g.parallel_bonds > 0 && g.floaters_left == 0, "{g:?}");
     }
     // The disks follow the field: those in the fine band have the fine sizes, those in
@@ -66,8 +74,19 @@ fn a_graded_specimen_is_fine_at_the_joint_coarse_beyond_and_as_dense_as_a_unifor
         }
     }
     let ratio = median(far) / median(fine.clone());
-    assert!((ratio - 2.0).abs() < 0.1, "far/fine median diameter {ratio}");
-    let uniform_median = median(uniform.sim.particles.radius.iter().map(|r| 2e3 * r).collect());
+    assert!(
+        (ratio - 2.0).abs() < 0.1,
+        "far/fine median diameter {ratio}"
+    );
+    let uniform_median = median(
+        uniform
+            .sim
+            .particles
+            .radius
+            .iter()
+            .map(|r| 2e3 * r)
+            .collect(),
+    );
     assert!((median(fine) / uniform_median - 1.0).abs() < 0.05);
     // Every block still has its own group and the joint's smooth-joint rule.
     assert!(p.group.iter().any(|&g| g == LOWER));
@@ -80,7 +99,10 @@ fn a_graded_scene_is_checked_field_by_field() {
     s.quality = Quality::Draft;
     s.specimen.far_field_scale = 5.0;
     let e = s.resolve("x.toml").unwrap_err().to_string();
-    assert!(e.contains("specimen.far_field_scale") && e.contains("5"), "{e}");
+    assert!(
+        e.contains("specimen.far_field_scale") && e.contains("5"),
+        "{e}"
+    );
     s.specimen.far_field_scale = 2.0;
     s.specimen.fine_band_mm = Some(30.0);
     let e = s.resolve("x.toml").unwrap_err().to_string();

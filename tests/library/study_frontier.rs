@@ -167,3 +167,31 @@ fn a_variant_that_would_change_the_sweep_or_a_missing_reference_is_refused_by_na
     assert!(e.contains("/nonexistent/ref/study.toml"), "{e}");
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn a_reference_run_of_another_scene_is_not_compared() {
+    // The reference's study file now asks for another damping than its run had (as when
+    // the scenes' defaults change under a finished reference): the report refuses it.
+    let base = scratch_dir("frontier-stale");
+    let reference_dir = base.join("reference");
+    let reference = plan(&spec_text("ref", ""));
+    run(&reference, &reference_dir);
+    let mut changed = reference.spec.clone();
+    changed.test.damping = Some(0.5);
+    std::fs::write(
+        reference_dir.join("study.toml"),
+        toml::to_string(&changed).unwrap(),
+    )
+    .unwrap();
+    let extra = format!(
+        "[[variants]]\nname = \"x\"\n[frontier]\nreference_study = \"{}\"",
+        reference_dir.display()
+    );
+    let p = plan(&spec_text("fr", &extra));
+    let e = report::write_report(&p, &base.join("fr"))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("another scene"), "{e}");
+    let _ = std::fs::remove_dir_all(&base);
+}
