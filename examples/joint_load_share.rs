@@ -27,7 +27,7 @@ fn main() {
     scene.test.max_shear_mm = arg(3, "1.6").parse().expect("mm");
     let every: f64 = arg(4, "0.05").parse().expect("mm");
     if let Some(kn) = a.get(6) {
-        scene.joint.sj_normal_stiffness_mpa_per_mm = kn.parse().expect("MPa/mm");
+        scene.joint.sj_normal_stiffness_mpa_per_mm = Some(kn.parse().expect("MPa/mm"));
     }
     let spec = scene.resolve(&preset).expect("the scene resolves");
     let (l_m, t_m) = (spec.specimen.length_mm * 1e-3, 1.0);

@@ -23,12 +23,12 @@ cal=$out/calibration-standard
     --work "$cal/work" --out "$cal/smooth-joint-standard.toml" || exit $?
 # The README's JRC table on this model revision (60 runs, about 2 h alone).
 "$bin" study jrc --quality draft --out "$out/jrc-draft" || exit $?
-# Everything below runs shear box genesis with the scenes' smooth-joint defaults: run on
-# the draft calibration's values, its runs would be stale the moment the defaults take
-# the standard calibration's. A session that has put them into the scenes
-# (src/scene/mod.rs, SJ_*) says so with this file.
+# Everything below runs shear box genesis at the study's particle size with the smooth
+# joint's default values, the calibration nearest that size: until the standard
+# calibration is listed (src/scene/joint_defaults.rs, CALIBRATIONS) that is draft's, and
+# the runs would be stale once it is. A session that has listed it says so with this file.
 if [ ! -e "$cal/presets-updated" ]; then
-    echo "stop: put $cal/smooth-joint-standard.toml into the scenes' smooth-joint defaults, then touch $cal/presets-updated and rerun"
+    echo "stop: list $cal/smooth-joint-standard.toml in src/scene/joint_defaults.rs (CALIBRATIONS), then touch $cal/presets-updated and rerun"
     exit 0
 fi
 # The converged references of the speed–accuracy frontier (issue 16): 12 runs at the

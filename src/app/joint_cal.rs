@@ -57,13 +57,13 @@ pub fn run(args: CalibrateJointArgs) -> Result<()> {
     let mut scene = presets::preset("planar-genesis").expect("planar-genesis preset");
     scene.quality = quality;
     if let Some(v) = args.start_normal_stiffness {
-        scene.joint.sj_normal_stiffness_mpa_per_mm = v;
+        scene.joint.sj_normal_stiffness_mpa_per_mm = Some(v);
     }
     if let Some(v) = args.start_shear_stiffness {
-        scene.joint.sj_shear_stiffness_mpa_per_mm = v;
+        scene.joint.sj_shear_stiffness_mpa_per_mm = Some(v);
     }
     if let Some(v) = args.start_friction {
-        scene.joint.sj_friction = v;
+        scene.joint.sj_friction = Some(v);
     }
     scene.test.max_shear_mm = args.max_shear_mm;
     let base = scene.resolve("planar-genesis")?;

@@ -13,7 +13,14 @@ pub fn run(args: PresetsArgs) -> Result<()> {
         // Checked as a run would check it, so what is printed is a scene that runs.
         scene.resolve(name)?;
         let text = toml::to_string(&scene).context("the scene as TOML")?;
-        outln!("# shearbox presets --show {name}\n{text}");
+        let dmin = scene.joint_dmin_mm();
+        let c = shearbox::scene::joint_defaults::nearest(dmin);
+        let (kn, ks, mu) = scene.joint.smooth_joint_values(dmin);
+        outln!(
+            "# shearbox presets --show {name}\n# joint.sj_* left out take the smooth-joint calibration nearest the joint's particle size (Dmin {dmin} mm: the one at {} mm, {}): k̄n {kn} MPa/mm, k̄s {ks} MPa/mm, μj {mu}\n{text}",
+            c.dmin_mm,
+            c.source
+        );
         return Ok(());
     }
     for name in presets::names() {

@@ -109,7 +109,7 @@ pub fn batch(args: RunArgs) -> Result<()> {
     let quiet = args.quiet;
     let (scene, spec) = load_scene(&args)?;
     let dir = out_dir(&args, &scene);
-    run_folder::claim(&dir, &toml::to_string(&scene)?, args.replace)?;
+    run_folder::claim(&dir, &scene.run_toml()?, args.replace)?;
     say!(
         quiet,
         "{}: {} — {} quality, seed {}, σn = {} MPa, up to {} mm of shear → {}",

@@ -56,7 +56,7 @@ pub fn run(args: RunArgs) -> Result<()> {
     // A folder named on the command line is claimed as batch claims it, before the
     // terminal is touched: another run's folder is refused unless --replace.
     if args.out.is_some() {
-        shearbox::run_folder::claim(&dir, &toml::to_string(&scene)?, args.replace)?;
+        shearbox::run_folder::claim(&dir, &scene.run_toml()?, args.replace)?;
     }
     open(Some(Launch::new(scene, args.scene.clone(), dir)))
 }

@@ -63,6 +63,10 @@ pub struct ShearSpec {
         skip_serializing_if = "is_default_consolidation_tolerance"
     )]
     pub consolidation_tolerance: f64,
+    /// What the scene itself makes doubtful, known before the run (a smooth joint's
+    /// defaults calibrated at another particle size); the summary's warnings repeat it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub input_warnings: Vec<String>,
 }
 
 fn auto_timestep() -> crate::TimeStep {

@@ -39,7 +39,7 @@ pub fn warnings(
     spec: &ShearSpec,
     consolidation: Option<&ConsolidationEnd>,
 ) -> Vec<String> {
-    let mut w = Vec::new();
+    let mut w = spec.input_warnings.clone();
     let target = spec.normal_stress_mpa;
     if let Some(c) = consolidation {
         if !c.settled {

@@ -3,6 +3,7 @@
 //! every field is checked first, and an error names the file, the field, the value and
 //! what is allowed.
 
+pub mod joint_defaults;
 pub mod presets;
 pub mod schema;
 pub mod set;
@@ -153,13 +154,15 @@ pub struct JointSection {
     pub band_width_mm: Option<f64>,
     #[serde(default = "default_joint_friction")]
     pub joint_friction: f64,
-    /// Smooth joint micro-properties (calibrated against Table 3 of the study by default).
-    #[serde(default = "default_sj_kn")]
-    pub sj_normal_stiffness_mpa_per_mm: f64,
-    #[serde(default = "default_sj_ks")]
-    pub sj_shear_stiffness_mpa_per_mm: f64,
-    #[serde(default = "default_sj_mu")]
-    pub sj_friction: f64,
+    /// Smooth joint micro-properties. Left out, each takes the calibration against Table 3
+    /// of the study made nearest the joint's particle size (`joint_defaults`); a run's
+    /// folder keeps the values it ran with (`Scene::run_toml`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sj_normal_stiffness_mpa_per_mm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sj_shear_stiffness_mpa_per_mm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sj_friction: Option<f64>,
     /// Let disk spin enter the smooth joint (PFC's contact-point convention); off, the
     /// joint slides on the blocks' translations only (see `SmoothJointProps::spin`).
     #[serde(default)]
@@ -175,24 +178,18 @@ pub struct JointSection {
 fn default_joint_friction() -> f64 {
     0.005
 }
-/// Smooth-joint micro-properties from `shearbox calibrate-joint --quality draft` on the
-/// declared-stiffness law (docs/model.md, "Smooth joint") against Table 3 of the study
-/// (Kn 28.77 MPa/mm, Ks 6.42 MPa/mm, φ 37.62°): converged in four iterations at Kn 29.42,
-/// Ks 6.57 MPa/mm, φ 37.68°. The run and its iterations are kept in
-/// `assets/calibration/smooth-joint-draft-declared-stiffness.toml`, where the study's own
-/// micro-values (200, 50, 0.78) are the first iteration: Kn 41.66 MPa/mm, φ 36.0° here.
-pub const SJ_NORMAL_STIFFNESS_MPA_PER_MM: f64 = 79.157;
-pub const SJ_SHEAR_STIFFNESS_MPA_PER_MM: f64 = 40.6277;
-pub const SJ_FRICTION: f64 = 0.8063;
-
-fn default_sj_kn() -> f64 {
-    SJ_NORMAL_STIFFNESS_MPA_PER_MM
-}
-fn default_sj_ks() -> f64 {
-    SJ_SHEAR_STIFFNESS_MPA_PER_MM
-}
-fn default_sj_mu() -> f64 {
-    SJ_FRICTION
+impl JointSection {
+    /// k̄n, k̄s (MPa/mm) and μj: the scene's, or the calibration nearest `dmin_mm`.
+    pub fn smooth_joint_values(&self, dmin_mm: f64) -> (f64, f64, f64) {
+        let c = joint_defaults::nearest(dmin_mm);
+        (
+            self.sj_normal_stiffness_mpa_per_mm
+                .unwrap_or(c.normal_stiffness_mpa_per_mm),
+            self.sj_shear_stiffness_mpa_per_mm
+                .unwrap_or(c.shear_stiffness_mpa_per_mm),
+            self.sj_friction.unwrap_or(c.friction),
+        )
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -327,6 +324,30 @@ pub struct Overrides {
 }
 
 impl Scene {
+    /// The smallest particle diameter at the joint (mm): the scene's, or its quality's.
+    pub fn joint_dmin_mm(&self) -> f64 {
+        self.specimen
+            .dmin_mm
+            .unwrap_or(self.quality.particle_size_mm(self.joint.method).0)
+    }
+
+    /// The scene as its run runs it: the defaults that depend on the particle size (the
+    /// smooth joint's) written out, so a run folder's scene.toml, and with it the run id,
+    /// says which values the run used, whatever a later build defaults to.
+    pub fn for_run(&self) -> Scene {
+        let mut s = self.clone();
+        let (kn, ks, mu) = s.joint.smooth_joint_values(s.joint_dmin_mm());
+        s.joint.sj_normal_stiffness_mpa_per_mm = Some(kn);
+        s.joint.sj_shear_stiffness_mpa_per_mm = Some(ks);
+        s.joint.sj_friction = Some(mu);
+        s
+    }
+
+    /// `for_run` as TOML: what a run folder keeps as its scene.toml.
+    pub fn run_toml(&self) -> Result<String, toml::ser::Error> {
+        toml::to_string(&self.for_run())
+    }
+
     pub fn parse(text: &str, file: &str) -> Result<Scene, SceneError> {
         toml::from_str(text).map_err(|e| toml_error(&e, text, file))
     }
@@ -533,15 +554,10 @@ impl Scene {
             Method::SmoothJoint => JointMethod::SmoothJoint,
             Method::Genesis => JointMethod::Genesis,
         };
-        let kn = ck.num(
-            "joint.sj_normal_stiffness_mpa_per_mm",
-            j.sj_normal_stiffness_mpa_per_mm,
-        )?;
-        let ks = ck.num(
-            "joint.sj_shear_stiffness_mpa_per_mm",
-            j.sj_shear_stiffness_mpa_per_mm,
-        )?;
-        let mu = ck.num("joint.sj_friction", j.sj_friction)?;
+        let (kn, ks, mu) = j.smooth_joint_values(self.joint_dmin_mm());
+        let kn = ck.num("joint.sj_normal_stiffness_mpa_per_mm", kn)?;
+        let ks = ck.num("joint.sj_shear_stiffness_mpa_per_mm", ks)?;
+        let mu = ck.num("joint.sj_friction", mu)?;
         let window = match j.sj_orientation_mm {
             Some(w) => ck.num_in(
                 "joint.sj_orientation_mm",
@@ -630,7 +646,19 @@ impl Scene {
             timestep,
             density_scale,
             consolidation_tolerance,
+            input_warnings: self.input_warnings(),
         })
+    }
+
+    /// A smooth joint with the values of a calibration made at another size says so.
+    fn input_warnings(&self) -> Vec<String> {
+        let smooth = matches!(self.joint.method, Method::Genesis | Method::SmoothJoint);
+        let dmin = self.joint_dmin_mm();
+        smooth
+            .then(|| joint_defaults::warning(dmin, self.joint.smooth_joint_values(dmin)))
+            .flatten()
+            .into_iter()
+            .collect()
     }
 
     fn check_output(&self, ck: &Check) -> Result<(), SceneError> {

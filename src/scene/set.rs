@@ -21,6 +21,9 @@ fn template() -> Scene {
     s.specimen.dmax_mm = Some(0.0);
     s.joint.band_width_mm = Some(0.0);
     s.joint.sj_orientation_mm = Some(0.0);
+    s.joint.sj_normal_stiffness_mpa_per_mm = Some(0.0);
+    s.joint.sj_shear_stiffness_mpa_per_mm = Some(0.0);
+    s.joint.sj_friction = Some(0.0);
     s.test.shear_velocity_m_s = Some(0.0);
     s.test.record_every_mm = Some(0.0);
     s.test.timestep_s = Some(0.0);

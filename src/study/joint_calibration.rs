@@ -103,9 +103,9 @@ impl CalibrationRuns {
         scene.name = format!("joint-calibration-{name}");
         scene.description =
             format!("smooth-joint calibration, iteration {number}: planar test at {sn} MPa");
-        scene.joint.sj_normal_stiffness_mpa_per_mm = props.kn_per_area / 1e9;
-        scene.joint.sj_shear_stiffness_mpa_per_mm = props.ks_per_area / 1e9;
-        scene.joint.sj_friction = props.friction;
+        scene.joint.sj_normal_stiffness_mpa_per_mm = Some(props.kn_per_area / 1e9);
+        scene.joint.sj_shear_stiffness_mpa_per_mm = Some(props.ks_per_area / 1e9);
+        scene.joint.sj_friction = Some(props.friction);
         scene.test.normal_stress_mpa = sn;
         let mut spec = scene.resolve(&scene.name)?;
         // The iteration's own values, not their MPa/mm round trip through the scene.

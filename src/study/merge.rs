@@ -126,7 +126,7 @@ fn check_source(plan: &Plan, src: &Path) -> Result<(), StudyError> {
 /// not trusted), so it is passed over; `Err`: it holds another run, and the merge stops.
 fn finished_run(dir: &Path, run: &PlannedRun) -> Result<Result<(), String>, StudyError> {
     let theirs = run_folder::run_id_of(dir).unwrap_or_default();
-    let scene = toml::to_string(&run.scene).map_err(|e| io_error(dir, e))?;
+    let scene = run.scene.run_toml().map_err(|e| io_error(dir, e))?;
     let ours = run_folder::run_id(&scene);
     match run_files::status(dir, &run.scene) {
         Ok(RunStatus::Finished(_)) => {}

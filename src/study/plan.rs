@@ -152,15 +152,13 @@ fn scene_for(spec: &StudySpec, profile: &str, method: &str, sn: f64, seed: u64) 
     let (j, o) = (&mut s.joint, &spec.joint);
     j.band_width_mm = o.band_width_mm.or(j.band_width_mm);
     set(&mut j.joint_friction, o.joint_friction);
-    set(
-        &mut j.sj_normal_stiffness_mpa_per_mm,
-        o.sj_normal_stiffness_mpa_per_mm,
-    );
-    set(
-        &mut j.sj_shear_stiffness_mpa_per_mm,
-        o.sj_shear_stiffness_mpa_per_mm,
-    );
-    set(&mut j.sj_friction, o.sj_friction);
+    j.sj_normal_stiffness_mpa_per_mm = o
+        .sj_normal_stiffness_mpa_per_mm
+        .or(j.sj_normal_stiffness_mpa_per_mm);
+    j.sj_shear_stiffness_mpa_per_mm = o
+        .sj_shear_stiffness_mpa_per_mm
+        .or(j.sj_shear_stiffness_mpa_per_mm);
+    j.sj_friction = o.sj_friction.or(j.sj_friction);
     set(&mut j.sj_spin, o.sj_spin);
     s
 }

@@ -114,7 +114,7 @@ pub fn status(dir: &Path, scene: &Scene) -> Result<RunStatus, StudyError> {
     let same = std::fs::read_to_string(dir.join(SCENE))
         .ok()
         .and_then(|t| Scene::parse(&t, SCENE).ok())
-        .is_some_and(|s| s == *scene);
+        .is_some_and(|s| s.for_run() == scene.for_run());
     if same {
         Ok(RunStatus::Finished(Box::new(summary)))
     } else {
@@ -125,7 +125,9 @@ pub fn status(dir: &Path, scene: &Scene) -> Result<RunStatus, StudyError> {
 }
 
 pub fn write_scene(dir: &Path, scene: &Scene) -> Result<(), StudyError> {
-    let text = toml::to_string(scene).map_err(|e| io_error(&dir.join(SCENE), e))?;
+    let text = scene
+        .run_toml()
+        .map_err(|e| io_error(&dir.join(SCENE), e))?;
     output::atomic_write(&dir.join(SCENE), text.as_bytes())?;
     Ok(())
 }

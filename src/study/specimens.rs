@@ -92,16 +92,16 @@ impl SpecimenStore {
     fn canonical(&self, spec: &SpecimenSpec) -> SpecimenSpec {
         let mut spec = spec.clone();
         if self.joint_blind {
-            use crate::scene::{
-                SJ_FRICTION, SJ_NORMAL_STIFFNESS_MPA_PER_MM, SJ_SHEAR_STIFFNESS_MPA_PER_MM,
-            };
+            // Any fixed values serve as the key; the first calibration's are the ones
+            // stored specimens were keyed with.
+            let c = &crate::scene::joint_defaults::CALIBRATIONS[0];
             spec.smooth_joint = crate::laws::SmoothJointProps {
                 radius_multiplier: spec.smooth_joint.radius_multiplier,
                 spin: spec.smooth_joint.spin,
                 ..crate::laws::SmoothJointProps::from_mpa_per_mm(
-                    SJ_NORMAL_STIFFNESS_MPA_PER_MM,
-                    SJ_SHEAR_STIFFNESS_MPA_PER_MM,
-                    SJ_FRICTION,
+                    c.normal_stiffness_mpa_per_mm,
+                    c.shear_stiffness_mpa_per_mm,
+                    c.friction,
                 )
             };
         }

@@ -7,7 +7,15 @@
 use shearbox::labs::direct_shear::ShearSpec;
 use shearbox::labs::direct_shear::{DirectShear, NormalLoading, Phase, ShearRecord, ShearSummary};
 use shearbox::measure::joint_load::joint_load;
-use shearbox::scene::{Quality, SJ_FRICTION, presets};
+use shearbox::scene::{Quality, joint_defaults, presets};
+
+/// μ_j of the draft scenes' smooth joints: the calibration at draft's particle size.
+fn sj_friction() -> f64 {
+    let dmin = Quality::Draft
+        .particle_size_mm(shearbox::scene::Method::Genesis)
+        .0;
+    joint_defaults::nearest(dmin).friction
+}
 use shearbox::specimens::{LOWER, Specimen, UPPER};
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -81,13 +89,13 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
         "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
         s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
     );
-    // μ_j = SJ_FRICTION (0.8063). Once sliding, every smooth joint sits on its Coulomb limit
+    // μ_j = sj_friction() (0.8063). Once sliding, every smooth joint sits on its Coulomb limit
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
     // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
     // unloaded, so it ripples by a few per cent: asserted within 7% of μ_j (measured
     // 0.777 = 0.96 μ_j here at draft's 0.5 m/s, 0.766 at 0.2 m/s).
     assert!(
-        (plateau / SJ_FRICTION - 1.0).abs() < 0.07,
+        (plateau / sj_friction() - 1.0).abs() < 0.07,
         "plateau τ/σn = {plateau}"
     );
     // A flat plateau: the residual within 5% of the peak (issue 4; measured 2.7% at
@@ -172,7 +180,7 @@ fn smooth_joint_in_one_assembly_locks_up_past_dmin() {
     // Before the lock-up it is a planar joint: friction, no dilation (0.03 mm is a
     // twenty-fifth of a disk).
     assert!(
-        (before / SJ_FRICTION - 1.0).abs() < 0.07,
+        (before / sj_friction() - 1.0).abs() < 0.07,
         "τ/σn before Dmin {before}"
     );
     assert!(dn_before < 0.03, "dilation before Dmin: {dn_before}");
@@ -211,7 +219,7 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     // damping is measured from the box's averaged rise, the plateau no longer depends on
     // the rate (measured from rest it was 1.473 and 1.370; docs/model.md, "Local
     // damping"). The teeth are three disks high and the plateau ripples: 5%.
-    let patton = ((0.96 * SJ_FRICTION).atan().to_degrees() + 15.0)
+    let patton = ((0.96 * sj_friction()).atan().to_degrees() + 15.0)
         .to_radians()
         .tan();
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);

@@ -24,6 +24,7 @@ mod profiles_parse_fuzz;
 mod run_folder_integrity;
 mod scene_files;
 mod scenes;
+mod smooth_joint_defaults;
 mod smooth_joint_stiffness;
 mod stability;
 mod study_ci;

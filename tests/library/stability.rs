@@ -243,7 +243,11 @@ fn normal_stress_from_a_hundredth_of_a_megapascal_to_nine_tenths_of_the_ucs() {
     let (low, h) = shear(0.01, 0.05, 0.3);
     assert!(low.quasi_static, "{low:?}");
     assert_eq!(low.cracks_tensile + low.cracks_shear, 0, "{low:?}");
-    let patton = shearbox::scene::SJ_FRICTION.atan().to_degrees() + 15.0;
+    let dmin = shearbox::scene::Quality::Draft
+        .particle_size_mm(shearbox::scene::Method::Genesis)
+        .0;
+    let mu_j = shearbox::scene::joint_defaults::nearest(dmin).friction;
+    let patton = mu_j.atan().to_degrees() + 15.0;
     assert!((low.peak_friction_deg - patton).abs() < 8.0, "{low:?}");
     assert!(
         low.mean_dilation_to_peak_deg > 7.5,

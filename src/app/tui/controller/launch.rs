@@ -128,7 +128,9 @@ impl Controller {
         };
         // The folder is the run's alone: one that holds another run's files gives way to
         // a numbered sibling, so a result is never written over or mixed with another.
-        let claimed = toml::to_string(&launch.scene)
+        let claimed = launch
+            .scene
+            .run_toml()
             .map_err(|e| e.to_string())
             .and_then(|text| {
                 shearbox::run_folder::claim_fresh(&launch.dir, &text).map_err(|e| e.to_string())
