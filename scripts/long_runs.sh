@@ -21,6 +21,19 @@ cal=$out/calibration-standard
 "$bin" calibrate-joint --quality standard --normal-velocity 0.05 \
     --start-normal-stiffness 79.157 --start-shear-stiffness 40.6277 --start-friction 0.8063 \
     --work "$cal/work" --out "$cal/smooth-joint-standard.toml" || exit $?
+# What the study's own micro-values (k̄n 200, k̄s 50 MPa/mm, μj 0.78) give at its
+# particle size (issue 12): the calibration's measurements, one iteration of them.
+own=$out/study-values-standard
+"$bin" calibrate-joint --quality standard --normal-velocity 0.05 --max-iterations 1 \
+    --start-normal-stiffness 200 --start-shear-stiffness 50 --start-friction 0.78 \
+    --work "$own/work" --out "$own/smooth-joint-study-values.toml" || exit $?
+# The servo's hold of σn while shearing at paper resolution (issue 16, item 4): the
+# README's main job at 137 000 disks, 0.2 mm of shear, the record every 0.005 mm.
+paper=$out/servo-paper/run
+if [ ! -e "$paper/summary.json" ]; then
+    "$bin" run default --batch --quality paper --threads 2 --set test.max_shear_mm=0.2 \
+        --set output.figures=false --out "$paper" --replace || exit $?
+fi
 # The README's JRC table on this model revision (60 runs, about 2 h alone).
 "$bin" study jrc --quality draft --out "$out/jrc-draft" || exit $?
 # Everything below runs shear box genesis at the study's particle size with the smooth
