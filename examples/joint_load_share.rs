@@ -3,9 +3,11 @@
 //! the blocks, with the particles that have lost every bond. The measurement behind
 //! docs/studies/fig9.md (the study's Fig. 9: interlocking past Dmin in method 2).
 //!
-//! `cargo run --release --example joint_load_share -- PRESET QUALITY SEED MAX_SHEAR_MM EVERY_MM [DIR [SJ_KN]]`
+//! `cargo run --release --example joint_load_share -- PRESET QUALITY SEED MAX_SHEAR_MM EVERY_MM [DIR [SJ_KN [LxH [MATERIAL]]]]`
 //! (defaults: planar-smooth-joint draft 3 1.6 0.05); SJ_KN overrides the smooth joint's
-//! normal stiffness (MPa/mm; the study's is 200). With DIR, a checkpoint is kept there
+//! normal stiffness (MPa/mm; the study's is 200; `-` keeps the scene's), LxH the
+//! specimen's length and height in mm (e.g. `50x20`, a quarter of the study's disks),
+//! MATERIAL the rock (an embedded name or a material file). With DIR, a checkpoint is kept there
 //! at every line and the same command continues from it (a standard-size run outlasts a
 //! session); the lines are appended to DIR/joint_load.txt.
 
@@ -26,8 +28,16 @@ fn main() {
     scene.seed = arg(2, "3").parse().expect("a seed");
     scene.test.max_shear_mm = arg(3, "1.6").parse().expect("mm");
     let every: f64 = arg(4, "0.05").parse().expect("mm");
-    if let Some(kn) = a.get(6) {
+    if let Some(kn) = a.get(6).filter(|k| *k != "-") {
         scene.joint.sj_normal_stiffness_mpa_per_mm = Some(kn.parse().expect("MPa/mm"));
+    }
+    if let Some(size) = a.get(7) {
+        let (l, h) = size.split_once('x').expect("LxH, e.g. 50x20");
+        scene.specimen.length_mm = l.parse().expect("a length in mm");
+        scene.specimen.height_mm = h.parse().expect("a height in mm");
+    }
+    if let Some(m) = a.get(8) {
+        scene.specimen.material = m.clone();
     }
     let spec = scene.resolve(&preset).expect("the scene resolves");
     let (l_m, t_m) = (spec.specimen.length_mm * 1e-3, 1.0);
@@ -46,7 +56,7 @@ fn main() {
         None => Box::new(std::io::stdout()),
     };
     let resumed = dir.as_ref().and_then(|d| {
-        run_folder::claim(d, &toml::to_string(&scene).unwrap(), false).ok()?;
+        run_folder::claim(d, &scene.run_toml().unwrap(), false).ok()?;
         run_folder::read_checkpoint(d).ok().map(|(t, _)| t)
     });
     let fresh = resumed.is_none();
