@@ -141,6 +141,11 @@ fn invalid(field: &'static str, value: impl ToString, why: &str) -> GenesisError
     }
 }
 
+/// The least radius strain of a scaling step while a graded packing is loose (a tenth of
+/// a per cent: once its disks touch, about 3 MPa of overshoot at most, which the next step
+/// takes back; 40 steps close up to 8% of area).
+pub const LOOSE_PACKING_STRAIN: f64 = 1e-3;
+
 /// Mean of D² for diameters uniform in [a, b].
 pub fn mean_d2(a: f64, b: f64) -> f64 {
     if (b - a).abs() < 1e-15 * b.abs() {
@@ -381,6 +386,8 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
             spec.isotropic_stress_pa,
             spec.isotropic_tolerance,
             ball.kn / 2.0,
+            // A graded packing may come out of its growth loose (`reach_isotropic_stress`).
+            spec.size_field.as_ref().map(|_| LOOSE_PACKING_STRAIN),
         )?;
         report.isotropic_iterations += iters;
         mark(
