@@ -77,6 +77,19 @@ pub fn segment_normal<P: Vertex>(points: &[P], x: f64) -> [f64; 2] {
     [-dy / len, dx / len]
 }
 
+/// Shortest distance from `p` to the curve's segments (not continued beyond its ends).
+pub fn distance<P: Vertex>(points: &[P], p: [f64; 2]) -> f64 {
+    points
+        .windows(2)
+        .map(|w| {
+            let a = [w[0].x(), w[0].y()];
+            let b = [w[1].x(), w[1].y()];
+            crate::step::neighbours::point_segment_dist2(p, a, b)
+        })
+        .fold(f64::INFINITY, f64::min)
+        .sqrt()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,17 +123,4 @@ mod tests {
         assert!((n[0] + h).abs() < 1e-15 && (n[1] - h).abs() < 1e-15);
         assert_eq!(segment_normal(&[[0.0, 0.0], [0.0, 0.0]], 0.0), [0.0, 1.0]);
     }
-}
-
-/// Shortest distance from `p` to the curve's segments (not continued beyond its ends).
-pub fn distance<P: Vertex>(points: &[P], p: [f64; 2]) -> f64 {
-    points
-        .windows(2)
-        .map(|w| {
-            let a = [w[0].x(), w[0].y()];
-            let b = [w[1].x(), w[1].y()];
-            crate::step::neighbours::point_segment_dist2(p, a, b)
-        })
-        .fold(f64::INFINITY, f64::min)
-        .sqrt()
 }

@@ -7,6 +7,9 @@ use crate::color::Color;
 use crate::frame::PixelRect;
 use crate::text::{HAlign, VAlign};
 
+/// A point in pixels (x, y down).
+pub(crate) type Point = (f32, f32);
+
 /// One step of a path, in pixels (y down).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum PathOp {
@@ -53,7 +56,7 @@ impl Shape {
     }
 
     /// Straight lines between pairs of points, each its own contour.
-    pub fn lines(lines: &[((f32, f32), (f32, f32))]) -> Shape {
+    pub fn lines(lines: &[(Point, Point)]) -> Shape {
         let mut s = Shape::new();
         for &((x0, y0), (x1, y1)) in lines {
             s.move_to(x0, y0);

@@ -212,7 +212,7 @@ impl Surface for SvgWriter {
                 }
             }
         }
-        let Some(r) = rect.filter(|r| finite_rect(r)) else {
+        let Some(r) = rect.filter(finite_rect) else {
             return;
         };
         let id = format!("clip{}", self.clips);

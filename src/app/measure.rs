@@ -2,7 +2,7 @@
 //! so a run made before a definition changed, or a history from another code, is measured
 //! the same way as a new run.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
@@ -34,11 +34,11 @@ struct Row {
     normal_stress_mpa: f64,
 }
 
-fn read(path: &PathBuf) -> Result<Vec<ShearRecord>> {
+fn read(path: &Path) -> Result<Vec<ShearRecord>> {
     let file = if path.is_dir() {
         path.join(shearbox::run_folder::HISTORY)
     } else {
-        path.clone()
+        path.to_path_buf()
     };
     let mut rows = Vec::new();
     let mut reader =

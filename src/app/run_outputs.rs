@@ -215,7 +215,7 @@ impl FolderOutputs<DirectShear> for Outputs {
 /// line, never a print over its screen).
 pub fn write_results(test: &DirectShear, outputs: &mut Outputs, dir: &Path) -> Result<Vec<String>> {
     run_folder::write_shear_results(dir, test, &outputs.scene, outputs.quality)?;
-    if !(outputs.figures && !test.history.is_empty()) {
+    if !outputs.figures || test.history.is_empty() {
         return Ok(Vec::new());
     }
     let files = outputs.write_figures(test, dir)?;

@@ -915,60 +915,6 @@ pub fn summarise(
     s
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_checkpoint_falls_due_once_per_multiple_however_far_a_block_went() {
-        let mut c = CheckpointSchedule {
-            every_mm: 0.5,
-            next_mm: next_checkpoint_mm(0.0, 0.5),
-        };
-        // Not while consolidating, however far the (negative or zero) shear stands.
-        assert!(!c.due_at(false, 0.7));
-        assert!(!c.due_at(true, 0.49));
-        assert!(c.due_at(true, 0.5));
-        assert!(!c.due_at(true, 0.51));
-        // A block of steps that crossed two multiples writes one checkpoint, not two.
-        assert!(c.due_at(true, 1.6));
-        assert!(!c.due_at(true, 1.7));
-        assert!(c.due_at(true, 2.0));
-        // Every 0 mm: never.
-        let mut never = CheckpointSchedule {
-            every_mm: 0.0,
-            next_mm: next_checkpoint_mm(0.0, 0.0),
-        };
-        assert!(!never.due_at(true, 1e9));
-    }
-
-    /// Shear covered during the ramp: ∫ v·ramp dt, by the midpoint rule.
-    fn ramp_shear(v: f64) -> f64 {
-        let dt = 1e-7;
-        (0..40_000)
-            .map(|k| v * ramp((k as f64 + 0.5) * dt, v) * dt)
-            .sum::<f64>()
-    }
-
-    #[test]
-    fn the_ramp_reaches_full_speed_smoothly_and_within_a_quarter_millimetre() {
-        for v in [0.1, 0.5, 2.0, 10.0] {
-            assert_eq!(ramp(0.0, v), 0.0);
-            assert_eq!(ramp(SHEAR_RAMP_S, v), 1.0);
-            // Half-way in time, half the speed (the smoothstep is symmetric).
-            let duration = SHEAR_RAMP_S.min(2.0 * MAX_RAMP_SHEAR_M / v);
-            assert!((ramp(0.5 * duration, v) - 0.5).abs() < 1e-12);
-        }
-        // The shear lost to the ramp is v·T/2: 0.05 mm at 0.1 m/s, 0.25 mm at 0.5 m/s and
-        // no more than 0.25 mm above it.
-        for (v, lost_mm) in [(0.1, 0.05), (0.5, 0.25), (10.0, 0.25)] {
-            let full = v * 40_000.0 * 1e-7;
-            let lost = (full - ramp_shear(v)) * 1e3;
-            assert!((lost - lost_mm).abs() < 1e-3, "v {v}: lost {lost} mm");
-        }
-    }
-}
-
 /// The direct shear test behind the interface every lab shares. Its own `advance` steps
 /// at most a given count (the batch run and the workbench checkpoint between calls); this
 /// one runs on to the next record as the interface says.
@@ -1023,5 +969,59 @@ impl super::lab::Lab for DirectShear {
 
     fn result(&self) -> ShearSummary {
         self.summary()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_checkpoint_falls_due_once_per_multiple_however_far_a_block_went() {
+        let mut c = CheckpointSchedule {
+            every_mm: 0.5,
+            next_mm: next_checkpoint_mm(0.0, 0.5),
+        };
+        // Not while consolidating, however far the (negative or zero) shear stands.
+        assert!(!c.due_at(false, 0.7));
+        assert!(!c.due_at(true, 0.49));
+        assert!(c.due_at(true, 0.5));
+        assert!(!c.due_at(true, 0.51));
+        // A block of steps that crossed two multiples writes one checkpoint, not two.
+        assert!(c.due_at(true, 1.6));
+        assert!(!c.due_at(true, 1.7));
+        assert!(c.due_at(true, 2.0));
+        // Every 0 mm: never.
+        let mut never = CheckpointSchedule {
+            every_mm: 0.0,
+            next_mm: next_checkpoint_mm(0.0, 0.0),
+        };
+        assert!(!never.due_at(true, 1e9));
+    }
+
+    /// Shear covered during the ramp: ∫ v·ramp dt, by the midpoint rule.
+    fn ramp_shear(v: f64) -> f64 {
+        let dt = 1e-7;
+        (0..40_000)
+            .map(|k| v * ramp((k as f64 + 0.5) * dt, v) * dt)
+            .sum::<f64>()
+    }
+
+    #[test]
+    fn the_ramp_reaches_full_speed_smoothly_and_within_a_quarter_millimetre() {
+        for v in [0.1, 0.5, 2.0, 10.0] {
+            assert_eq!(ramp(0.0, v), 0.0);
+            assert_eq!(ramp(SHEAR_RAMP_S, v), 1.0);
+            // Half-way in time, half the speed (the smoothstep is symmetric).
+            let duration = SHEAR_RAMP_S.min(2.0 * MAX_RAMP_SHEAR_M / v);
+            assert!((ramp(0.5 * duration, v) - 0.5).abs() < 1e-12);
+        }
+        // The shear lost to the ramp is v·T/2: 0.05 mm at 0.1 m/s, 0.25 mm at 0.5 m/s and
+        // no more than 0.25 mm above it.
+        for (v, lost_mm) in [(0.1, 0.05), (0.5, 0.25), (10.0, 0.25)] {
+            let full = v * 40_000.0 * 1e-7;
+            let lost = (full - ramp_shear(v)) * 1e3;
+            assert!((lost - lost_mm).abs() < 1e-3, "v {v}: lost {lost} mm");
+        }
     }
 }

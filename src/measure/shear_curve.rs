@@ -341,7 +341,7 @@ mod tests {
         // One trajectory cut at 3 mm and at 5 mm (records every 0.02 mm): the peak, its
         // displacement and the peak dilation are the same numbers, bit for bit.
         let full = curve(251, 0.02, |u| {
-            let tau = 1.5 * (1.0 - (-u / 0.4).exp()) - 0.2 * (u - 1.0).max(0.0).min(1.0);
+            let tau = 1.5 * (1.0 - (-u / 0.4).exp()) - 0.2 * (u - 1.0).clamp(0.0, 1.0);
             (tau, 0.05 * (u * 3.0).sin() + 0.1 * u)
         });
         let short: Vec<CurvePoint> = full

@@ -368,10 +368,11 @@ impl Scene {
         // the command runs from; the path kept is the one that was found, so the
         // scene.toml a run writes into its folder still points at it.
         let profile = std::path::Path::new(&scene.joint.profile);
-        if crate::joints::builtin(&scene.joint.profile).is_none() && profile.is_relative() {
-            if let Some(dir) = std::path::Path::new(name_or_path).parent() {
-                scene.joint.profile = dir.join(profile).to_string_lossy().into_owned();
-            }
+        if crate::joints::builtin(&scene.joint.profile).is_none()
+            && profile.is_relative()
+            && let Some(dir) = std::path::Path::new(name_or_path).parent()
+        {
+            scene.joint.profile = dir.join(profile).to_string_lossy().into_owned();
         }
         Ok(scene)
     }

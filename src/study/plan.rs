@@ -139,7 +139,7 @@ fn scene_for(spec: &StudySpec, profile: &str, method: &str, sn: f64, seed: u64) 
     set(&mut sp.material, o.material.clone());
     set(&mut sp.isotropic_stress_mpa, o.isotropic_stress_mpa);
     let (t, o) = (&mut s.test, &spec.test);
-    set(&mut t.loading, o.loading.clone());
+    set(&mut t.loading, o.loading);
     set(&mut t.cns_stiffness_mpa_per_mm, o.cns_stiffness_mpa_per_mm);
     t.shear_velocity_m_s = o.shear_velocity_m_s.or(t.shear_velocity_m_s);
     t.record_every_mm = o.record_every_mm.or(t.record_every_mm);

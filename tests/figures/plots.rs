@@ -174,9 +174,9 @@ fn check_shear_curves(h: &[ShearRecord]) {
     assert!(tau.y_axes[0].label.contains("(MPa)"));
     // The peak marker sits on the peak the summary reports (the filtered curve's maximum,
     // docs/measurements.md), drawn red.
-    let m = shearbox::labs::direct_shear::curve_metrics(&h);
+    let m = shearbox::labs::direct_shear::curve_metrics(h);
     let peak = m.peak_shear_stress_mpa;
-    assert_eq!(marker_x(&tau), m.shear_disp_at_peak_mm);
+    assert_eq!(marker_x(tau), m.shear_disp_at_peak_mm);
     let marker = tau
         .series
         .iter()

@@ -68,8 +68,8 @@ fn a_graded_specimen_is_fine_at_the_joint_coarse_beyond_and_as_dense_as_a_unifor
     let (mut fine, mut far) = (Vec::new(), Vec::new());
     for k in 0..p.len() {
         match field.scale(p.pos[k]) {
-            s if s == 1.0 => fine.push(2e3 * p.radius[k]),
-            s if s == 2.0 => far.push(2e3 * p.radius[k]),
+            1.0 => fine.push(2e3 * p.radius[k]),
+            2.0 => far.push(2e3 * p.radius[k]),
             _ => {}
         }
     }
@@ -89,7 +89,7 @@ fn a_graded_specimen_is_fine_at_the_joint_coarse_beyond_and_as_dense_as_a_unifor
     );
     assert!((median(fine) / uniform_median - 1.0).abs() < 0.05);
     // Every block still has its own group and the joint's smooth-joint rule.
-    assert!(p.group.iter().any(|&g| g == LOWER));
+    assert!(p.group.contains(&LOWER));
     assert_eq!(graded.sim.config.joint_rules.len(), 1);
 }
 

@@ -4,7 +4,7 @@
 //! (At the study's particle size one iteration outlasts a session, so this is what lets
 //! `shearbox calibrate-joint --quality standard` finish at all.)
 
-use std::path::PathBuf;
+use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
@@ -19,7 +19,7 @@ use crate::common::scratch_dir as temp_dir;
 
 /// A small planar genesis specimen (draft particles, 40 × 16 mm, about 500 disks), short
 /// tests: the machinery, not the calibrated values, is under test.
-fn runs(dir: &PathBuf, stop: &'static AtomicBool) -> CalibrationRuns {
+fn runs(dir: &Path, stop: &'static AtomicBool) -> CalibrationRuns {
     let mut scene = presets::preset("planar-genesis").unwrap();
     scene.quality = Quality::Draft;
     scene.specimen.length_mm = 40.0;

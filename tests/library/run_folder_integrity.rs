@@ -63,7 +63,9 @@ fn every_kind_of_damaged_checkpoint_is_refused_with_its_reason() {
     assert!(notice.is_none());
     assert_eq!(back.sim.steps, test.sim.steps);
 
-    let cases: Vec<(&str, Box<dyn FnOnce(&mut Value)>, &str)> = vec![
+    // (what is damaged, the damage, words the refusal must contain)
+    type Damage = Box<dyn FnOnce(&mut Value)>;
+    let cases: Vec<(&str, Damage, &str)> = vec![
         (
             "arrays of inconsistent length",
             Box::new(|s| {

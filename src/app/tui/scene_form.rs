@@ -108,7 +108,7 @@ pub fn form_spec() -> FormSpec {
             titled(choice(
                 "joint.profile",
                 "profile",
-                &profiles,
+                profiles,
                 &d.joint.profile,
             )),
             titled(choice(
