@@ -308,7 +308,8 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
             .map(|r| (r.ucs_mpa, r.youngs_modulus_gpa, r.poisson_ratio))
             .collect(),
     };
-    output::write_json(&args.out.with_extension("report.json"), &report)?;
+    // Versioned like a laboratory test's summary, so a script can tell its keys apart.
+    shearbox::lab_folder::write_summary(&args.out.with_extension("report.json"), &report)?;
     let _ = std::fs::remove_file(args.out.with_extension("in-progress.toml"));
     outln!("wrote {}", args.out.display());
     Ok(())
