@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Starts the long runs (scripts/long_runs.sh) in the background, below everything else, on
+# a copy of the release binary, so the foreground can rebuild target/ meanwhile without
+# changing what the runs execute. What a new session on a fresh machine does first:
+#   scripts/background.sh [COPY_DIR]        (default /tmp/shearbox-bin; log in COPY_DIR)
+# Stop it with: pkill -f long_runs.sh; pkill -f "COPY_DIR/shearbox"
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=${1:-/tmp/shearbox-bin}
+if pgrep -f "scripts/long_runs.sh" >/dev/null; then
+    echo "long_runs.sh is already running (pgrep -af long_runs.sh)"
+    exit 1
+fi
+cargo build --release --quiet
+mkdir -p "$dir"
+cp target/release/shearbox "$dir/shearbox"
+setsid nohup nice -n 19 scripts/long_runs.sh "$dir/shearbox" >"$dir/long_runs.out" 2>&1 &
+sleep 2
+# The kernel groups a setsid job in its own autogroup and `nice` orders processes only
+# within a group (docs/studies/long-runs.md): lower the group too, so a foreground build
+# or test still gets the cores it asks for.
+for p in $(pgrep -f "long_runs.sh|$dir/shearbox"); do
+    echo 19 >"/proc/$p/autogroup" 2>/dev/null || true
+done
+echo "long runs started in the background: log $dir/long_runs.out"
