@@ -19,6 +19,17 @@ pub struct JointCalibration {
     pub source: &'static str,
 }
 
+impl JointCalibration {
+    /// k̄n, k̄s (MPa/mm) and μj, as a scene's `joint.sj_*` take them.
+    pub fn values(&self) -> (f64, f64, f64) {
+        (
+            self.normal_stiffness_mpa_per_mm,
+            self.shear_stiffness_mpa_per_mm,
+            self.friction,
+        )
+    }
+}
+
 /// Every calibration, coarsest first.
 pub const CALIBRATIONS: &[JointCalibration] = &[
     // Converged in four iterations at Kn 29.42, Ks 6.57 MPa/mm, φ 37.68° (targets 28.77,
@@ -51,13 +62,7 @@ pub const NEAR_RATIO: f64 = 1.5;
 /// calibration is near, or a calibration's values copied to another size. Values of the
 /// scene's own are its author's business.
 pub fn warning(dmin_mm: f64, values: (f64, f64, f64)) -> Option<String> {
-    let c = CALIBRATIONS.iter().find(|c| {
-        (
-            c.normal_stiffness_mpa_per_mm,
-            c.shear_stiffness_mpa_per_mm,
-            c.friction,
-        ) == values
-    })?;
+    let c = CALIBRATIONS.iter().find(|c| c.values() == values)?;
     let ratio = (c.dmin_mm / dmin_mm).max(dmin_mm / c.dmin_mm);
     (ratio > NEAR_RATIO).then(|| {
         format!(
@@ -77,13 +82,7 @@ mod tests {
         assert_eq!(nearest(coarse.dmin_mm), coarse);
         assert_eq!(nearest(100.0), coarse);
         assert_eq!(nearest(1e-3), CALIBRATIONS.last().unwrap());
-        let values = |c: &JointCalibration| {
-            (
-                c.normal_stiffness_mpa_per_mm,
-                c.shear_stiffness_mpa_per_mm,
-                c.friction,
-            )
-        };
+        let values = JointCalibration::values;
         assert!(warning(coarse.dmin_mm, values(coarse)).is_none());
         assert!(warning(coarse.dmin_mm * 1.49, values(coarse)).is_none());
         assert!(warning(coarse.dmin_mm / 1.51, values(coarse)).is_some());

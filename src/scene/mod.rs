@@ -181,13 +181,11 @@ fn default_joint_friction() -> f64 {
 impl JointSection {
     /// k̄n, k̄s (MPa/mm) and μj: the scene's, or the calibration nearest `dmin_mm`.
     pub fn smooth_joint_values(&self, dmin_mm: f64) -> (f64, f64, f64) {
-        let c = joint_defaults::nearest(dmin_mm);
+        let (kn, ks, mu) = joint_defaults::nearest(dmin_mm).values();
         (
-            self.sj_normal_stiffness_mpa_per_mm
-                .unwrap_or(c.normal_stiffness_mpa_per_mm),
-            self.sj_shear_stiffness_mpa_per_mm
-                .unwrap_or(c.shear_stiffness_mpa_per_mm),
-            self.sj_friction.unwrap_or(c.friction),
+            self.sj_normal_stiffness_mpa_per_mm.unwrap_or(kn),
+            self.sj_shear_stiffness_mpa_per_mm.unwrap_or(ks),
+            self.sj_friction.unwrap_or(mu),
         )
     }
 }

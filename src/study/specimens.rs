@@ -94,15 +94,11 @@ impl SpecimenStore {
         if self.joint_blind {
             // Any fixed values serve as the key; the first calibration's are the ones
             // stored specimens were keyed with.
-            let c = &crate::scene::joint_defaults::CALIBRATIONS[0];
+            let (kn, ks, mu) = crate::scene::joint_defaults::CALIBRATIONS[0].values();
             spec.smooth_joint = crate::laws::SmoothJointProps {
                 radius_multiplier: spec.smooth_joint.radius_multiplier,
                 spin: spec.smooth_joint.spin,
-                ..crate::laws::SmoothJointProps::from_mpa_per_mm(
-                    c.normal_stiffness_mpa_per_mm,
-                    c.shear_stiffness_mpa_per_mm,
-                    c.friction,
-                )
+                ..crate::laws::SmoothJointProps::from_mpa_per_mm(kn, ks, mu)
             };
         }
         spec
