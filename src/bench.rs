@@ -57,6 +57,8 @@ pub struct EngineBench {
     /// Touching contacts evaluated per second, whole run.
     pub contact_updates_per_s: f64,
     pub rebuilds: u64,
+    /// The copy of the hot loops that ran (`step::simd::describe`).
+    pub code: &'static str,
 }
 
 impl EngineBench {
@@ -70,8 +72,9 @@ impl EngineBench {
 }
 
 /// Times `steps` steps of a dense packing of `n` disks on `threads` threads, after a
-/// warm-up that builds the lists and settles the first contacts. The only error is the
-/// stop request (`shearbox::stop`), which ends the timing like any other run.
+/// warm-up that builds the lists and settles the first contacts, on the hot loops'
+/// current copy (`step::simd`). The only error is the stop request (`shearbox::stop`),
+/// which ends the timing like any other run.
 pub fn engine(n: usize, threads: usize, steps: u64) -> Result<EngineBench, StepError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -95,6 +98,7 @@ pub fn engine(n: usize, threads: usize, steps: u64) -> Result<EngineBench, StepE
             seconds_per_step: secs / steps as f64,
             contact_updates_per_s: touching as f64 * steps as f64 / secs,
             rebuilds: sim.stage_times().rebuilds - rebuilds0,
+            code: crate::step::simd::describe(),
         })
     })
 }

@@ -4,7 +4,7 @@
 use anyhow::Result;
 use shearbox::bench::{self, EngineBench};
 
-use super::cli::{BenchArgs, BenchPart};
+use super::cli::{BenchArgs, BenchCode, BenchPart};
 
 pub fn run(args: BenchArgs) -> Result<()> {
     args.validate()?;
@@ -150,9 +150,18 @@ fn labs() -> Result<()> {
 }
 
 fn engine(args: &BenchArgs) -> Result<()> {
+    use shearbox::step::simd;
     outln!("engine: dense packings, linear contacts with friction, local damping, rotation");
+    // Where the CPU has AVX2, the baseline copy of the hot loops is timed right before the
+    // wide one at every size and thread count, so their ratio is measured side by side.
+    let copies: &[bool] = match args.code {
+        BenchCode::Both if simd::available() => &[false, true],
+        BenchCode::Both | BenchCode::Baseline => &[false],
+        BenchCode::Wide => &[true],
+    };
+    let chosen = simd::wide();
     outln!(
-        "{:>9} {:>7} {:>9} {:>11} {:>13} {:>13} {:>14}",
+        "{:>9} {:>7} {:>9} {:>11} {:>13} {:>13} {:>14}  code",
         "particles",
         "threads",
         "contacts",
@@ -162,23 +171,43 @@ fn engine(args: &BenchArgs) -> Result<()> {
         "ns/particle"
     );
     let mut rows: Vec<EngineBench> = Vec::new();
+    let mut baseline_ratio: Vec<(usize, usize, f64)> = Vec::new();
     for &n in &args.sizes {
-        for threads in [1usize, 2] {
+        for &threads in &args.thread_counts {
             let steps = (args.work / n as u64).clamp(20, 100_000);
-            let b = bench::engine(n, threads, steps)
-                .map_err(|e| anyhow::anyhow!("{n} disks on {threads} threads: {e}"))?;
-            outln!(
-                "{:>9} {:>7} {:>9} {:>11.3} {:>13.1} {:>13.1} {:>14.1}",
-                b.particles,
-                b.threads,
-                b.touching_contacts,
-                b.seconds_per_step * 1e3,
-                b.contact_updates_per_s / 1e6,
-                b.per_core() / 1e6,
-                b.seconds_per_step_per_particle() * 1e9
-            );
-            rows.push(b);
+            let mut base_time = None;
+            for &wide in copies {
+                simd::set_wide(wide);
+                let b = bench::engine(n, threads, steps)
+                    .map_err(|e| anyhow::anyhow!("{n} disks on {threads} threads: {e}"))?;
+                outln!(
+                    "{:>9} {:>7} {:>9} {:>11.3} {:>13.1} {:>13.1} {:>14.1}  {}",
+                    b.particles,
+                    b.threads,
+                    b.touching_contacts,
+                    b.seconds_per_step * 1e3,
+                    b.contact_updates_per_s / 1e6,
+                    b.per_core() / 1e6,
+                    b.seconds_per_step_per_particle() * 1e9,
+                    b.code
+                );
+                match base_time {
+                    None => base_time = Some(b.seconds_per_step),
+                    Some(t) => baseline_ratio.push((n, threads, t / b.seconds_per_step)),
+                }
+                // The scaling lines below compare what a run uses.
+                if wide == chosen || copies.len() == 1 {
+                    rows.push(b);
+                }
+            }
         }
+    }
+    simd::set_wide(chosen);
+    for (n, t, r) in baseline_ratio {
+        outln!(
+            "AVX2 + FMA over baseline at {n}, {t} thread{}: {r:.2}×",
+            if t > 1 { "s" } else { "" }
+        );
     }
     let per_particle = |n: usize, t: usize| {
         rows.iter()

@@ -158,6 +158,24 @@ pub struct BenchArgs {
     /// What to measure.
     #[arg(long, value_delimiter = ',', default_value = "engine,render")]
     pub what: Vec<BenchPart>,
+    /// Thread counts of the engine bench.
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    pub thread_counts: Vec<usize>,
+    /// Which copies of the hot loops the engine bench times (`src/step/simd.rs`, the
+    /// README's "Speed"): both side by side where the CPU has AVX2, or one.
+    #[arg(long, value_enum, default_value_t = BenchCode::Both)]
+    pub code: BenchCode,
+}
+
+/// The copies of the hot loops `shearbox bench` times.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BenchCode {
+    /// Baseline x86-64 then AVX2 + FMA (where the CPU has it), side by side.
+    Both,
+    /// The baseline x86-64 copy only.
+    Baseline,
+    /// The AVX2 + FMA copy only (the baseline where the CPU lacks it).
+    Wide,
 }
 
 #[derive(Args, Debug, Clone)]

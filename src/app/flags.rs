@@ -218,6 +218,12 @@ impl BenchArgs {
         for &n in &self.sizes {
             count("--sizes", n as u64, BENCH_SIZES.0, BENCH_SIZES.1)?;
         }
+        if self.thread_counts.is_empty() {
+            bail!("--thread-counts: give at least one thread count, e.g. 1,2");
+        }
+        for &t in &self.thread_counts {
+            count("--thread-counts", t as u64, 1, 1024)?;
+        }
         count("--work", self.work, 1, 1_000_000_000_000)
     }
 }

@@ -5,7 +5,7 @@
 use crate::laws::{self, Breakage, JointRule, PairKinematics, SmoothJointProps};
 use crate::state::contacts::SideEntry;
 use crate::state::{
-    BondSet, Contact, ContactSet, Law, ParallelBond, ParticleSet, WallContact, WallSet,
+    BondSet, Contact, ContactSet, Law, PairProps, ParallelBond, ParticleSet, WallContact, WallSet,
 };
 
 /// What a pair contributes to its two particles.
@@ -88,51 +88,91 @@ fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
 /// are handed to it too.
 pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
-    let chunk = super::parallel::chunk();
     let props = &cs.pair_props;
-    let p = inp.p;
+    let wide = super::simd::wide();
     let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
-        let mut sums = ChunkSums::default();
-        for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
-            *o = PairOut::default();
-            let (i, j) = (c.i as usize, c.j as usize);
-            match c.law {
-                Law::SmoothJoint | Law::ContactBond => continue,
-                Law::Open | Law::Linear => {}
-            }
-            if apart(p, i, j) {
-                if c.law != Law::Open {
-                    c.law = Law::Open;
-                    c.fs = 0.0;
-                }
-                continue;
-            }
-            let kin = kinematics(p, i, j, inp.dt);
-            if c.law == Law::Open {
-                if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
-                    sums.new_joints.push((ci * chunk + k) as u32);
-                    continue;
-                }
-                c.law = Law::Linear;
-                c.fs = 0.0;
-            }
-            let pp = &props[c.class as usize];
-            let r = laws::linear::force(pp.kn, pp.ks, pp.friction, &kin, &mut c.fs);
-            if inp.energy {
-                sums.strain += laws::linear::strain_energy(pp.kn, pp.ks, kin.overlap, c.fs);
-            }
-            sums.touching += 1;
-            sums.dissipated += r.dissipated;
-            *o = PairOut {
-                f: r.f,
-                mi: r.mi,
-                mj: r.mj,
-            };
+        #[cfg(target_arch = "x86_64")]
+        if wide {
+            // SAFETY: `wide` is true only where the CPU has AVX2 and FMA (`simd`).
+            return unsafe { contact_chunk_wide(ci, cc, oo, props, inp) };
         }
-        sums
+        let _ = wide;
+        contact_chunk(ci, cc, oo, props, inp)
     };
     let parts = super::parallel::map_pair_chunks(&mut cs.contacts, out, work);
     sum_in_order(parts)
+}
+
+/// `contact_chunk` compiled for AVX2 + FMA (`step::simd`: the same numbers, fewer
+/// instructions).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn contact_chunk_wide(
+    ci: usize,
+    cc: &mut [Contact],
+    oo: &mut [PairOut],
+    props: &[PairProps],
+    inp: &ContactInputs,
+) -> ChunkSums {
+    contact_chunk(ci, cc, oo, props, inp)
+}
+
+/// Chunk `ci` of the contact list and its output slots.
+#[inline(always)]
+fn contact_chunk(
+    ci: usize,
+    cc: &mut [Contact],
+    oo: &mut [PairOut],
+    props: &[PairProps],
+    inp: &ContactInputs,
+) -> ChunkSums {
+    let p = inp.p;
+    let chunk = super::parallel::chunk();
+    let mut sums = ChunkSums::default();
+    // The chunk's scalar sums in registers: as fields of `sums` (which holds vectors, so
+    // lives in memory) every pair's additions went through a store and a reload, one
+    // dependent chain through the whole loop.
+    let (mut dissipated, mut strain, mut touching) = (0.0, 0.0, 0u32);
+    for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
+        *o = PairOut::default();
+        let (i, j) = (c.i as usize, c.j as usize);
+        match c.law {
+            Law::SmoothJoint | Law::ContactBond => continue,
+            Law::Open | Law::Linear => {}
+        }
+        if apart(p, i, j) {
+            if c.law != Law::Open {
+                c.law = Law::Open;
+                c.fs = 0.0;
+            }
+            continue;
+        }
+        let kin = kinematics(p, i, j, inp.dt);
+        if c.law == Law::Open {
+            if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
+                sums.new_joints.push((ci * chunk + k) as u32);
+                continue;
+            }
+            c.law = Law::Linear;
+            c.fs = 0.0;
+        }
+        let pp = &props[c.class as usize];
+        let r = laws::linear::force(pp.kn, pp.ks, pp.friction, &kin, &mut c.fs);
+        if inp.energy {
+            strain += laws::linear::strain_energy(pp.kn, pp.ks, kin.overlap, c.fs);
+        }
+        touching += 1;
+        dissipated += r.dissipated;
+        *o = PairOut {
+            f: r.f,
+            mi: r.mi,
+            mj: r.mj,
+        };
+    }
+    sums.dissipated = dissipated;
+    sums.strain = strain;
+    sums.touching = touching;
+    sums
 }
 
 /// The smooth-joint state the first applicable rule gives a pair that starts to touch.

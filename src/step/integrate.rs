@@ -95,7 +95,6 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
     } = p;
     let group = &*group;
     let (inv_mass, inv_inertia, mass) = (&*inv_mass, &*inv_inertia, &*mass);
-    let has_bonds = !inp.bond_out.is_empty();
     let chunk = super::parallel::chunk();
     type Chunk<'a> = (
         usize,
@@ -108,93 +107,22 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
         ),
     );
     let n = pos.len();
+    let fixed = Fixed {
+        inv_mass,
+        inv_inertia,
+        mass,
+        group,
+    };
+    let wide = super::simd::wide();
     let work = |(c, ((((xs, vs), ws), fs), ms)): Chunk| {
-        let mut s = IntegrateSums::default();
         let base = c * chunk;
-        for k in 0..xs.len() {
-            let q = base + k;
-            let mut f = inp.ext_f[q];
-            let mut m = inp.ext_m[q];
-            gather(inp.contacts, inp.contact_out, q, &mut f, &mut m);
-            if has_bonds {
-                gather(inp.bonds, inp.bond_out, q, &mut f, &mut m);
-            }
-            if let Some(g) = inp.gravity {
-                f[0] += mass[q] * g[0];
-                f[1] += mass[q] * g[1];
-            }
-            fs[k] = f;
-            ms[k] = m;
-            let im = inv_mass[q];
-            let v_old = vs[k];
-            let frame = if inp.damping > 0.0 {
-                inp.damping_frames
-                    .get(group[q] as usize)
-                    .copied()
-                    .unwrap_or([0.0; 2])
-            } else {
-                [0.0; 2]
-            };
-            let fd = if inp.damping > 0.0 {
-                [
-                    damped(f[0], v_old[0] - frame[0], inp.damping),
-                    damped(f[1], v_old[1] - frame[1], inp.damping),
-                ]
-            } else {
-                f
-            };
-            let v_new = [
-                v_old[0] + fd[0] * im * inp.dt,
-                v_old[1] + fd[1] * im * inp.dt,
-            ];
-            vs[k] = v_new;
-            let x = &mut xs[k];
-            x[0] += v_new[0] * inp.dt;
-            x[1] += v_new[1] * inp.dt;
-            let r = inp.pos_ref[q];
-            let d2 = (x[0] - r[0]).powi(2) + (x[1] - r[1]).powi(2);
-            s.max_disp2 = s.max_disp2.max(d2);
-            if !(x[0].is_finite()
-                && x[1].is_finite()
-                && v_new[0].is_finite()
-                && v_new[1].is_finite())
-                && s.non_finite.is_none()
-            {
-                s.non_finite = Some(q);
-            }
-            let (mut w_new, mut w_old, mut md) = (0.0, 0.0, 0.0);
-            if inp.rotation {
-                w_old = ws[k];
-                md = if inp.damping > 0.0 {
-                    damped(m, w_old, inp.damping)
-                } else {
-                    m
-                };
-                w_new = w_old + md * inv_inertia[q] * inp.dt;
-                ws[k] = w_new;
-                if !w_new.is_finite() && s.non_finite.is_none() {
-                    s.non_finite = Some(q);
-                }
-            }
-            if inp.energy && im > 0.0 {
-                let vm = [0.5 * (v_old[0] + v_new[0]), 0.5 * (v_old[1] + v_new[1])];
-                s.kinetic += 0.5 / im * (v_old[0] * v_new[0] + v_old[1] * v_new[1]);
-                // The damping force dissipates on the velocity relative to its frame;
-                // on the frame's own motion it exchanges work with whatever drives
-                // the frame (the shear box), which the ledger books as boundary work.
-                let d = [fd[0] - f[0], fd[1] - f[1]];
-                s.damping_work += (d[0] * (vm[0] - frame[0]) + d[1] * (vm[1] - frame[1])) * inp.dt;
-                s.frame_work += (d[0] * frame[0] + d[1] * frame[1]) * inp.dt;
-                if let Some(g) = inp.gravity {
-                    s.gravity_work += mass[q] * (g[0] * vm[0] + g[1] * vm[1]) * inp.dt;
-                }
-                if inp.rotation && inv_inertia[q] > 0.0 {
-                    s.kinetic += 0.5 / inv_inertia[q] * w_old * w_new;
-                    s.damping_work += (md - m) * 0.5 * (w_old + w_new) * inp.dt;
-                }
-            }
+        #[cfg(target_arch = "x86_64")]
+        if wide {
+            // SAFETY: `wide` is true only where the CPU has AVX2 and FMA (`simd`).
+            return unsafe { chunk_wide(base, xs, vs, ws, fs, ms, &fixed, inp) };
         }
-        s
+        let _ = wide;
+        integrate_chunk(base, xs, vs, ws, fs, ms, &fixed, inp)
     };
     let parts: Vec<IntegrateSums> = if super::parallel::serial(n) {
         pos.chunks_mut(chunk)
@@ -219,6 +147,136 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
     parts
         .into_iter()
         .fold(IntegrateSums::default(), IntegrateSums::add)
+}
+
+/// The particles' arrays a step reads and does not change.
+struct Fixed<'a> {
+    inv_mass: &'a [f64],
+    inv_inertia: &'a [f64],
+    mass: &'a [f64],
+    group: &'a [u16],
+}
+
+/// `integrate_chunk` compiled for AVX2 + FMA (`step::simd`: the same numbers, fewer
+/// instructions).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+fn chunk_wide(
+    base: usize,
+    xs: &mut [[f64; 2]],
+    vs: &mut [[f64; 2]],
+    ws: &mut [f64],
+    fs: &mut [[f64; 2]],
+    ms: &mut [f64],
+    fixed: &Fixed,
+    inp: &IntegrateInputs,
+) -> IntegrateSums {
+    integrate_chunk(base, xs, vs, ws, fs, ms, fixed, inp)
+}
+
+/// The particles of one chunk, the first of which is particle `base`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn integrate_chunk(
+    base: usize,
+    xs: &mut [[f64; 2]],
+    vs: &mut [[f64; 2]],
+    ws: &mut [f64],
+    fs: &mut [[f64; 2]],
+    ms: &mut [f64],
+    fixed: &Fixed,
+    inp: &IntegrateInputs,
+) -> IntegrateSums {
+    let Fixed {
+        inv_mass,
+        inv_inertia,
+        mass,
+        group,
+    } = *fixed;
+    let has_bonds = !inp.bond_out.is_empty();
+    let mut s = IntegrateSums::default();
+    for k in 0..xs.len() {
+        let q = base + k;
+        let mut f = inp.ext_f[q];
+        let mut m = inp.ext_m[q];
+        gather(inp.contacts, inp.contact_out, q, &mut f, &mut m);
+        if has_bonds {
+            gather(inp.bonds, inp.bond_out, q, &mut f, &mut m);
+        }
+        if let Some(g) = inp.gravity {
+            f[0] += mass[q] * g[0];
+            f[1] += mass[q] * g[1];
+        }
+        fs[k] = f;
+        ms[k] = m;
+        let im = inv_mass[q];
+        let v_old = vs[k];
+        let frame = if inp.damping > 0.0 {
+            inp.damping_frames
+                .get(group[q] as usize)
+                .copied()
+                .unwrap_or([0.0; 2])
+        } else {
+            [0.0; 2]
+        };
+        let fd = if inp.damping > 0.0 {
+            [
+                damped(f[0], v_old[0] - frame[0], inp.damping),
+                damped(f[1], v_old[1] - frame[1], inp.damping),
+            ]
+        } else {
+            f
+        };
+        let v_new = [
+            v_old[0] + fd[0] * im * inp.dt,
+            v_old[1] + fd[1] * im * inp.dt,
+        ];
+        vs[k] = v_new;
+        let x = &mut xs[k];
+        x[0] += v_new[0] * inp.dt;
+        x[1] += v_new[1] * inp.dt;
+        let r = inp.pos_ref[q];
+        let d2 = (x[0] - r[0]).powi(2) + (x[1] - r[1]).powi(2);
+        s.max_disp2 = s.max_disp2.max(d2);
+        if !(x[0].is_finite() && x[1].is_finite() && v_new[0].is_finite() && v_new[1].is_finite())
+            && s.non_finite.is_none()
+        {
+            s.non_finite = Some(q);
+        }
+        let (mut w_new, mut w_old, mut md) = (0.0, 0.0, 0.0);
+        if inp.rotation {
+            w_old = ws[k];
+            md = if inp.damping > 0.0 {
+                damped(m, w_old, inp.damping)
+            } else {
+                m
+            };
+            w_new = w_old + md * inv_inertia[q] * inp.dt;
+            ws[k] = w_new;
+            if !w_new.is_finite() && s.non_finite.is_none() {
+                s.non_finite = Some(q);
+            }
+        }
+        if inp.energy && im > 0.0 {
+            let vm = [0.5 * (v_old[0] + v_new[0]), 0.5 * (v_old[1] + v_new[1])];
+            s.kinetic += 0.5 / im * (v_old[0] * v_new[0] + v_old[1] * v_new[1]);
+            // The damping force dissipates on the velocity relative to its frame;
+            // on the frame's own motion it exchanges work with whatever drives
+            // the frame (the shear box), which the ledger books as boundary work.
+            let d = [fd[0] - f[0], fd[1] - f[1]];
+            s.damping_work += (d[0] * (vm[0] - frame[0]) + d[1] * (vm[1] - frame[1])) * inp.dt;
+            s.frame_work += (d[0] * frame[0] + d[1] * frame[1]) * inp.dt;
+            if let Some(g) = inp.gravity {
+                s.gravity_work += mass[q] * (g[0] * vm[0] + g[1] * vm[1]) * inp.dt;
+            }
+            if inp.rotation && inv_inertia[q] > 0.0 {
+                s.kinetic += 0.5 / inv_inertia[q] * w_old * w_new;
+                s.damping_work += (md - m) * 0.5 * (w_old + w_new) * inp.dt;
+            }
+        }
+    }
+    s
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ pub mod integrate;
 pub mod neighbours;
 pub mod pair_index;
 pub mod parallel;
+pub mod simd;
 pub mod timestep;
 mod validate;
 

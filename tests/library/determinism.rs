@@ -167,3 +167,37 @@ fn a_model_stepped_outside_any_pool_matches_two_threads_to_the_bit() {
         "the contacts slipped: the ledger was exercised"
     );
 }
+
+/// The AVX2 + FMA copies of the contact and integration loops (`step::simd`) give the
+/// baseline copies' numbers to the bit, through consolidation, shear, cracks and the
+/// energy ledger: the same results on any x86-64 CPU. (Where the CPU lacks AVX2 both runs
+/// take the baseline copy and the comparison is empty; the test says so.)
+#[test]
+fn the_wide_copy_of_the_hot_loops_matches_the_baseline_to_the_bit() {
+    use shearbox::step::simd;
+    if !simd::available() {
+        eprintln!("this CPU has no AVX2 + FMA: only the baseline copy exists here");
+    }
+    let run = |wide: bool| {
+        // Other tests of this binary may step meanwhile on whichever copy is chosen: by
+        // what this test checks, their numbers do not depend on it.
+        simd::set_wide(wide);
+        in_pool(2, || {
+            let mut t = small_shear();
+            while t.advance(100_000).unwrap() != Phase::Finished {}
+            t
+        })
+    };
+    let base = run(false);
+    let wide = run(true);
+    simd::set_wide(true);
+    assert!(
+        !base.sim.cracks.cracks.is_empty(),
+        "no crack formed: the bond and crack paths would go unchecked"
+    );
+    assert_eq!(base.history, wide.history);
+    assert_eq!(base.sim.cracks.cracks, wide.sim.cracks.cracks);
+    assert_eq!(base.sim.particles.pos, wide.sim.particles.pos);
+    assert_eq!(base.sim.particles.omega, wide.sim.particles.omega);
+    assert_eq!(base.sim.energy, wide.sim.energy);
+}
