@@ -343,32 +343,69 @@ pub fn bonds(
     energy: bool,
 ) -> ChunkSums {
     out.resize(bs.len(), PairOut::default());
-    let chunk = super::parallel::chunk();
+    let wide = super::simd::wide();
     let work = |(c, (bb, oo)): (usize, (&mut [ParallelBond], &mut [PairOut]))| {
-        let mut sums = ChunkSums::default();
-        for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
-            *o = PairOut::default();
-            if b.broken {
-                continue;
-            }
-            let kin = kinematics(p, b.i as usize, b.j as usize, dt);
-            let r = laws::parallel_bond::force(b, &kin);
-            if r.event != Breakage::None {
-                sums.dissipated += r.dissipated;
-                sums.events.push(((c * chunk + k) as u32, r.event));
-            } else if energy {
-                sums.strain += laws::parallel_bond::strain_energy(b);
-            }
-            *o = PairOut {
-                f: r.f,
-                mi: r.mi,
-                mj: r.mj,
-            };
+        #[cfg(target_arch = "x86_64")]
+        if wide {
+            // SAFETY: `wide` is true only where the CPU has AVX2 and FMA (`simd`).
+            return unsafe { bond_chunk_wide(c, bb, oo, p, dt, energy) };
         }
-        sums
+        let _ = wide;
+        bond_chunk(c, bb, oo, p, dt, energy)
     };
     let parts = super::parallel::map_pair_chunks(&mut bs.bonds, out, work);
     sum_in_order(parts)
+}
+
+/// `bond_chunk` compiled for AVX2 + FMA (`step::simd`: the same numbers, fewer
+/// instructions).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn bond_chunk_wide(
+    c: usize,
+    bb: &mut [ParallelBond],
+    oo: &mut [PairOut],
+    p: &ParticleSet,
+    dt: f64,
+    energy: bool,
+) -> ChunkSums {
+    bond_chunk(c, bb, oo, p, dt, energy)
+}
+
+/// Chunk `c` of the bond list and its output slots.
+#[inline(always)]
+fn bond_chunk(
+    c: usize,
+    bb: &mut [ParallelBond],
+    oo: &mut [PairOut],
+    p: &ParticleSet,
+    dt: f64,
+    energy: bool,
+) -> ChunkSums {
+    let chunk = super::parallel::chunk();
+    let mut sums = ChunkSums::default();
+    let mut strain = 0.0;
+    for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
+        *o = PairOut::default();
+        if b.broken {
+            continue;
+        }
+        let kin = kinematics(p, b.i as usize, b.j as usize, dt);
+        let r = laws::parallel_bond::force(b, &kin);
+        if r.event != Breakage::None {
+            sums.dissipated += r.dissipated;
+            sums.events.push(((c * chunk + k) as u32, r.event));
+        } else if energy {
+            strain += laws::parallel_bond::strain_energy(b);
+        }
+        *o = PairOut {
+            f: r.f,
+            mi: r.mi,
+            mj: r.mj,
+        };
+    }
+    sums.strain = strain;
+    sums
 }
 
 /// Geometry of a ball against one wall segment, honouring one-sidedness and giving a

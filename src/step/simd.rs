@@ -1,7 +1,7 @@
 //! The vector extensions the hot loops are compiled for, chosen when the program runs.
 //!
 //! The release binary targets baseline x86-64 (SSE2), so that it runs on any node of a
-//! cluster; the contact and integration loops are compiled a second time for AVX2 + FMA
+//! cluster; the contact, bond and integration loops are compiled a second time for AVX2 + FMA
 //! and that copy runs where the CPU has them. The numbers are the same to the bit: Rust
 //! never contracts a multiply and an add into a fused one on its own (no `mul_add` is
 //! written in these loops) and never reorders a floating-point sum, so the wider

@@ -168,7 +168,7 @@ fn a_model_stepped_outside_any_pool_matches_two_threads_to_the_bit() {
     );
 }
 
-/// The AVX2 + FMA copies of the contact and integration loops (`step::simd`) give the
+/// The AVX2 + FMA copies of the contact, bond and integration loops (`step::simd`) give the
 /// baseline copies' numbers to the bit, through consolidation, shear, cracks and the
 /// energy ledger: the same results on any x86-64 CPU. (Where the CPU lacks AVX2 both runs
 /// take the baseline copy and the comparison is empty; the test says so.)
