@@ -29,10 +29,16 @@ own=$out/study-values-standard
     --work "$own/work" --out "$own/smooth-joint-study-values.toml" || exit $?
 # The servo's hold of σn while shearing at paper resolution (issue 16, item 4): the
 # README's main job at 137 000 disks, 0.2 mm of shear, the record every 0.005 mm.
+# A checkpoint every 0.02 mm: a session that ends mid-shear leaves one, and the next
+# continues from it instead of repeating the genesis.
 paper=$out/servo-paper/run
-if [ ! -e "$paper/summary.json" ]; then
+if [ -e "$paper/summary.json" ]; then
+    :
+elif [ -e "$paper/checkpoint.json" ]; then
+    "$bin" resume "$paper" --threads 2 || exit $?
+else
     "$bin" run default --batch --quality paper --threads 2 --set test.max_shear_mm=0.2 \
-        --set output.figures=false --out "$paper" --replace || exit $?
+        --set output.figures=false --checkpoint-every 0.02 --out "$paper" --replace || exit $?
 fi
 # The README's JRC table on this model revision (60 runs, about 2 h alone).
 "$bin" study jrc --quality draft --out "$out/jrc-draft" || exit $?
