@@ -9,7 +9,8 @@
 //! specimen's length and height in mm (e.g. `50x20`, a quarter of the study's disks),
 //! MATERIAL the rock (an embedded name or a material file). With DIR, a checkpoint is kept there
 //! at every line and the same command continues from it (a standard-size run outlasts a
-//! session); the lines are appended to DIR/joint_load.txt.
+//! session); the lines are appended to DIR/joint_load.txt, and a last `# finished` line
+//! says the run is complete.
 
 use std::io::Write;
 
@@ -59,6 +60,10 @@ fn main() {
         run_folder::claim(d, &scene.run_toml().unwrap(), false).ok()?;
         run_folder::read_checkpoint(d).ok().map(|(t, _)| t)
     });
+    if resumed.as_ref().is_some_and(|t| t.phase == Phase::Finished) {
+        eprintln!("this run has finished: its lines are in joint_load.txt");
+        return;
+    }
     let fresh = resumed.is_none();
     let mut test = match resumed {
         Some(t) => t,
@@ -123,6 +128,8 @@ fn main() {
             }
         }
         if phase == Phase::Finished {
+            // What a script checks before running this again (scripts/long_runs.sh).
+            writeln!(log, "# finished at {u:.3} mm").unwrap();
             break;
         }
     }

@@ -12,8 +12,10 @@ if pgrep -f "scripts/long_runs.sh" >/dev/null; then
     exit 1
 fi
 cargo build --release --quiet
+cargo build --release --quiet --example joint_load_share
 mkdir -p "$dir"
 cp target/release/shearbox "$dir/shearbox"
+cp target/release/examples/joint_load_share "$dir/joint_load_share"
 setsid nohup nice -n 19 scripts/long_runs.sh "$dir/shearbox" >"$dir/long_runs.out" 2>&1 &
 sleep 2
 # The kernel groups a setsid job in its own autogroup and `nice` orders processes only

@@ -50,6 +50,18 @@ if [ ! -e "$cal/presets-updated" ]; then
     echo "stop: list $cal/smooth-joint-standard.toml in src/scene/joint_defaults.rs (CALIBRATIONS), then touch $cal/presets-updated and rerun"
     exit 0
 fi
+# Fig. 9 on the study's whole specimen at its particle size, with the standard smooth-joint
+# defaults (issue 12, item 3; docs/studies/fig9.md had a quarter of it, 50 × 20 mm): seeds
+# 1–3, each resumable from its folder's checkpoint (`examples/joint_load_share.rs`).
+load_share=$(dirname "$bin")/joint_load_share
+if [ -x "$load_share" ]; then
+    for seed in 3 1 2; do
+        d=$out/fig9-std-full/seed$seed
+        if ! grep -q "^# finished" "$d/joint_load.txt" 2>/dev/null; then
+            "$load_share" planar-smooth-joint standard "$seed" 1.6 0.05 "$d" - || exit $?
+        fi
+    done
+fi
 # The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
 # study's rock particle size and shear velocity, about an hour each.
 "$bin" study reference --out "$out/reference" || exit $?
