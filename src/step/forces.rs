@@ -89,36 +89,15 @@ fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
 pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
     let props = &cs.pair_props;
-    let wide = super::simd::wide();
     let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
-        #[cfg(target_arch = "x86_64")]
-        if wide {
-            // SAFETY: `wide` is true only where the CPU has AVX2 and FMA (`simd`).
-            return unsafe { contact_chunk_wide(ci, cc, oo, props, inp) };
-        }
-        let _ = wide;
         contact_chunk(ci, cc, oo, props, inp)
     };
     let parts = super::parallel::map_pair_chunks(&mut cs.contacts, out, work);
     sum_in_order(parts)
 }
 
-/// `contact_chunk` compiled for AVX2 + FMA (`step::simd`: the same numbers, fewer
-/// instructions).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn contact_chunk_wide(
-    ci: usize,
-    cc: &mut [Contact],
-    oo: &mut [PairOut],
-    props: &[PairProps],
-    inp: &ContactInputs,
-) -> ChunkSums {
-    contact_chunk(ci, cc, oo, props, inp)
-}
-
+super::simd::hot_loop! {
 /// Chunk `ci` of the contact list and its output slots.
-#[inline(always)]
 fn contact_chunk(
     ci: usize,
     cc: &mut [Contact],
@@ -173,6 +152,7 @@ fn contact_chunk(
     sums.strain = strain;
     sums.touching = touching;
     sums
+}
 }
 
 /// The smooth-joint state the first applicable rule gives a pair that starts to touch.
@@ -343,37 +323,15 @@ pub fn bonds(
     energy: bool,
 ) -> ChunkSums {
     out.resize(bs.len(), PairOut::default());
-    let wide = super::simd::wide();
     let work = |(c, (bb, oo)): (usize, (&mut [ParallelBond], &mut [PairOut]))| {
-        #[cfg(target_arch = "x86_64")]
-        if wide {
-            // SAFETY: `wide` is true only where the CPU has AVX2 and FMA (`simd`).
-            return unsafe { bond_chunk_wide(c, bb, oo, p, dt, energy) };
-        }
-        let _ = wide;
         bond_chunk(c, bb, oo, p, dt, energy)
     };
     let parts = super::parallel::map_pair_chunks(&mut bs.bonds, out, work);
     sum_in_order(parts)
 }
 
-/// `bond_chunk` compiled for AVX2 + FMA (`step::simd`: the same numbers, fewer
-/// instructions).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn bond_chunk_wide(
-    c: usize,
-    bb: &mut [ParallelBond],
-    oo: &mut [PairOut],
-    p: &ParticleSet,
-    dt: f64,
-    energy: bool,
-) -> ChunkSums {
-    bond_chunk(c, bb, oo, p, dt, energy)
-}
-
+super::simd::hot_loop! {
 /// Chunk `c` of the bond list and its output slots.
-#[inline(always)]
 fn bond_chunk(
     c: usize,
     bb: &mut [ParallelBond],
@@ -406,6 +364,7 @@ fn bond_chunk(
     }
     sums.strain = strain;
     sums
+}
 }
 
 /// Geometry of a ball against one wall segment, honouring one-sidedness and giving a

@@ -113,16 +113,8 @@ pub fn run(p: &mut ParticleSet, inp: &IntegrateInputs) -> IntegrateSums {
         mass,
         group,
     };
-    let wide = super::simd::wide();
     let work = |(c, ((((xs, vs), ws), fs), ms)): Chunk| {
-        let base = c * chunk;
-        #[cfg(target_arch = "x86_64")]
-        if wide {
-            // SAFETY: `wide` is true only where the CPU has AVX2 and FMA (`simd`).
-            return unsafe { chunk_wide(base, xs, vs, ws, fs, ms, &fixed, inp) };
-        }
-        let _ = wide;
-        integrate_chunk(base, xs, vs, ws, fs, ms, &fixed, inp)
+        integrate_chunk(c * chunk, xs, vs, ws, fs, ms, &fixed, inp)
     };
     let parts: Vec<IntegrateSums> = if super::parallel::serial(n) {
         pos.chunks_mut(chunk)
@@ -157,26 +149,8 @@ struct Fixed<'a> {
     group: &'a [u16],
 }
 
-/// `integrate_chunk` compiled for AVX2 + FMA (`step::simd`: the same numbers, fewer
-/// instructions).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-fn chunk_wide(
-    base: usize,
-    xs: &mut [[f64; 2]],
-    vs: &mut [[f64; 2]],
-    ws: &mut [f64],
-    fs: &mut [[f64; 2]],
-    ms: &mut [f64],
-    fixed: &Fixed,
-    inp: &IntegrateInputs,
-) -> IntegrateSums {
-    integrate_chunk(base, xs, vs, ws, fs, ms, fixed, inp)
-}
-
+super::simd::hot_loop! {
 /// The particles of one chunk, the first of which is particle `base`.
-#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn integrate_chunk(
     base: usize,
@@ -277,6 +251,7 @@ fn integrate_chunk(
         }
     }
     s
+}
 }
 
 #[cfg(test)]

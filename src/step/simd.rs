@@ -60,3 +60,30 @@ pub fn describe() -> &'static str {
         "baseline x86-64 (SSE2)"
     }
 }
+
+/// Defines a hot loop once and compiles it twice: `fn NAME(args) -> T { body }` becomes a
+/// function that runs the body's AVX2 + FMA copy where `wide()` says so and its baseline
+/// copy elsewhere. The body is inlined into both copies, with what it calls that is
+/// inlined too.
+macro_rules! hot_loop {
+    ($(#[$attr:meta])* fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty $body:block) => {
+        $(#[$attr])*
+        #[inline]
+        fn $name($($arg: $ty),*) -> $ret {
+            #[inline(always)]
+            fn body($($arg: $ty),*) -> $ret $body
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx2,fma")]
+            fn wide($($arg: $ty),*) -> $ret {
+                body($($arg),*)
+            }
+            #[cfg(target_arch = "x86_64")]
+            if $crate::step::simd::wide() {
+                // SAFETY: `wide()` is true only where the CPU has AVX2 and FMA.
+                return unsafe { wide($($arg),*) };
+            }
+            body($($arg),*)
+        }
+    };
+}
+pub(crate) use hot_loop;
