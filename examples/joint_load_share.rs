@@ -3,11 +3,12 @@
 //! the blocks, with the particles that have lost every bond. The measurement behind
 //! docs/studies/fig9.md (the study's Fig. 9: interlocking past Dmin in method 2).
 //!
-//! `cargo run --release --example joint_load_share -- PRESET QUALITY SEED MAX_SHEAR_MM EVERY_MM [DIR [SJ_KN [LxH [MATERIAL]]]]`
+//! `cargo run --release --example joint_load_share -- PRESET QUALITY SEED MAX_SHEAR_MM EVERY_MM [DIR [SJ_KN [LxH [MATERIAL [nospin]]]]]`
 //! (defaults: planar-smooth-joint draft 3 1.6 0.05); SJ_KN overrides the smooth joint's
 //! normal stiffness (MPa/mm; the study's is 200; `-` keeps the scene's), LxH the
 //! specimen's length and height in mm (e.g. `50x20`, a quarter of the study's disks),
-//! MATERIAL the rock (an embedded name or a material file). With DIR, a checkpoint is kept there
+//! MATERIAL the rock (an embedded name or a material file; `-` keeps the scene's), `nospin`
+//! stops every disk's rotation from the start of the shear (no rolling at all). With DIR, a checkpoint is kept there
 //! at every line and the same command continues from it (a standard-size run outlasts a
 //! session); the lines are appended to DIR/joint_load.txt, and a last `# finished` line
 //! says the run is complete.
@@ -37,7 +38,7 @@ fn main() {
         scene.specimen.length_mm = l.parse().expect("a length in mm");
         scene.specimen.height_mm = h.parse().expect("a height in mm");
     }
-    if let Some(m) = a.get(8) {
+    if let Some(m) = a.get(8).filter(|m| *m != "-") {
         scene.specimen.material = m.clone();
     }
     let spec = scene.resolve(&preset).expect("the scene resolves");
@@ -89,7 +90,14 @@ fn main() {
     )
     .unwrap();
     }
+    // `nospin`: the disks stop turning once the shear starts, the limit of a rolling
+    // resistance without bound: what the lock-ups would do if freed disks could not roll.
+    let no_spin = a.get(9).is_some_and(|v| v == "nospin");
     loop {
+        if no_spin && test.phase == Phase::Shearing && test.sim.config.rotation {
+            test.sim.config.rotation = false;
+            test.sim.particles.omega.iter_mut().for_each(|w| *w = 0.0);
+        }
         let phase = test.advance(500).expect("the test steps");
         let u = test.shear_disp_mm();
         if phase == Phase::Shearing && u >= next || phase == Phase::Finished {
