@@ -80,4 +80,39 @@ mod tests {
         let t1 = crate::material::RockMaterial::hawkesbury_table1();
         assert!((cal.ball_modulus_gpa / t1.ball_modulus_gpa - 1.0).abs() < 0.05);
     }
+
+    #[test]
+    fn a_rolling_friction_is_read_checked_and_left_out_at_zero() {
+        let text = super::MATERIALS
+            .iter()
+            .find(|(n, _)| *n == super::DEFAULT_MATERIAL)
+            .unwrap()
+            .1;
+        assert!(
+            !text.contains("rolling"),
+            "the presets have no rolling resistance"
+        );
+        let m = super::material(super::DEFAULT_MATERIAL).unwrap();
+        assert_eq!(m.ball_rolling_friction, 0.0);
+        assert!(
+            !toml::to_string(&m).unwrap().contains("rolling"),
+            "0 stays out of files"
+        );
+        let with = |v: &str| {
+            let t = text.replace(
+                "ball_friction = 0.6",
+                &format!("ball_friction = 0.6\nball_rolling_friction = {v}"),
+            );
+            super::parse_material(&t, "m.toml")
+        };
+        let m = with("0.25").unwrap();
+        assert_eq!(m.ball().rolling_friction, 0.25);
+        for bad in ["-0.1", "1.5", "nan"] {
+            let e = with(bad).unwrap_err().to_string();
+            assert!(
+                e.contains("ball_rolling_friction") && e.contains("[0, 1]"),
+                "{bad}: {e}"
+            );
+        }
+    }
 }

@@ -14,6 +14,10 @@ pub struct RockMaterial {
     pub ball_modulus_gpa: f64,
     pub ball_kn_over_ks: f64,
     pub ball_friction: f64,
+    /// Rolling friction μ_r of the balls' rolling resistance (docs/model.md, "Rolling
+    /// resistance"): 0, the study's model, leaves it out and out of the file.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub ball_rolling_friction: f64,
     /// The UCS this material gave in its calibration's check (MPa), when it was checked:
     /// the direct shear test warns when σn approaches it. (Before `bond`: TOML writes
     /// plain values ahead of tables.)
@@ -65,6 +69,7 @@ impl RockMaterial {
             ball_modulus_gpa: 2.8,
             ball_kn_over_ks: 1.45,
             ball_friction: 0.6,
+            ball_rolling_friction: 0.0,
             // Three 21 × 42 mm samples in the first iteration of its calibration
             // (README, "Calibration").
             ucs_mpa: Some(28.19),
@@ -85,12 +90,15 @@ impl RockMaterial {
     }
 
     pub fn ball(&self) -> BallMaterial {
-        BallMaterial::from_modulus(
-            self.ball_modulus_gpa * 1e9,
-            self.ball_kn_over_ks,
-            self.ball_friction,
-            self.density_kg_m3,
-        )
+        BallMaterial {
+            rolling_friction: self.ball_rolling_friction,
+            ..BallMaterial::from_modulus(
+                self.ball_modulus_gpa * 1e9,
+                self.ball_kn_over_ks,
+                self.ball_friction,
+                self.density_kg_m3,
+            )
+        }
     }
 
     /// Checks every field against its physical range; the error names the field.
@@ -109,6 +117,16 @@ impl RockMaterial {
             return Err(format!(
                 "ball_friction = {} must be ≥ 0",
                 self.ball_friction
+            ));
+        }
+        // PFC's rolling friction is of the order of 0.1; past 1 a disk could stand on a
+        // neighbour on less than its own radius of contact, no longer rolling resistance.
+        if !(self.ball_rolling_friction.is_finite()
+            && (0.0..=1.0).contains(&self.ball_rolling_friction))
+        {
+            return Err(format!(
+                "ball_rolling_friction = {} must lie in [0, 1]",
+                self.ball_rolling_friction
             ));
         }
         let strength = |name: &str, s: &Strength| {
@@ -146,4 +164,8 @@ impl RockMaterial {
         }
         Ok(())
     }
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }

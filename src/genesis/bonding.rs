@@ -164,6 +164,7 @@ pub fn remove_particles(sim: &mut Simulation, remove: impl Fn(usize) -> bool) {
     // Relink the side tables to the surviving contacts (keys changed with the indices).
     let mut sj = Vec::new();
     let mut cb = Vec::new();
+    let mut rr = Vec::new();
     for (idx, c) in cs.contacts.iter_mut().enumerate() {
         match c.law {
             Law::SmoothJoint => {
@@ -180,11 +181,19 @@ pub fn remove_particles(sim: &mut Simulation, remove: impl Fn(usize) -> bool) {
                 cb.push(e);
                 c.slot = (cb.len() - 1) as u32;
             }
+            Law::Rolling => {
+                let mut e = cs.rolling[c.slot as usize];
+                e.key = c.key();
+                e.contact = idx as u32;
+                rr.push(e);
+                c.slot = (rr.len() - 1) as u32;
+            }
             Law::Open | Law::Linear => {}
         }
     }
     cs.smooth_joints = sj;
     cs.contact_bonds = cb;
+    cs.rolling = rr;
     sim.wall_contacts.retain(|w| alive(w.ball));
     for w in &mut sim.wall_contacts {
         w.ball = map[w.ball as usize];

@@ -312,6 +312,7 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
     let ball = spec.material.ball();
     let frictionless = crate::state::BallMaterial {
         friction: 0.0,
+        rolling_friction: 0.0,
         ..ball
     };
     let particles = match &spec.size_field {
@@ -437,9 +438,10 @@ pub fn generate(spec: &GenesisSpec) -> Result<(Simulation, GenesisReport), Genes
     }
     report.isotropic_stress_mpa = sigma / 1e6;
 
-    // From here on the balls have their real friction.
+    // From here on the balls have their real friction (and rolling resistance, if any).
     for m in sim.particles.materials.iter_mut() {
         m.friction = ball.friction;
+        m.rolling_friction = ball.rolling_friction;
     }
     sim.invalidate();
     if spec.install_bonds {

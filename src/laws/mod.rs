@@ -14,6 +14,7 @@
 pub mod contact_bond;
 pub mod linear;
 pub mod parallel_bond;
+pub mod rolling;
 pub mod smooth_joint;
 
 pub use crate::state::cracks::Breakage;

@@ -58,7 +58,7 @@ pub fn joint_load(sim: &Simulation, upper: u16, lower: u16) -> JointLoad {
         };
         let share = match (v.kind, v.law) {
             (ForceKind::Contact, Some(Law::SmoothJoint)) => &mut out.smooth_joint,
-            (ForceKind::Contact, Some(Law::Linear)) => &mut out.linear,
+            (ForceKind::Contact, Some(Law::Linear | Law::Rolling)) => &mut out.linear,
             _ => &mut out.bonded,
         };
         share.contacts += 1;

@@ -90,7 +90,11 @@ pub(super) fn build(spec: &SpecimenSpec, tr: Vec<[f64; 2]>) -> Result<Specimen, 
                 .collect();
             let cs = sim.contacts_mut();
             for c in cs.contacts.iter_mut() {
-                if c.law == Law::Linear && side[c.i as usize] != side[c.j as usize] {
+                let ordinary = matches!(c.law, Law::Linear | Law::Rolling);
+                if ordinary && side[c.i as usize] != side[c.j as usize] {
+                    if c.law == Law::Rolling {
+                        cs.rolling[c.slot as usize].alive = false;
+                    }
                     c.law = Law::Open;
                     c.fs = 0.0;
                 }

@@ -69,6 +69,7 @@ fn merge(mut lower: Simulation, upper: Simulation) -> Simulation {
     }
     let cs = &mut lower.contacts;
     let (sj0, cb0) = (cs.smooth_joints.len() as u32, cs.contact_bonds.len() as u32);
+    let rr0 = cs.rolling.len() as u32;
     let c0 = cs.contacts.len() as u32;
     for c in &upper.contacts.contacts {
         let mut c = *c;
@@ -77,6 +78,7 @@ fn merge(mut lower: Simulation, upper: Simulation) -> Simulation {
         match c.law {
             Law::SmoothJoint => c.slot += sj0,
             Law::ContactBond => c.slot += cb0,
+            Law::Rolling => c.slot += rr0,
             Law::Open | Law::Linear => {}
         }
         cs.contacts.push(c);
@@ -91,11 +93,20 @@ fn merge(mut lower: Simulation, upper: Simulation) -> Simulation {
         e.contact += c0;
         cs.contact_bonds.push(e);
     }
+    for e in &upper.contacts.rolling {
+        let mut e = *e;
+        e.contact += c0;
+        cs.rolling.push(e);
+    }
     for e in cs.smooth_joints.iter_mut() {
         let c = &cs.contacts[e.contact as usize];
         e.key = c.key();
     }
     for e in cs.contact_bonds.iter_mut() {
+        let c = &cs.contacts[e.contact as usize];
+        e.key = c.key();
+    }
+    for e in cs.rolling.iter_mut() {
         let c = &cs.contacts[e.contact as usize];
         e.key = c.key();
     }

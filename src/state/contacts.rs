@@ -55,6 +55,9 @@ pub enum Law {
     SmoothJoint,
     /// State in `ContactSet::contact_bonds[slot]`; survives leaving the skin.
     ContactBond,
+    /// Linear with Coulomb friction plus a rolling resistance (`laws::rolling`), for pairs
+    /// whose materials have a rolling friction; state in `ContactSet::rolling[slot]`.
+    Rolling,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -84,6 +87,17 @@ pub struct PairProps {
     pub kn: f64,
     pub ks: f64,
     pub friction: f64,
+    /// The smaller of the two rolling frictions; 0: no rolling resistance.
+    #[serde(default)]
+    pub rolling_friction: f64,
+}
+
+/// A rolling contact's state: the linear law's shear force on j along t and the rolling
+/// moment on j (on i: its opposite).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RollingState {
+    pub fs: f64,
+    pub moment: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -101,6 +115,9 @@ pub struct ContactSet {
     pub pair_props: Vec<PairProps>,
     pub smooth_joints: Vec<SideEntry<SmoothJointState>>,
     pub contact_bonds: Vec<SideEntry<ContactBondState>>,
+    /// Contacts under rolling resistance; empty unless a material has a rolling friction.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub rolling: Vec<SideEntry<RollingState>>,
 }
 
 impl ContactSet {

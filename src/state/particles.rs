@@ -6,13 +6,17 @@ use serde::{Deserialize, Serialize};
 use super::THICKNESS_M;
 
 /// Per-ball contact properties (docs/model.md, "Linear contact"): ball normal stiffness
-/// k_n = 2 t E_c, shear stiffness k_s = k_n / (k_n/k_s), friction coefficient, density.
+/// k_n = 2 t E_c, shear stiffness k_s = k_n / (k_n/k_s), friction coefficient, density,
+/// and the rolling friction coefficient μ_r of the rolling resistance ("Rolling
+/// resistance", a departure from the study; 0, the study's model, leaves it out).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BallMaterial {
     pub kn: f64,
     pub ks: f64,
     pub friction: f64,
     pub density: f64,
+    #[serde(default)]
+    pub rolling_friction: f64,
 }
 
 impl BallMaterial {
@@ -24,6 +28,7 @@ impl BallMaterial {
             ks: kn / kn_over_ks,
             friction,
             density,
+            rolling_friction: 0.0,
         }
     }
 }

@@ -28,6 +28,8 @@ pub struct ChunkSums {
     pub events: Vec<(u32, Breakage)>,
     /// Open contacts that started to touch and that a joint rule makes smooth joints.
     pub new_joints: Vec<u32>,
+    /// Touching contacts whose materials have a rolling friction, to be made rolling ones.
+    pub new_rolling: Vec<u32>,
 }
 
 impl ChunkSums {
@@ -38,6 +40,7 @@ impl ChunkSums {
         self.touching += o.touching;
         self.events.append(&mut o.events);
         self.new_joints.append(&mut o.new_joints);
+        self.new_rolling.append(&mut o.new_rolling);
         self
     }
 }
@@ -89,8 +92,15 @@ fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
 pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
     let props = &cs.pair_props;
+    // Known once a step, so the loop of a model without rolling resistance (every model
+    // of the study) does not test each pair for it.
+    let rolling = props.iter().any(|pp| pp.rolling_friction > 0.0);
     let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
-        contact_chunk(ci, cc, oo, props, inp)
+        if rolling {
+            rolling_contact_chunk(ci, cc, oo, props, inp)
+        } else {
+            contact_chunk(ci, cc, oo, props, inp)
+        }
     };
     let parts = super::parallel::map_pair_chunks(&mut cs.contacts, out, work);
     sum_in_order(parts)
@@ -99,6 +109,33 @@ pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs
 super::simd::hot_loop! {
 /// Chunk `ci` of the contact list and its output slots.
 fn contact_chunk(
+    ci: usize,
+    cc: &mut [Contact],
+    oo: &mut [PairOut],
+    props: &[PairProps],
+    inp: &ContactInputs,
+) -> ChunkSums {
+    contact_loop::<false>(ci, cc, oo, props, inp)
+}
+}
+
+super::simd::hot_loop! {
+/// `contact_chunk` where some materials have a rolling friction: their pairs are handed
+/// to the rolling law (`side_laws`).
+fn rolling_contact_chunk(
+    ci: usize,
+    cc: &mut [Contact],
+    oo: &mut [PairOut],
+    props: &[PairProps],
+    inp: &ContactInputs,
+) -> ChunkSums {
+    contact_loop::<true>(ci, cc, oo, props, inp)
+}
+}
+
+/// The contact loop, with the test for rolling pairs compiled in or out.
+#[inline(always)]
+fn contact_loop<const ROLLING: bool>(
     ci: usize,
     cc: &mut [Contact],
     oo: &mut [PairOut],
@@ -116,7 +153,7 @@ fn contact_chunk(
         *o = PairOut::default();
         let (i, j) = (c.i as usize, c.j as usize);
         match c.law {
-            Law::SmoothJoint | Law::ContactBond => continue,
+            Law::SmoothJoint | Law::ContactBond | Law::Rolling => continue,
             Law::Open | Law::Linear => {}
         }
         if apart(p, i, j) {
@@ -136,6 +173,11 @@ fn contact_chunk(
             c.fs = 0.0;
         }
         let pp = &props[c.class as usize];
+        if ROLLING && pp.rolling_friction > 0.0 {
+            // Its shear force goes with it (`side_laws`).
+            sums.new_rolling.push((ci * chunk + k) as u32);
+            continue;
+        }
         let r = laws::linear::force(pp.kn, pp.ks, pp.friction, &kin, &mut c.fs);
         if inp.energy {
             strain += laws::linear::strain_energy(pp.kn, pp.ks, kin.overlap, c.fs);
@@ -153,7 +195,6 @@ fn contact_chunk(
     sums.touching = touching;
     sums
 }
-}
 
 /// The smooth-joint state the first applicable rule gives a pair that starts to touch.
 fn claims(
@@ -170,17 +211,75 @@ fn claims(
         .find_map(|r| r.assign(pi, p.pos[j], p.group[i], p.group[j], c))
 }
 
-/// Smooth joints and contact bonds, from their side tables, in table order. They are few
-/// (the contacts across one joint) or, for a contact-bonded sample, a model chosen for
-/// simplicity over speed; a sequential pass keeps this simple and exact.
+/// Smooth joints, contact bonds and rolling contacts, from their side tables, in table
+/// order. The first are few (the contacts across one joint); contact-bonded samples and
+/// rolling resistance are models chosen for what they show, not for speed: a sequential
+/// pass keeps this simple and exact.
 pub fn side_laws(
     cs: &mut ContactSet,
     out: &mut [PairOut],
     new_joints: &[u32],
+    new_rolling: &[u32],
     inp: &ContactInputs,
 ) -> ChunkSums {
     let p = inp.p;
     let mut sums = ChunkSums::default();
+    for &c in new_rolling {
+        let ct = &mut cs.contacts[c as usize];
+        cs.rolling.push(SideEntry {
+            key: ct.key(),
+            contact: c,
+            alive: true,
+            state: crate::state::contacts::RollingState {
+                fs: ct.fs,
+                moment: 0.0,
+            },
+        });
+        ct.law = Law::Rolling;
+        ct.fs = 0.0;
+        ct.slot = (cs.rolling.len() - 1) as u32;
+    }
+    for e in cs.rolling.iter_mut().filter(|e| e.alive) {
+        let ct = &mut cs.contacts[e.contact as usize];
+        if ct.law != Law::Rolling {
+            // Taken over by another law (a contact bond installed on it): its entry ends.
+            e.alive = false;
+            continue;
+        }
+        let (i, j) = (ct.i as usize, ct.j as usize);
+        if apart(p, i, j) {
+            e.alive = false;
+            ct.law = Law::Open;
+            ct.fs = 0.0;
+            continue;
+        }
+        let kin = kinematics(p, i, j, inp.dt);
+        let pp = cs.pair_props[ct.class as usize];
+        let (ri, rj) = (p.radius[i], p.radius[j]);
+        let s = &mut e.state;
+        let r = laws::rolling::force(
+            pp.kn,
+            pp.ks,
+            pp.friction,
+            pp.rolling_friction,
+            ri,
+            rj,
+            &kin,
+            &mut s.fs,
+            &mut s.moment,
+        );
+        if inp.energy {
+            sums.strain +=
+                laws::rolling::strain_energy(pp.kn, pp.ks, ri, rj, kin.overlap, s.fs, s.moment);
+        }
+        sums.touching += 1;
+        sums.dissipated += r.dissipated;
+        out[e.contact as usize] = PairOut {
+            f: r.f,
+            mi: r.mi,
+            mj: r.mj,
+        };
+    }
     for &c in new_joints {
         let ct = &mut cs.contacts[c as usize];
         let (i, j) = (ct.i as usize, ct.j as usize);

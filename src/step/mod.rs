@@ -407,10 +407,12 @@ impl Simulation {
         };
         let mut csum = forces::contacts(&mut self.contacts, &mut self.pipe.contact_out, &inputs);
         let new_joints = std::mem::take(&mut csum.new_joints);
+        let new_rolling = std::mem::take(&mut csum.new_rolling);
         let side = forces::side_laws(
             &mut self.contacts,
             &mut self.pipe.contact_out,
             &new_joints,
+            &new_rolling,
             &inputs,
         );
         csum.dissipated += side.dissipated;

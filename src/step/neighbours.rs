@@ -58,6 +58,7 @@ pub fn pair_table(p: &ParticleSet) -> Vec<PairProps> {
     for a in &p.materials {
         for b in &p.materials {
             t.push(PairProps {
+                rolling_friction: a.rolling_friction.min(b.rolling_friction),
                 kn: series(a.kn, b.kn),
                 ks: series(a.ks, b.ks),
                 friction: a.friction.min(b.friction),
@@ -106,6 +107,7 @@ pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -
         pair_props: pair_table(p),
         smooth_joints: Vec::new(),
         contact_bonds: Vec::new(),
+        rolling: Vec::new(),
     };
     for (idx, c) in cs.contacts.iter_mut().enumerate() {
         // Materials may have changed since the contact formed (a joint band's friction).
@@ -113,6 +115,7 @@ pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -
         match c.law {
             Law::SmoothJoint => relink(&old.smooth_joints, &mut cs.smooth_joints, c, idx),
             Law::ContactBond => relink(&old.contact_bonds, &mut cs.contact_bonds, c, idx),
+            Law::Rolling => relink(&old.rolling, &mut cs.rolling, c, idx),
             Law::Open | Law::Linear => {}
         }
     }
@@ -235,6 +238,11 @@ pub fn remap_contacts(c: &mut ContactSet, new_of_old: &[u32]) {
                 let s = &mut c.smooth_joints[ct.slot as usize].state;
                 s.normal = [-s.normal[0], -s.normal[1]];
             }
+            // The rolling moment is the one on j: the new j is the old i.
+            if ct.law == Law::Rolling {
+                let s = &mut c.rolling[ct.slot as usize].state;
+                s.moment = -s.moment;
+            }
         }
     }
     c.contacts.sort_unstable_by_key(|x| x.key());
@@ -248,6 +256,11 @@ pub fn remap_contacts(c: &mut ContactSet, new_of_old: &[u32]) {
             }
             Law::ContactBond => {
                 let e = &mut c.contact_bonds[ct.slot as usize];
+                e.contact = idx as u32;
+                e.key = key;
+            }
+            Law::Rolling => {
+                let e = &mut c.rolling[ct.slot as usize];
                 e.contact = idx as u32;
                 e.key = key;
             }

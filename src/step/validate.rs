@@ -142,6 +142,13 @@ impl Simulation {
                     c.contact_bonds.len(),
                     "contact bond",
                 )?,
+                Law::Rolling => index(
+                    "contacts.slot",
+                    k,
+                    ct.slot as u64,
+                    c.rolling.len(),
+                    "rolling contact",
+                )?,
                 Law::Open | Law::Linear => {}
             }
         }
@@ -180,6 +187,10 @@ impl Simulation {
             finite("contact_bonds.fs", k, &[s.fs])?;
             non_negative("contact_bonds.tensile_strength_n", k, s.tensile_strength_n)?;
             non_negative("contact_bonds.shear_strength_n", k, s.shear_strength_n)?;
+        }
+        for (k, e) in c.rolling.iter().enumerate() {
+            index("rolling.contact", k, e.contact as u64, c.len(), "contact")?;
+            finite("rolling.state", k, &[e.state.fs, e.state.moment])?;
         }
         for (k, wc) in self.wall_contacts.iter().enumerate() {
             index("wall_contacts.ball", k, wc.ball as u64, n, "particle")?;
@@ -296,6 +307,7 @@ mod tests {
             ks: 1e9,
             friction: 0.5,
             density: 2650.0,
+            rolling_friction: 0.0,
         });
         p.add([0.0, 0.0], 1e-3, m, 0);
         p.add([2e-3, 0.0], 1e-3, m, 0);

@@ -146,10 +146,11 @@ pub fn contacts(f: &Frame) -> PolyData {
     ];
     centre_lines(&mut d, p, &pairs);
     d.note = Some(format!(
-        "Shearbox contacts: law {} = linear, {} = smooth joint, {} = contact bond; state {STICKING} = sticking, {SLIDING} = sliding, {BONDED} = bonded, {UNLOADED} = no force; forces on particle j along the centre line (compression positive) and across it",
+        "Shearbox contacts: law {} = linear, {} = smooth joint, {} = contact bond, {} = linear with rolling resistance; state {STICKING} = sticking, {SLIDING} = sliding, {BONDED} = bonded, {UNLOADED} = no force; forces on particle j along the centre line (compression positive) and across it",
         Law::Linear as i32,
         Law::SmoothJoint as i32,
-        Law::ContactBond as i32
+        Law::ContactBond as i32,
+        Law::Rolling as i32
     ));
     d
 }

@@ -21,6 +21,7 @@ fn three_disks() -> Simulation {
         ks: 1e8,
         friction: 0.5,
         density: 2650.0,
+        rolling_friction: 0.0,
     });
     p.add([0.0, 0.0], R, m, 0);
     p.add([2.0 * R - 1e-6, 0.0], R, m, 0);

@@ -13,6 +13,7 @@ fn material(friction: f64) -> BallMaterial {
         ks: KN,
         friction,
         density: RHO,
+        rolling_friction: 0.0,
     }
 }
 

@@ -146,6 +146,7 @@ fn impact(s: &Shot) -> Outcome {
         ks: KN * s.ks_over_kn,
         friction: s.friction,
         density: RHO,
+        rolling_friction: 0.0,
     });
     let gap = s.gap_steps * s.vn * s.gap_dt;
     let mut walls = WallSet::default();
@@ -687,6 +688,7 @@ fn an_averaged_damping_frame_turns_the_drag_where_the_velocity_meets_its_running
             ks: KN,
             friction: 0.5,
             density: RHO,
+            rolling_friction: 0.0,
         });
         p.add([0.0, 0.0], R, mat, 0);
         p.vel[0] = [0.0, 2.0 * v_frame];
@@ -825,6 +827,7 @@ fn dense_packing(friction: f64, safety: f64) -> Simulation {
         ks: KN,
         friction,
         density: RHO,
+        rolling_friction: 0.0,
     });
     let mut rng = shearbox::rng::Rng::new(7);
     let (nx, ny) = (20, 20);
@@ -934,4 +937,35 @@ fn dense_frictional_packing_balances_its_energy_ledger_under_the_automatic_step(
         e.friction
     );
     assert!(worst.iter().all(|&w| w < 3e-4), "balance error {worst:?}");
+}
+
+/// The frictional packing above with rolling resistance (μ_r = 0.3, `laws::rolling`):
+/// every touching pair is a rolling contact, its spring's energy in the strain and its
+/// slip in the friction; the ledger balances as tightly as without it. The bound is 3
+/// times the measurement (docs/engine-tests.md).
+#[test]
+fn dense_packing_with_rolling_resistance_balances_its_energy_ledger() {
+    let mut sim = dense_packing(MU, 0.8);
+    sim.particles.materials[0].rolling_friction = 0.3;
+    sim.invalidate();
+    let worst = ledger_drift(&mut sim, 20_000);
+    let e = sim.energy;
+    let rolling = sim.contacts.rolling.iter().filter(|e| e.alive).count();
+    eprintln!(
+        "dense packing, μ = 0.3, μ_r = 0.3: {rolling} rolling contacts, friction {:.3} E₀, \
+         worst |balance|/E₀ per quarter {}",
+        e.friction / e.initial,
+        sci(&worst)
+    );
+    assert!(
+        rolling as f64 > 0.9 * sim.contacts.touching() as f64,
+        "{rolling} of {} touching pairs roll-resist",
+        sim.contacts.touching()
+    );
+    assert!(
+        e.friction > 0.1 * e.initial,
+        "friction took {:e}",
+        e.friction
+    );
+    assert!(worst.iter().all(|&w| w < 5e-4), "balance error {worst:?}");
 }

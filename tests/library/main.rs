@@ -21,6 +21,7 @@ mod profiles_builtin;
 mod profiles_geometry;
 mod profiles_load;
 mod profiles_parse_fuzz;
+mod rolling_resistance;
 mod run_folder_integrity;
 mod scene_files;
 mod scenes;

@@ -19,6 +19,7 @@ fn pair(pj: [f64; 2], dt: f64) -> (Simulation, SmoothJointProps) {
         ks: 1e8,
         friction: 0.5,
         density: 2650.0,
+        rolling_friction: 0.0,
     });
     p.add([0.0, 0.0], R, m, 0);
     p.add(pj, R, m, 1);
