@@ -6,7 +6,7 @@ use crate::laws::parallel_bond::stiffness_per_area;
 use crate::material::{BondModel, RockMaterial};
 use crate::rng::Rng;
 use crate::state::contacts::{ContactBondState, SideEntry};
-use crate::state::{Law, ParallelBond, THICKNESS_M};
+use crate::state::{Contact, Law, ParallelBond, THICKNESS_M};
 use crate::{Simulation, StepError};
 
 /// Relative gap below which two disks are bonded.
@@ -167,27 +167,9 @@ pub fn remove_particles(sim: &mut Simulation, remove: impl Fn(usize) -> bool) {
     let mut rr = Vec::new();
     for (idx, c) in cs.contacts.iter_mut().enumerate() {
         match c.law {
-            Law::SmoothJoint => {
-                let mut e = cs.smooth_joints[c.slot as usize];
-                e.key = c.key();
-                e.contact = idx as u32;
-                sj.push(e);
-                c.slot = (sj.len() - 1) as u32;
-            }
-            Law::ContactBond => {
-                let mut e = cs.contact_bonds[c.slot as usize];
-                e.key = c.key();
-                e.contact = idx as u32;
-                cb.push(e);
-                c.slot = (cb.len() - 1) as u32;
-            }
-            Law::Rolling => {
-                let mut e = cs.rolling[c.slot as usize];
-                e.key = c.key();
-                e.contact = idx as u32;
-                rr.push(e);
-                c.slot = (rr.len() - 1) as u32;
-            }
+            Law::SmoothJoint => moved(&cs.smooth_joints, &mut sj, c, idx),
+            Law::ContactBond => moved(&cs.contact_bonds, &mut cb, c, idx),
+            Law::Rolling => moved(&cs.rolling, &mut rr, c, idx),
             Law::Open | Law::Linear => {}
         }
     }
@@ -199,4 +181,13 @@ pub fn remove_particles(sim: &mut Simulation, remove: impl Fn(usize) -> bool) {
         w.ball = map[w.ball as usize];
     }
     sim.invalidate();
+}
+
+/// Moves contact `c`'s side-table entry to the new table `new`, re-keyed as contact `idx`.
+fn moved<S: Copy>(old: &[SideEntry<S>], new: &mut Vec<SideEntry<S>>, c: &mut Contact, idx: usize) {
+    let mut e = old[c.slot as usize];
+    e.key = c.key();
+    e.contact = idx as u32;
+    new.push(e);
+    c.slot = (new.len() - 1) as u32;
 }

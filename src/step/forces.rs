@@ -92,44 +92,32 @@ fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
 pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
     let props = &cs.pair_props;
-    // Known once a step, so the loop of a model without rolling resistance (every model
-    // of the study) does not test each pair for it.
     let rolling = props.iter().any(|pp| pp.rolling_friction > 0.0);
     let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
-        if rolling {
-            rolling_contact_chunk(ci, cc, oo, props, inp)
-        } else {
-            contact_chunk(ci, cc, oo, props, inp)
-        }
+        contact_chunk(ci, cc, oo, props, rolling, inp)
     };
     let parts = super::parallel::map_pair_chunks(&mut cs.contacts, out, work);
     sum_in_order(parts)
 }
 
 super::simd::hot_loop! {
-/// Chunk `ci` of the contact list and its output slots.
+/// Chunk `ci` of the contact list and its output slots; with `rolling` (some materials
+/// have a rolling friction) their pairs are handed to the rolling law (`side_laws`).
+/// Chosen once a chunk: the loop of a model without rolling resistance, every model of
+/// the study, does not test each pair for it.
 fn contact_chunk(
     ci: usize,
     cc: &mut [Contact],
     oo: &mut [PairOut],
     props: &[PairProps],
+    rolling: bool,
     inp: &ContactInputs,
 ) -> ChunkSums {
-    contact_loop::<false>(ci, cc, oo, props, inp)
-}
-}
-
-super::simd::hot_loop! {
-/// `contact_chunk` where some materials have a rolling friction: their pairs are handed
-/// to the rolling law (`side_laws`).
-fn rolling_contact_chunk(
-    ci: usize,
-    cc: &mut [Contact],
-    oo: &mut [PairOut],
-    props: &[PairProps],
-    inp: &ContactInputs,
-) -> ChunkSums {
-    contact_loop::<true>(ci, cc, oo, props, inp)
+    if rolling {
+        contact_loop::<true>(ci, cc, oo, props, inp)
+    } else {
+        contact_loop::<false>(ci, cc, oo, props, inp)
+    }
 }
 }
 

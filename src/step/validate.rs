@@ -127,29 +127,14 @@ impl Simulation {
                 index("contacts.class", k, ct.class as u64, classes, "pair class")?;
             }
             finite("contacts.fs", k, &[ct.fs])?;
-            match ct.law {
-                Law::SmoothJoint => index(
-                    "contacts.slot",
-                    k,
-                    ct.slot as u64,
-                    c.smooth_joints.len(),
-                    "smooth joint",
-                )?,
-                Law::ContactBond => index(
-                    "contacts.slot",
-                    k,
-                    ct.slot as u64,
-                    c.contact_bonds.len(),
-                    "contact bond",
-                )?,
-                Law::Rolling => index(
-                    "contacts.slot",
-                    k,
-                    ct.slot as u64,
-                    c.rolling.len(),
-                    "rolling contact",
-                )?,
-                Law::Open | Law::Linear => {}
+            let side = match ct.law {
+                Law::SmoothJoint => Some((c.smooth_joints.len(), "smooth joint")),
+                Law::ContactBond => Some((c.contact_bonds.len(), "contact bond")),
+                Law::Rolling => Some((c.rolling.len(), "rolling contact")),
+                Law::Open | Law::Linear => None,
+            };
+            if let Some((len, what)) = side {
+                index("contacts.slot", k, ct.slot as u64, len, what)?;
             }
         }
         let joints = self.config.joints.len();
