@@ -130,6 +130,11 @@ fn lab_bench_profiles_and_threads_refuse_nonsense() {
     refused(&["bench", "--sizes", "0"], &["--sizes"]);
     refused(&["bench", "--work", "0"], &["--work"]);
     refused(&["bench", "--what", "bogus"], &["bogus"]);
+    refused(
+        &["bench", "--thread-counts", "0"],
+        &["--thread-counts", "[1, 1024]"],
+    );
+    refused(&["bench", "--code", "avx512"], &["avx512", "both"]);
     refused(&["--threads", "0", "presets"], &["--threads"]);
     let huge = d.join("huge.csv");
     std::fs::write(&huge, "x_mm,y_mm\n0,0\n50,1e300\n100,0\n").unwrap();
