@@ -28,6 +28,7 @@ pub mod polyline;
 pub mod rng;
 pub mod run_folder;
 pub mod scene;
+mod serde_util;
 #[cfg(feature = "figures")]
 pub mod snapshot;
 pub mod specimens;

@@ -16,7 +16,7 @@ pub struct RockMaterial {
     pub ball_friction: f64,
     /// Rolling friction μ_r of the balls' rolling resistance (docs/model.md, "Rolling
     /// resistance"): 0, the study's model, leaves it out and out of the file.
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::serde_util::is_zero")]
     pub ball_rolling_friction: f64,
     /// The UCS this material gave in its calibration's check (MPa), when it was checked:
     /// the direct shear test warns when σn approaches it. (Before `bond`: TOML writes
@@ -164,8 +164,4 @@ impl RockMaterial {
         }
         Ok(())
     }
-}
-
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
 }

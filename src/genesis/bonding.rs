@@ -137,6 +137,9 @@ pub fn install_where(
                 });
                 let slot = (cs.contact_bonds.len() - 1) as u32;
                 let ct = &mut cs.contacts[idx];
+                if ct.law == Law::Rolling {
+                    cs.rolling[ct.slot as usize].alive = false;
+                }
                 ct.law = Law::ContactBond;
                 ct.slot = slot;
                 n += 1;

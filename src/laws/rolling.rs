@@ -14,6 +14,13 @@ pub fn rolling_radius(ri: f64, rj: f64) -> f64 {
     ri * rj / (ri + rj)
 }
 
+/// The rolling stiffness k_r = k_s R̄².
+#[inline]
+pub fn stiffness(ks: f64, ri: f64, rj: f64) -> f64 {
+    let rbar = rolling_radius(ri, rj);
+    ks * rbar * rbar
+}
+
 /// The linear law (shear force `fs` updated) plus the rolling moment `moment` on j
 /// updated and added to the moments; `dissipated` holds both slips' energy.
 #[allow(clippy::too_many_arguments)]
@@ -30,9 +37,8 @@ pub fn force(
     moment: &mut f64,
 ) -> PairForce {
     let mut r = linear::force(kn, ks, friction, k, fs);
-    let rbar = rolling_radius(ri, rj);
-    let kr = ks * rbar * rbar;
-    let limit = rolling_friction * rbar * kn * k.overlap.max(0.0);
+    let kr = stiffness(ks, ri, rj);
+    let limit = rolling_friction * rolling_radius(ri, rj) * kn * k.overlap.max(0.0);
     // The same elastic–plastic update as the shear force, with rotation for displacement.
     let (m, dissipated) = coulomb_slip(*moment, *moment - kr * k.dtheta, limit, kr, k.dtheta);
     *moment = m;
@@ -53,9 +59,7 @@ pub fn strain_energy(
     fs: f64,
     moment: f64,
 ) -> f64 {
-    let rbar = rolling_radius(ri, rj);
-    let kr = ks * rbar * rbar;
-    linear::strain_energy(kn, ks, overlap, fs) + 0.5 * moment * moment / kr
+    linear::strain_energy(kn, ks, overlap, fs) + 0.5 * moment * moment / stiffness(ks, ri, rj)
 }
 
 #[cfg(test)]

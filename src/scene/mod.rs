@@ -268,15 +268,11 @@ pub struct OutputSection {
     pub checkpoint_every_mm: f64,
     /// VTK files for ParaView (`vtk/`, docs/run-folders.md) every this many mm of shear
     /// (0: none). Left out of the file when 0, so a scene without it keeps its run id.
-    #[serde(skip_serializing_if = "is_zero")]
+    #[serde(skip_serializing_if = "crate::serde_util::is_zero")]
     pub vtk_every_mm: f64,
     /// Pixel size of model frames.
     pub frame_width_px: u32,
     pub frame_height_px: u32,
-}
-
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
 }
 
 impl Default for OutputSection {

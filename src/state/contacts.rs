@@ -56,7 +56,8 @@ pub enum Law {
     /// State in `ContactSet::contact_bonds[slot]`; survives leaving the skin.
     ContactBond,
     /// Linear with Coulomb friction plus a rolling resistance (`laws::rolling`), for pairs
-    /// whose materials have a rolling friction; state in `ContactSet::rolling[slot]`.
+    /// whose materials have a rolling friction; `Contact::fs` as for `Linear`, the rolling
+    /// moment in `ContactSet::rolling[slot]`.
     Rolling,
 }
 
@@ -92,11 +93,10 @@ pub struct PairProps {
     pub rolling_friction: f64,
 }
 
-/// A rolling contact's state: the linear law's shear force on j along t and the rolling
-/// moment on j (on i: its opposite).
+/// A rolling contact's state beyond the linear law's (whose shear force stays in
+/// `Contact::fs`): the rolling moment on j (on i: its opposite).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RollingState {
-    pub fs: f64,
     pub moment: f64,
 }
 

@@ -162,7 +162,7 @@ fn contact_loop<const ROLLING: bool>(
         }
         let pp = &props[c.class as usize];
         if ROLLING && pp.rolling_friction > 0.0 {
-            // Its shear force goes with it (`side_laws`).
+            // Its shear force stays in `c.fs` (`side_laws`).
             sums.new_rolling.push((ci * chunk + k) as u32);
             continue;
         }
@@ -218,22 +218,13 @@ pub fn side_laws(
             key: ct.key(),
             contact: c,
             alive: true,
-            state: crate::state::contacts::RollingState {
-                fs: ct.fs,
-                moment: 0.0,
-            },
+            state: crate::state::contacts::RollingState { moment: 0.0 },
         });
         ct.law = Law::Rolling;
-        ct.fs = 0.0;
         ct.slot = (cs.rolling.len() - 1) as u32;
     }
     for e in cs.rolling.iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
-        if ct.law != Law::Rolling {
-            // Taken over by another law (a contact bond installed on it): its entry ends.
-            e.alive = false;
-            continue;
-        }
         let (i, j) = (ct.i as usize, ct.j as usize);
         if apart(p, i, j) {
             e.alive = false;
@@ -253,12 +244,12 @@ pub fn side_laws(
             ri,
             rj,
             &kin,
-            &mut s.fs,
+            &mut ct.fs,
             &mut s.moment,
         );
         if inp.energy {
             sums.strain +=
-                laws::rolling::strain_energy(pp.kn, pp.ks, ri, rj, kin.overlap, s.fs, s.moment);
+                laws::rolling::strain_energy(pp.kn, pp.ks, ri, rj, kin.overlap, ct.fs, s.moment);
         }
         sums.touching += 1;
         sums.dissipated += r.dissipated;

@@ -35,10 +35,10 @@ pub fn stiffness_sums(
         kr[i] += pp.ks * p.radius[i] * p.radius[i];
         kr[j] += pp.ks * p.radius[j] * p.radius[j];
         if pp.rolling_friction > 0.0 {
-            // The rolling spring, k_s R̄², on each disk's rotation (`laws::rolling`).
-            let rbar = crate::laws::rolling::rolling_radius(p.radius[i], p.radius[j]);
-            kr[i] += pp.ks * rbar * rbar;
-            kr[j] += pp.ks * rbar * rbar;
+            // The rolling spring on each disk's rotation (`laws::rolling`).
+            let k_roll = crate::laws::rolling::stiffness(pp.ks, p.radius[i], p.radius[j]);
+            kr[i] += k_roll;
+            kr[j] += k_roll;
         }
     }
     for b in bs.bonds.iter().filter(|b| !b.broken) {

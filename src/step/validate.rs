@@ -175,7 +175,7 @@ impl Simulation {
         }
         for (k, e) in c.rolling.iter().enumerate() {
             index("rolling.contact", k, e.contact as u64, c.len(), "contact")?;
-            finite("rolling.state", k, &[e.state.fs, e.state.moment])?;
+            finite("rolling.moment", k, &[e.state.moment])?;
         }
         for (k, wc) in self.wall_contacts.iter().enumerate() {
             index("wall_contacts.ball", k, wc.ball as u64, n, "particle")?;

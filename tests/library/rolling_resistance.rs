@@ -120,7 +120,7 @@ fn an_elastic_rolling_spring_turns_the_pair_back_after_a_quarter_period() {
         e.balance_error(),
         e.initial
     );
-    let fs = t.sim.contacts.rolling[0].state.fs;
+    let fs = t.sim.contacts.contacts[0].fs;
     assert!(
         fs.abs() < 1e-9 * t.cap / R,
         "no tangential slip, so no shear force: {fs:e} N"
