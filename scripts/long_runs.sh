@@ -3,6 +3,10 @@
 # (docs/studies/revision-1/): a session's machine does not outlive it, so the finished
 # run folders are committed as they land and the next session's same command skips them
 # (docs/studies/long-runs.md). Usage: scripts/long_runs.sh [BINARY]
+# With LONG_RUNS_UNTIL (seconds since the epoch) set, as scripts/background.sh sets it to
+# the session's end, the studies stop there and start only the runs that fit before it
+# (`study --time-limit --only-what-fits`): a run cut at the end of a session whose
+# machine goes away is lost, so the end of the session goes to cheaper runs instead.
 # Run it in the background, below everything else:
 #   setsid nohup nice -n 19 scripts/long_runs.sh /path/to/shearbox > long_runs.out 2>&1 &
 # then lower its autogroup too: for p in $(pgrep -f shearbox); do echo 19 > /proc/$p/autogroup; done
@@ -10,6 +14,30 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-target/release/shearbox}
 out=docs/studies/revision-1
+until=${LONG_RUNS_UNTIL:-}
+# A study in the time left: status 75 (runs left for a later call) lets the next study
+# fill the rest of the session; past the end, stop.
+study_in_time() {
+    if [ -z "$until" ]; then
+        "$bin" study "$@"
+        return $?
+    fi
+    local left=$((until - $(date +%s)))
+    if [ "$left" -le 60 ]; then
+        echo "the session ends: stop before $*"
+        exit 0
+    fi
+    # One run at a time on both cores: each finishes in about half the time two side by
+    # side would take, so an hour's run fits where two-hour ones would not.
+    "$bin" study "$@" --time-limit "${left}s" --only-what-fits --runs-at-once 1
+    local rc=$?
+    if [ "$rc" -eq 75 ]; then
+        runs_left=yes
+        return 0
+    fi
+    return "$rc"
+}
+runs_left=
 # The draft studies behind the README's tables.
 for name in sawtooth planar bond-removal smooth-joint; do
     "$bin" study "$name" --quality draft --out "$out/$name-draft" || exit $?
@@ -50,9 +78,17 @@ if [ ! -e "$cal/presets-updated" ]; then
     echo "stop: list $cal/smooth-joint-standard.toml in src/scene/joint_defaults.rs (CALIBRATIONS), then touch $cal/presets-updated and rerun"
     exit 0
 fi
+# The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
+# study's rock particle size and shear velocity, about an hour each, then the frontier
+# against them (docs/frontier.md): 68 runs, cheapest first, whose cheap ones fill the end
+# of a session the next reference run would not fit in.
+study_in_time reference --out "$out/reference" || exit $?
+study_in_time frontier --out "$out/frontier" || exit $?
+[ -z "$runs_left" ] || exit 0
 # Fig. 9 on the study's whole specimen at its particle size, with the standard smooth-joint
 # defaults (issue 12, item 3; docs/studies/fig9.md had a quarter of it, 50 × 20 mm): seeds
-# 1–3, each resumable from its folder's checkpoint (`examples/joint_load_share.rs`).
+# 1–3, each resumable from its folder's checkpoint (`examples/joint_load_share.rs`), once
+# the references and the frontier are done.
 load_share=$(dirname "$bin")/joint_load_share
 if [ -x "$load_share" ]; then
     for seed in 3 1 2; do
@@ -62,8 +98,4 @@ if [ -x "$load_share" ]; then
         fi
     done
 fi
-# The converged references of the speed–accuracy frontier (issue 16): 12 runs at the
-# study's rock particle size and shear velocity, about an hour each.
-"$bin" study reference --out "$out/reference" || exit $?
-# The speed–accuracy frontier against them (docs/frontier.md): 68 runs, cheapest first.
-"$bin" study frontier --out "$out/frontier" || exit $?
+

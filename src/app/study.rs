@@ -9,12 +9,14 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
+use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use shearbox::scene::Quality;
 use shearbox::study::lock::StudyLock;
 use shearbox::study::shard::{self, Shard};
+use shearbox::study::time_limit::TimeLimit;
 use shearbox::study::{
     Plan, RunnerOptions, StudyEvent, merge, presets, report, run_files, run_plan,
 };
@@ -50,6 +52,32 @@ pub struct StudyArgs {
     /// --out, then write the tables, figures and REPORT.md from them.
     #[arg(long, value_name = "DIR", num_args = 1.., conflicts_with_all = ["report_only", "plan"])]
     pub merge: Vec<PathBuf>,
+    /// Stop this long after the start (2h30m, 90min, 45s): the runs in flight write their
+    /// checkpoints and stop, as on Ctrl-C, the report covers the finished runs, and the
+    /// study exits with status 75; the same command continues it. For a job with a
+    /// wall-time limit (docs/studies/cluster.md, "Time limits").
+    #[arg(long, value_name = "DURATION", value_parser = parse_time_limit,
+          conflicts_with_all = ["list", "plan", "report_only", "merge"])]
+    pub time_limit: Option<Duration>,
+    /// With --time-limit: start a run from scratch only if it is predicted to end within
+    /// the time left (the cost model, 1.5× until a run of this call has finished, then
+    /// scaled by what the finished runs took); a later run in plan order that fits goes
+    /// instead. For machines whose checkpoints do not outlive the job.
+    #[arg(long, requires = "time_limit")]
+    pub only_what_fits: bool,
+    /// Runs side by side (default: one per thread): each shares the threads, so fewer at
+    /// once finish each sooner, as a time limit may need (1: one run on every thread).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=1024),
+          conflicts_with_all = ["list", "plan", "report_only", "merge"])]
+    pub runs_at_once: Option<u16>,
+}
+
+/// The exit status of a study that stopped at its time limit or left runs for later.
+pub const EXIT_RUNS_LEFT: i32 = 75;
+
+fn parse_time_limit(text: &str) -> Result<Duration, String> {
+    humantime::parse_duration(text.trim())
+        .map_err(|e| format!("{e}; write a duration such as 2h30m, 90min or 45s (0 or more)"))
 }
 
 pub fn run(args: StudyArgs) -> Result<()> {
@@ -103,6 +131,8 @@ pub fn run(args: StudyArgs) -> Result<()> {
     }
     write_study_file(&plan, &out)?;
     let mut interrupted = false;
+    // (runs not finished, the limit reached, runs deferred) of a study cut by its limit.
+    let mut runs_left = None;
     if !args.report_only {
         let stop = shearbox::stop::flag();
         let part = match args.shard {
@@ -126,6 +156,10 @@ pub fn run(args: StudyArgs) -> Result<()> {
         let opts = RunnerOptions {
             threads: rayon::current_num_threads(),
             shard: args.shard,
+            time_limit: args
+                .time_limit
+                .map(|d| TimeLimit::after(d, args.only_what_fits)),
+            runs_at_once: args.runs_at_once.map_or(0, usize::from),
         };
         let rep = run_plan(&plan, &out, &opts, stop, &print_event)?;
         eprintln!(
@@ -146,6 +180,10 @@ pub fn run(args: StudyArgs) -> Result<()> {
             eprintln!("  run again: {run}: {why}");
         }
         interrupted = stop.load(Ordering::SeqCst);
+        let left = rep.total - rep.already_finished - rep.ran - rep.failed.len();
+        if !interrupted && left > 0 && (rep.timed_out || !rep.deferred.is_empty()) {
+            runs_left = Some(left_for_later(left, &rep));
+        }
         if let Some(s) = args.shard {
             if !rep.failed.is_empty() && !interrupted {
                 bail!(
@@ -153,7 +191,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
                     rep.failed.len()
                 );
             }
-            if !interrupted {
+            if !interrupted && runs_left.is_none() {
                 outln!(
                     "part {s}: {} of its {} run(s) finished in {}; once every part has: shearbox study {} --merge DIR… --out DIR",
                     rep.ran + rep.already_finished,
@@ -180,7 +218,34 @@ pub fn run(args: StudyArgs) -> Result<()> {
         );
         std::process::exit(130);
     }
+    if let Some(message) = runs_left {
+        drop(lock);
+        eprintln!("{message}; run the same command again to continue");
+        std::process::exit(EXIT_RUNS_LEFT);
+    }
     Ok(())
+}
+
+/// Why runs are left after a call with a time limit, and how many.
+fn left_for_later(left: usize, rep: &shearbox::study::RunReport) -> String {
+    let mut why = Vec::new();
+    if rep.stopped > 0 {
+        why.push(format!(
+            "{} stopped at the time limit (checkpointed)",
+            rep.stopped
+        ));
+    }
+    if !rep.deferred.is_empty() {
+        why.push(format!(
+            "{} not started: predicted not to finish in the time left",
+            rep.deferred.len()
+        ));
+    }
+    let rest = left.saturating_sub(rep.stopped + rep.deferred.len());
+    if rest > 0 {
+        why.push(format!("{rest} not reached before the time limit"));
+    }
+    format!("{left} run(s) left: {}", why.join("; "))
 }
 
 /// The study as it was run, beside its results (the scene of each run is in its folder).
@@ -341,6 +406,16 @@ fn print_event(ev: &StudyEvent) {
         ),
         StudyEvent::Failed { run, error } => eprintln!("  FAILED {}: {error}", run.name),
         StudyEvent::Notice { run, message } => eprintln!("  notice: {}: {message}", run.name),
+        StudyEvent::Deferred {
+            run,
+            predicted_s,
+            left_s,
+        } => eprintln!(
+            "  not started {}: predicted {}, {} left of the time limit",
+            run.name,
+            duration(*predicted_s),
+            duration(*left_s)
+        ),
         StudyEvent::Stopped { run, at_mm } => {
             eprintln!(
                 "  stopped {} at {at_mm:.3} mm (checkpoint written)",

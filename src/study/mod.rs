@@ -33,6 +33,7 @@ pub mod shard;
 pub mod spec;
 pub mod specimens;
 pub mod tables;
+pub mod time_limit;
 pub mod variants;
 
 pub use plan::{Plan, PlannedRun};

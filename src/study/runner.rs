@@ -27,6 +27,7 @@ use super::run_files::{self, RunStatus};
 use super::run_one::{Outcome, Progress, execute};
 use super::shard::Shard;
 use super::specimens::{self, SpecimenStore};
+use super::time_limit::{self, Calibration, TimeLimit};
 use super::{StudyError, io_error};
 use crate::labs::direct_shear::ShearSummary;
 
@@ -39,6 +40,11 @@ pub struct RunnerOptions {
     pub threads: usize,
     /// Only this part of the plan (`shard::Shard::runs`); `None`: every run.
     pub shard: Option<Shard>,
+    /// When to stop, and whether to start only the runs that fit (`time_limit`).
+    pub time_limit: Option<TimeLimit>,
+    /// Runs side by side, sharing the threads (0: one per thread, as many as there are
+    /// runs). Fewer runs at once finish each sooner, which a time limit may need.
+    pub runs_at_once: usize,
 }
 
 /// What the runner tells its caller as it goes (from the worker threads).
@@ -75,7 +81,13 @@ pub enum StudyEvent<'a> {
         run: &'a PlannedRun,
         message: String,
     },
-    /// The stop flag was seen: a checkpoint was written at `at_mm`.
+    /// Not started: predicted to take `predicted_s` with `left_s` of the time limit left.
+    Deferred {
+        run: &'a PlannedRun,
+        predicted_s: f64,
+        left_s: f64,
+    },
+    /// The stop flag was seen or the time limit reached: a checkpoint was written at `at_mm`.
     Stopped {
         run: &'a PlannedRun,
         at_mm: f64,
@@ -99,8 +111,13 @@ pub struct RunReport {
     pub ran: usize,
     /// Of `ran` and `stopped`, those that continued from a checkpoint.
     pub resumed: usize,
-    /// Interrupted by the stop flag (each left a checkpoint).
+    /// Interrupted by the stop flag or the time limit (each left a checkpoint).
     pub stopped: usize,
+    /// (run, predicted wall seconds) of runs not started because they would not have
+    /// finished within the time limit (`TimeLimit::only_what_fits`).
+    pub deferred: Vec<(String, f64)>,
+    /// The time limit was reached while runs were in flight or still to start.
+    pub timed_out: bool,
     /// (run, error) of runs that failed; the others still ran.
     pub failed: Vec<(String, String)>,
     /// (run, why) of runs whose finished summary was not trusted and that were run again.
@@ -125,6 +142,9 @@ struct Shared {
     finished_s: f64,
     finished_work: f64,
     last_beat: Instant,
+    /// The runs of this call started from scratch and finished: the time-limit model's
+    /// factor.
+    calibration: Calibration,
 }
 
 impl Shared {
@@ -193,7 +213,11 @@ pub fn run_plan(
     } else {
         opts.threads
     };
-    let workers = cores.min(pending.len()).max(1);
+    let at_once = match opts.runs_at_once {
+        0 => cores,
+        n => n.min(cores),
+    };
+    let workers = at_once.min(pending.len()).max(1);
     let threads_per_run = (cores / workers).max(1);
     on_event(&StudyEvent::Planned {
         total,
@@ -211,6 +235,7 @@ pub fn run_plan(
         finished_s: 0.0,
         finished_work: 0.0,
         last_beat: Instant::now(),
+        calibration: Calibration::default(),
     });
     let report = Mutex::new(RunReport {
         total,
@@ -219,11 +244,46 @@ pub fn run_plan(
         ..RunReport::default()
     });
     let next = AtomicUsize::new(0);
+    // With a time limit the runs watch `halt`, which a watcher raises at the limit or when
+    // the caller's stop flag is set; without one they watch the stop flag itself.
+    let out_of_time = AtomicBool::new(false);
+    let halt_flag = AtomicBool::new(false);
+    let halt: &AtomicBool = if opts.time_limit.is_some() {
+        &halt_flag
+    } else {
+        stop
+    };
+    let workers_left = AtomicUsize::new(workers);
     std::thread::scope(|scope| {
+        if let Some(limit) = opts.time_limit {
+            let (workers_left, out_of_time, halt_flag) = (&workers_left, &out_of_time, &halt_flag);
+            scope.spawn(move || {
+                while workers_left.load(Ordering::SeqCst) > 0 {
+                    if limit.reached() {
+                        out_of_time.store(true, Ordering::SeqCst);
+                    }
+                    if stop.load(Ordering::SeqCst) || out_of_time.load(Ordering::SeqCst) {
+                        halt_flag.store(true, Ordering::SeqCst);
+                        break;
+                    }
+                    std::thread::sleep(std::time::Duration::from_millis(100));
+                }
+            });
+        }
         for slot in 0..workers {
             let (shared, report, next, pending, store) =
                 (&shared, &report, &next, &pending, &store);
+            let workers_left = &workers_left;
             scope.spawn(move || {
+                // The worker's last act, however it leaves its loop: the watcher stops
+                // once every worker has.
+                struct Leaving<'a>(&'a AtomicUsize);
+                impl Drop for Leaving<'_> {
+                    fn drop(&mut self) {
+                        self.0.fetch_sub(1, Ordering::SeqCst);
+                    }
+                }
+                let _leaving = Leaving(workers_left);
                 let pool = match rayon::ThreadPoolBuilder::new()
                     .num_threads(threads_per_run)
                     .build()
@@ -235,8 +295,14 @@ pub fn run_plan(
                         return;
                     }
                 };
+                // The packing rate of this worker's pool, measured while the others
+                // measure theirs, for the predictions of `only_what_fits`.
+                let fit = opts.time_limit.filter(|t| t.only_what_fits);
+                // (A rate that cannot be measured predicts nothing: every run starts, and
+                // the limit still stops them.)
+                let rate = fit.and_then(|_| pool.install(|| crate::labs::cost::packing_rate(1000)));
                 loop {
-                    if stop.load(Ordering::SeqCst) {
+                    if halt.load(Ordering::SeqCst) {
                         break;
                     }
                     let k = next.fetch_add(1, Ordering::SeqCst);
@@ -245,6 +311,31 @@ pub fn run_plan(
                     };
                     shared.lock().unwrap().not_started -= 1;
                     let dir = plan.run_dir(out, run);
+                    // A run with a checkpoint always starts: what it does before the limit
+                    // is kept wherever its checkpoint is.
+                    let model_s = match (fit, rate) {
+                        (Some(limit), Some(rate)) if !dir.join(run_files::CHECKPOINT).exists() => {
+                            let ready = store.is_ready(&run.spec.specimen);
+                            let model_s = time_limit::model_seconds(&run.spec, rate, ready);
+                            let predicted_s = shared.lock().unwrap().calibration.predict(model_s);
+                            let left_s = limit.left_s();
+                            if predicted_s > left_s {
+                                report
+                                    .lock()
+                                    .unwrap()
+                                    .deferred
+                                    .push((run.name.clone(), predicted_s));
+                                on_event(&StudyEvent::Deferred {
+                                    run,
+                                    predicted_s,
+                                    left_s,
+                                });
+                                continue;
+                            }
+                            Some(model_s)
+                        }
+                        _ => None,
+                    };
                     let held = StudyLock::take_run(&dir).and_then(|lock| {
                         // Another process may have finished it since the plan was read.
                         let status = run_files::status(&dir, &run.scene)?;
@@ -288,7 +379,7 @@ pub fn run_plan(
                                 &dir,
                                 plan.spec.checkpoint_every_mm,
                                 store,
-                                stop,
+                                halt,
                                 &mut |ev| {
                                     if let Progress::Resumed(_) = ev {
                                         resumed = true;
@@ -312,6 +403,9 @@ pub fn run_plan(
                     }
                     match result {
                         Ok(Outcome::Finished(summary)) => {
+                            if let (Some(model_s), false) = (model_s, resumed) {
+                                sh.calibration.record(model_s, seconds);
+                            }
                             sh.done += 1;
                             sh.finished_s += seconds;
                             sh.finished_work += (1.0 - from).max(1e-3);
@@ -344,7 +438,8 @@ pub fn run_plan(
     });
     let mut report = report.into_inner().unwrap();
     (report.specimens_built, report.specimens_loaded) = store.counts();
-    if !stop.load(Ordering::SeqCst) {
+    report.timed_out = out_of_time.load(Ordering::SeqCst);
+    if !halt.load(Ordering::SeqCst) {
         release_specimens(plan, out, &store).map_err(|e| io_error(&out.join(specimens::DIR), e))?;
     }
     report.seconds = t0.elapsed().as_secs_f64();

@@ -170,6 +170,19 @@ impl SpecimenStore {
         Ok(stored.specimen)
     }
 
+    /// Whether the specimen of `spec` is built in this process or stored in the folder
+    /// (by an earlier call or another process): a run that mounts it skips the genesis.
+    pub fn is_ready(&self, spec: &SpecimenSpec) -> bool {
+        let key = key(&self.canonical(spec));
+        let built = self
+            .cells
+            .lock()
+            .unwrap()
+            .get(&key)
+            .is_some_and(|c| matches!(c.0.get(), Some(Ok(_))));
+        built || self.dir.join(format!("{key}.json")).exists()
+    }
+
     /// (built, loaded from a file) so far.
     pub fn counts(&self) -> (usize, usize) {
         (

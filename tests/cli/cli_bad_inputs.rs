@@ -135,6 +135,22 @@ fn lab_bench_profiles_and_threads_refuse_nonsense() {
         &["--thread-counts", "[1, 1024]"],
     );
     refused(&["bench", "--code", "avx512"], &["avx512", "both"]);
+    refused(
+        &["study", "ci", "--out", out, "--time-limit", "3x"],
+        &["--time-limit", "3x", "2h30m"],
+    );
+    refused(
+        &["study", "ci", "--out", out, "--time-limit=-5m"],
+        &["--time-limit", "-5m"],
+    );
+    refused(
+        &["study", "ci", "--out", out, "--only-what-fits"],
+        &["--time-limit"],
+    );
+    refused(
+        &["study", "ci", "--out", out, "--runs-at-once", "0"],
+        &["--runs-at-once", "0", "1..=1024"],
+    );
     refused(&["--threads", "0", "presets"], &["--threads"]);
     let huge = d.join("huge.csv");
     std::fs::write(&huge, "x_mm,y_mm\n0,0\n50,1e300\n100,0\n").unwrap();

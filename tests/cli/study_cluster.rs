@@ -306,3 +306,34 @@ fn bad_shard_values_are_refused_naming_the_flag_the_value_and_the_range() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn a_study_at_its_time_limit_exits_75_saying_what_is_left() {
+    let d = temp_dir("cluster-time-limit");
+    let spec = d.join("cluster.toml");
+    std::fs::write(&spec, STUDY).unwrap();
+    let out = d.join("study");
+    // A limit already reached: nothing starts, and a job script learns from the status
+    // (75, EX_TEMPFAIL) that the same command has more to do.
+    let r = spawn(&[
+        "study",
+        s(&spec),
+        "--out",
+        s(&out),
+        "--time-limit",
+        "0s",
+        "--only-what-fits",
+    ])
+    .wait_with_output()
+    .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(75), "{err}");
+    assert!(err.contains("3 run(s) left"), "{err}");
+    assert!(err.contains("run the same command again"), "{err}");
+    assert!(
+        run_folders(&out)
+            .iter()
+            .all(|r| !out.join("runs").join(r).join("summary.json").exists())
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}

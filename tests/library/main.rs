@@ -32,3 +32,4 @@ mod study_ci;
 mod study_frontier;
 mod study_resume;
 mod study_specimens;
+mod study_time_limit;
