@@ -35,7 +35,7 @@ pub enum BondModel {
         kn_over_ks: f64,
         tensile_strength_mpa: Strength,
         shear_strength_mpa: Strength,
-        #[serde(default = "one")]
+        #[serde(default = "crate::serde_util::one")]
         radius_multiplier: f64,
     },
     /// Contact bonds: strengths given as stresses over the width 2 min(R_A, R_B), turned
@@ -46,10 +46,6 @@ pub enum BondModel {
     },
     /// An unbonded granular material.
     None,
-}
-
-fn one() -> f64 {
-    1.0
 }
 
 /// A strength drawn per bond from a normal distribution truncated at zero.

@@ -5,3 +5,13 @@
 pub(crate) fn is_zero(v: &f64) -> bool {
     *v == 0.0
 }
+
+/// For `default`: a factor of one, which changes nothing.
+pub(crate) fn one() -> f64 {
+    1.0
+}
+
+/// For `skip_serializing_if`: a factor of one.
+pub(crate) fn is_one(v: &f64) -> bool {
+    *v == 1.0
+}

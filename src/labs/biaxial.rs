@@ -40,6 +40,8 @@ pub struct BiaxialResult {
     /// Simulated time at the end of the test (s); 0 in files written before it was kept.
     #[serde(default)]
     pub sim_time_s: f64,
+    /// Empty in `summary.json`: the records are in `curve.csv`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub records: Vec<BiaxialRecord>,
 }
 

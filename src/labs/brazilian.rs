@@ -62,6 +62,8 @@ pub struct BrazilianResult {
     #[serde(default)]
     pub sim_time_s: f64,
     pub genesis: GenesisReport,
+    /// Empty in `summary.json`: the records are in `curve.csv`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub records: Vec<BrazilianRecord>,
 }
 

@@ -54,7 +54,10 @@ pub struct ShearSpec {
     /// Forces, stresses and strengths keep the true density's meaning only while the test
     /// stays quasi-static at the raised inertia, which the inertial number (computed with
     /// the scaled density) tells (docs/measurements.md, "Quasi-static check").
-    #[serde(default = "one", skip_serializing_if = "is_one")]
+    #[serde(
+        default = "crate::serde_util::one",
+        skip_serializing_if = "crate::serde_util::is_one"
+    )]
     pub density_scale: f64,
     /// The consolidation ends once σn is within this share of its target with the
     /// assembly in balance (PFC users take 1%; a looser one starts the shear sooner).
@@ -76,12 +79,6 @@ fn auto_timestep() -> crate::TimeStep {
 /// σn within 1% of its target ends the consolidation unless a scene says otherwise.
 pub const CONSOLIDATION_TOLERANCE: f64 = 0.01;
 
-fn one() -> f64 {
-    1.0
-}
-fn is_one(v: &f64) -> bool {
-    *v == 1.0
-}
 fn default_consolidation_tolerance() -> f64 {
     CONSOLIDATION_TOLERANCE
 }

@@ -38,6 +38,8 @@ pub struct NormalDeformabilityResult {
     pub particles: usize,
     pub steps: u64,
     pub wall_seconds: f64,
+    /// Empty in `summary.json`: the records are in `curve.csv`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub records: Vec<NormalRecord>,
 }
 

@@ -114,7 +114,7 @@ pub struct SpecimenSection {
     /// Graded resolution (docs/model.md, "Graded resolution"): the particles beyond the
     /// joint's fine band are this many times the fine ones (1: uniform). Left out of a
     /// file while 1, as are the two below while unset, so older scenes keep their run id.
-    #[serde(skip_serializing_if = "is_one")]
+    #[serde(skip_serializing_if = "crate::serde_util::is_one")]
     pub far_field_scale: f64,
     /// Half-thickness of the fine band from the joint trace (mm). Default: the profile's
     /// peak-to-valley height plus five fine Dmax.
@@ -214,7 +214,7 @@ pub struct TestSection {
     pub reduce_timestep: bool,
     /// Inertial masses times this factor for the test (1: none; the step grows by its
     /// square root). Left out of a file while 1, so older scenes keep their run id.
-    #[serde(skip_serializing_if = "is_one")]
+    #[serde(skip_serializing_if = "crate::serde_util::is_one")]
     pub density_scale: f64,
     /// σn within this share of the target ends the consolidation. Left out of a file at
     /// its default (1%).
@@ -222,9 +222,6 @@ pub struct TestSection {
     pub consolidation_tolerance: f64,
 }
 
-fn is_one(v: &f64) -> bool {
-    *v == 1.0
-}
 fn is_default_consolidation_tolerance(v: &f64) -> bool {
     *v == crate::labs::direct_shear::CONSOLIDATION_TOLERANCE
 }
