@@ -76,12 +76,27 @@ impl EngineBench {
 /// current copy (`step::simd`). The only error is the stop request (`shearbox::stop`),
 /// which ends the timing like any other run.
 pub fn engine(n: usize, threads: usize, steps: u64) -> Result<EngineBench, StepError> {
+    engine_rolling(n, threads, steps, 0.0)
+}
+
+/// `engine` with rolling resistance μ_r on every contact of the packing (0: none): what
+/// the option costs, side by side with the packing without it.
+pub fn engine_rolling(
+    n: usize,
+    threads: usize,
+    steps: u64,
+    rolling_friction: f64,
+) -> Result<EngineBench, StepError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .expect("thread pool");
     pool.install(|| {
         let mut sim = dense_packing(n, 1);
+        if rolling_friction > 0.0 {
+            sim.particles.materials[0].rolling_friction = rolling_friction;
+            sim.invalidate();
+        }
         sim.run(20)?;
         let touching = sim.contacts.touching();
         let pairs = sim.contacts.len();

@@ -151,7 +151,14 @@ fn labs() -> Result<()> {
 
 fn engine(args: &BenchArgs) -> Result<()> {
     use shearbox::step::simd;
-    outln!("engine: dense packings, linear contacts with friction, local damping, rotation");
+    if args.rolling_friction > 0.0 {
+        outln!(
+            "engine: dense packings, linear contacts with friction and rolling resistance μr = {}, local damping, rotation",
+            args.rolling_friction
+        );
+    } else {
+        outln!("engine: dense packings, linear contacts with friction, local damping, rotation");
+    }
     // Where the CPU has AVX2, the baseline copy of the hot loops is timed right before the
     // wide one at every size and thread count, so their ratio is measured side by side.
     let copies: &[bool] = match args.code {
@@ -178,7 +185,7 @@ fn engine(args: &BenchArgs) -> Result<()> {
             let mut base_time = None;
             for &wide in copies {
                 simd::set_wide(wide);
-                let b = bench::engine(n, threads, steps)
+                let b = bench::engine_rolling(n, threads, steps, args.rolling_friction)
                     .map_err(|e| anyhow::anyhow!("{n} disks on {threads} threads: {e}"))?;
                 outln!(
                     "{:>9} {:>7} {:>9} {:>11.3} {:>13.1} {:>13.1} {:>14.1}  {}",

@@ -165,6 +165,10 @@ pub struct BenchArgs {
     /// README's "Speed"): both side by side where the CPU has AVX2, or one.
     #[arg(long, value_enum, default_value_t = BenchCode::Both)]
     pub code: BenchCode,
+    /// Rolling resistance μ_r on every contact of the engine bench's packings, in [0, 1]
+    /// (docs/model.md, "Rolling resistance"); 0, the default, is the model without it.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub rolling_friction: f64,
 }
 
 /// The copies of the hot loops `shearbox bench` times.

@@ -179,6 +179,8 @@ pub fn remove_particles(sim: &mut Simulation, remove: impl Fn(usize) -> bool) {
     cs.smooth_joints = sj;
     cs.contact_bonds = cb;
     cs.rolling = rr;
+    // Moved in contact order.
+    cs.rolling_sorted = cs.rolling.len() as u32;
     sim.wall_contacts.retain(|w| alive(w.ball));
     for w in &mut sim.wall_contacts {
         w.ball = map[w.ball as usize];

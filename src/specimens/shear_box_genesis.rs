@@ -110,6 +110,8 @@ fn merge(mut lower: Simulation, upper: Simulation) -> Simulation {
         let c = &cs.contacts[e.contact as usize];
         e.key = c.key();
     }
+    // The next rebuild lays the merged table out in contact order again.
+    cs.rolling_sorted = 0;
     // Material indices of the upper block's contacts follow from the merged table at the
     // next rebuild, which also rebuilds the pair-property table.
     lower.walls = WallSet::default();

@@ -118,6 +118,18 @@ pub struct ContactSet {
     /// Contacts under rolling resistance; empty unless a material has a rolling friction.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub rolling: Vec<SideEntry<RollingState>>,
+    /// How many of `rolling`'s first entries are in strictly increasing contact order: all
+    /// of them after a neighbour rebuild, which lays the table out in contact order, and
+    /// none where a table was put together otherwise (0 is always safe). The force stage
+    /// evaluates these inside the parallel contact loop, each chunk of contacts with its
+    /// own run of entries, and those after them (contacts that began to touch since the
+    /// rebuild) in a sequential pass (`step::forces`).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub rolling_sorted: u32,
+}
+
+fn is_zero(v: &u32) -> bool {
+    *v == 0
 }
 
 impl ContactSet {

@@ -3,7 +3,7 @@
 //! Chunks have a fixed size, so the sums do not depend on the thread count.
 
 use crate::laws::{self, Breakage, JointRule, PairKinematics, SmoothJointProps};
-use crate::state::contacts::SideEntry;
+use crate::state::contacts::{RollingState, SideEntry};
 use crate::state::{
     BondSet, Contact, ContactSet, Law, PairProps, ParallelBond, ParticleSet, WallContact, WallSet,
 };
@@ -91,13 +91,67 @@ fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
 /// are handed to it too.
 pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs) -> ChunkSums {
     out.resize(cs.len(), PairOut::default());
-    let props = &cs.pair_props;
-    let rolling = props.iter().any(|pp| pp.rolling_friction > 0.0);
-    let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
-        contact_chunk(ci, cc, oo, props, rolling, inp)
+    let ContactSet {
+        contacts,
+        pair_props,
+        rolling: table,
+        rolling_sorted,
+        ..
+    } = cs;
+    let props = &*pair_props;
+    if !props.iter().any(|pp| pp.rolling_friction > 0.0) {
+        let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
+            contact_chunk(ci, cc, oo, props, Rolling::none(), inp)
+        };
+        return sum_in_order(super::parallel::map_pair_chunks(contacts, out, work));
+    }
+    // The ordered rolling entries, cut where the chunks of contacts are cut: each chunk
+    // evaluates its own rolling contacts and owns their entries.
+    let sorted = (*rolling_sorted as usize).min(table.len());
+    let chunk = super::parallel::chunk();
+    let mut runs = Vec::with_capacity(contacts.len().div_ceil(chunk));
+    let mut rest = &mut table[..sorted];
+    let mut base = 0;
+    for ci in 0..contacts.len().div_ceil(chunk) {
+        let end = ((ci + 1) * chunk) as u32;
+        let n = rest.partition_point(|e| e.contact < end);
+        let (run, tail) = std::mem::take(&mut rest).split_at_mut(n);
+        runs.push(Rolling {
+            entries: run,
+            base,
+            sorted,
+        });
+        base += n;
+        rest = tail;
+    }
+    // The closure's argument is spelled out so its slices' lifetimes stay its own.
+    #[allow(clippy::type_complexity)]
+    let work = |(ci, ((cc, oo), rr)): (usize, ((&mut [Contact], &mut [PairOut]), Rolling))| {
+        contact_chunk(ci, cc, oo, props, rr, inp)
     };
-    let parts = super::parallel::map_pair_chunks(&mut cs.contacts, out, work);
-    sum_in_order(parts)
+    sum_in_order(super::parallel::map_pair_chunks_with(
+        contacts, out, runs, work,
+    ))
+}
+
+/// A chunk's rolling entries: `entries` is the table's `base..base + entries.len()`, the
+/// ordered entries (`ContactSet::rolling_sorted`) whose contacts lie in the chunk. A
+/// contact whose slot is `sorted` or more is left to the sequential pass (`side_laws`).
+pub struct Rolling<'a> {
+    entries: &'a mut [SideEntry<RollingState>],
+    base: usize,
+    sorted: usize,
+}
+
+impl Rolling<'_> {
+    /// For a model without rolling resistance: the loop never looks.
+    fn none() -> Self {
+        Rolling {
+            entries: &mut [],
+            base: 0,
+            sorted: 0,
+        }
+    }
 }
 
 super::simd::hot_loop! {
@@ -110,13 +164,13 @@ fn contact_chunk(
     cc: &mut [Contact],
     oo: &mut [PairOut],
     props: &[PairProps],
-    rolling: bool,
+    rolling: Rolling,
     inp: &ContactInputs,
 ) -> ChunkSums {
-    if rolling {
-        contact_loop::<true>(ci, cc, oo, props, inp)
+    if props.iter().any(|pp| pp.rolling_friction > 0.0) {
+        contact_loop::<true>(ci, cc, oo, props, rolling, inp)
     } else {
-        contact_loop::<false>(ci, cc, oo, props, inp)
+        contact_loop::<false>(ci, cc, oo, props, rolling, inp)
     }
 }
 }
@@ -128,6 +182,7 @@ fn contact_loop<const ROLLING: bool>(
     cc: &mut [Contact],
     oo: &mut [PairOut],
     props: &[PairProps],
+    rolling: Rolling,
     inp: &ContactInputs,
 ) -> ChunkSums {
     let p = inp.p;
@@ -141,7 +196,61 @@ fn contact_loop<const ROLLING: bool>(
         *o = PairOut::default();
         let (i, j) = (c.i as usize, c.j as usize);
         match c.law {
-            Law::SmoothJoint | Law::ContactBond | Law::Rolling => continue,
+            Law::SmoothJoint | Law::ContactBond => continue,
+            Law::Rolling => {
+                let slot = c.slot as usize;
+                if !ROLLING || slot >= rolling.sorted {
+                    continue;
+                }
+                // An ordered entry is in this chunk's run: an index outside it, or an
+                // entry naming another contact, is a table out of order, and stops the
+                // run here rather than move the wrong moment.
+                let e = &mut rolling.entries[slot.wrapping_sub(rolling.base)];
+                assert_eq!(
+                    e.contact as usize,
+                    ci * chunk + k,
+                    "rolling table out of contact order"
+                );
+                if apart(p, i, j) {
+                    e.alive = false;
+                    c.law = Law::Open;
+                    c.fs = 0.0;
+                    continue;
+                }
+                let kin = kinematics(p, i, j, inp.dt);
+                let pp = &props[c.class as usize];
+                let (ri, rj) = (p.radius[i], p.radius[j]);
+                let r = laws::rolling::force(
+                    pp.kn,
+                    pp.ks,
+                    pp.friction,
+                    pp.rolling_friction,
+                    ri,
+                    rj,
+                    &kin,
+                    &mut c.fs,
+                    &mut e.state.moment,
+                );
+                if inp.energy {
+                    strain += laws::rolling::strain_energy(
+                        pp.kn,
+                        pp.ks,
+                        ri,
+                        rj,
+                        kin.overlap,
+                        c.fs,
+                        e.state.moment,
+                    );
+                }
+                touching += 1;
+                dissipated += r.dissipated;
+                *o = PairOut {
+                    f: r.f,
+                    mi: r.mi,
+                    mj: r.mj,
+                };
+                continue;
+            }
             Law::Open | Law::Linear => {}
         }
         if apart(p, i, j) {
@@ -199,10 +308,11 @@ fn claims(
         .find_map(|r| r.assign(pi, p.pos[j], p.group[i], p.group[j], c))
 }
 
-/// Smooth joints, contact bonds and rolling contacts, from their side tables, in table
-/// order. The first are few (the contacts across one joint); contact-bonded samples and
-/// rolling resistance are models chosen for what they show, not for speed: a sequential
-/// pass keeps this simple and exact.
+/// Smooth joints, contact bonds and the rolling contacts formed since the last rebuild,
+/// from their side tables, in table order. The first are few (the contacts across one
+/// joint), contact-bonded samples are a model chosen for what it shows, not for speed, and
+/// new rolling contacts are few between two rebuilds: a sequential pass keeps these simple
+/// and exact. The other rolling contacts ran inside the contact loop.
 pub fn side_laws(
     cs: &mut ContactSet,
     out: &mut [PairOut],
@@ -223,7 +333,10 @@ pub fn side_laws(
         ct.law = Law::Rolling;
         ct.slot = (cs.rolling.len() - 1) as u32;
     }
-    for e in cs.rolling.iter_mut().filter(|e| e.alive) {
+    // The ordered entries ran in the contact loop; these began to touch since the last
+    // rebuild (this step's too).
+    let sorted = (cs.rolling_sorted as usize).min(cs.rolling.len());
+    for e in cs.rolling[sorted..].iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
         let (i, j) = (ct.i as usize, ct.j as usize);
         if apart(p, i, j) {

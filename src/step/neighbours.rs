@@ -108,6 +108,7 @@ pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -
         smooth_joints: Vec::new(),
         contact_bonds: Vec::new(),
         rolling: Vec::new(),
+        rolling_sorted: 0,
     };
     for (idx, c) in cs.contacts.iter_mut().enumerate() {
         // Materials may have changed since the contact formed (a joint band's friction).
@@ -119,6 +120,8 @@ pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -
             Law::Open | Law::Linear => {}
         }
     }
+    // Relinked in contact order.
+    cs.rolling_sorted = cs.rolling.len() as u32;
     cs
 }
 
@@ -246,6 +249,8 @@ pub fn remap_contacts(c: &mut ContactSet, new_of_old: &[u32]) {
         }
     }
     c.contacts.sort_unstable_by_key(|x| x.key());
+    // The rolling entries keep their places while their contacts move.
+    c.rolling_sorted = 0;
     for (idx, ct) in c.contacts.iter().enumerate() {
         let key = ct.key();
         match ct.law {

@@ -74,3 +74,38 @@ pub fn map_pair_chunks<A: Send, B: Send, R: Send>(
             .collect()
     }
 }
+
+/// `map_pair_chunks` with one more item per chunk (`extra[k]` goes with chunk k), handed
+/// to `work` beside the chunk's two slices.
+pub fn map_pair_chunks_with<A: Send, B: Send, C: Send, R: Send>(
+    items: &mut [A],
+    out: &mut [B],
+    extra: Vec<C>,
+    work: impl Fn((usize, ((&mut [A], &mut [B]), C))) -> R + Sync + Send,
+) -> Vec<R> {
+    use rayon::prelude::*;
+    let chunk = chunk();
+    assert_eq!(
+        extra.len(),
+        items.len().div_ceil(chunk),
+        "one extra per chunk"
+    );
+    if serial(items.len()) {
+        items
+            .chunks_mut(chunk)
+            .zip(out.chunks_mut(chunk))
+            .zip(extra)
+            .enumerate()
+            .map(work)
+            .collect()
+    } else {
+        items
+            .par_chunks_mut(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .zip(extra)
+            .with_min_len(min_chunks_per_task())
+            .enumerate()
+            .map(work)
+            .collect()
+    }
+}

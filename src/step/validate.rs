@@ -176,6 +176,33 @@ impl Simulation {
         for (k, e) in c.rolling.iter().enumerate() {
             index("rolling.contact", k, e.contact as u64, c.len(), "contact")?;
             finite("rolling.moment", k, &[e.state.moment])?;
+            // A live entry and its contact name each other, so no two live entries share
+            // a contact (the force stage writes each contact once).
+            let ct = &c.contacts[e.contact as usize];
+            if e.alive && (ct.law != Law::Rolling || ct.slot as usize != k) {
+                return Err(format!(
+                    "rolling[{k}] is live for contacts[{}], whose law is {:?} with slot {}",
+                    e.contact, ct.law, ct.slot
+                ));
+            }
+        }
+        // The force stage splits the ordered entries among the chunks of contacts.
+        let sorted = c.rolling_sorted as usize;
+        if sorted > c.rolling.len() {
+            return Err(format!(
+                "rolling_sorted = {sorted}: there are {} rolling entries",
+                c.rolling.len()
+            ));
+        }
+        for k in 1..sorted {
+            if c.rolling[k].contact <= c.rolling[k - 1].contact {
+                return Err(format!(
+                    "rolling[{k}] refers to contacts[{}] after rolling[{}] refers to contacts[{}]: the first rolling_sorted = {sorted} entries must be in increasing contact order",
+                    c.rolling[k].contact,
+                    k - 1,
+                    c.rolling[k - 1].contact
+                ));
+            }
         }
         for (k, wc) in self.wall_contacts.iter().enumerate() {
             index("wall_contacts.ball", k, wc.ball as u64, n, "particle")?;
@@ -335,5 +362,57 @@ mod tests {
                 .unwrap_err()
                 .contains("bonds.j[0] refers to particle 7, but there are 2")
         );
+    }
+
+    #[test]
+    fn a_rolling_table_the_force_stage_cannot_split_is_refused() {
+        use crate::state::contacts::{RollingState, SideEntry};
+        use crate::state::{Contact, Law};
+        // Three touching pairs of four disks in a row, each a rolling contact.
+        let mut sim = pair();
+        let m = 0;
+        sim.particles.add([4e-3, 0.0], 1e-3, m, 0);
+        sim.particles.add([6e-3, 0.0], 1e-3, m, 0);
+        let cs = &mut sim.contacts;
+        for (k, (i, j)) in [(0u32, 1u32), (1, 2), (2, 3)].into_iter().enumerate() {
+            let c = Contact {
+                i,
+                j,
+                fs: 0.0,
+                law: Law::Rolling,
+                class: 0,
+                slot: k as u32,
+            };
+            cs.rolling.push(SideEntry {
+                key: c.key(),
+                contact: k as u32,
+                alive: true,
+                state: RollingState { moment: 0.0 },
+            });
+            cs.contacts.push(c);
+        }
+        cs.rolling_sorted = 3;
+        sim.validate().unwrap();
+
+        let mut s = sim.clone();
+        s.contacts.rolling_sorted = 4;
+        assert!(s.validate().unwrap_err().contains("rolling_sorted = 4"));
+
+        // Entries 1 and 2 swapped, their contacts pointed at them: a sound table, but
+        // not in contact order, so it may not count as ordered.
+        let mut s = sim.clone();
+        s.contacts.rolling.swap(1, 2);
+        s.contacts.contacts[1].slot = 2;
+        s.contacts.contacts[2].slot = 1;
+        let e = s.validate().unwrap_err();
+        assert!(e.contains("increasing contact order"), "{e}");
+        s.contacts.rolling_sorted = 1;
+        s.validate().unwrap();
+
+        // Two live entries for one contact.
+        let mut s = sim.clone();
+        s.contacts.rolling[2].contact = 1;
+        let e = s.validate().unwrap_err();
+        assert!(e.contains("rolling[2] is live for contacts[1]"), "{e}");
     }
 }

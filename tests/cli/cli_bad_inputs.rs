@@ -136,6 +136,10 @@ fn lab_bench_profiles_and_threads_refuse_nonsense() {
     );
     refused(&["bench", "--code", "avx512"], &["avx512", "both"]);
     refused(
+        &["bench", "--rolling-friction", "-0.5"],
+        &["--rolling-friction -0.5", "[0, 1]"],
+    );
+    refused(
         &["study", "ci", "--out", out, "--time-limit", "3x"],
         &["--time-limit", "3x", "2h30m"],
     );

@@ -168,6 +168,44 @@ fn a_model_stepped_outside_any_pool_matches_two_threads_to_the_bit() {
     );
 }
 
+/// Rolling resistance on every contact of a dense packing: its pass runs in parallel
+/// chunks (`forces::rolling_pass`) and applies them in table order, so one thread, two
+/// threads and a plain loop outside any pool agree to the bit, energy ledger included.
+#[test]
+fn rolling_contacts_step_identically_on_one_and_two_threads_and_outside_a_pool() {
+    let run = || {
+        let mut s = shearbox::bench::dense_packing(2_000, 3);
+        s.particles.materials[0].rolling_friction = 0.3;
+        s.invalidate();
+        s.config.energy = true;
+        s.run(400).unwrap();
+        s
+    };
+    let bits = |s: &shearbox::Simulation| -> Vec<u64> {
+        let p = &s.particles;
+        let e = &s.energy;
+        p.pos
+            .iter()
+            .chain(&p.vel)
+            .flat_map(|v| [v[0].to_bits(), v[1].to_bits()])
+            .chain(p.omega.iter().map(|w| w.to_bits()))
+            .chain(s.contacts.rolling.iter().map(|r| r.state.moment.to_bits()))
+            .chain([e.kinetic, e.strain, e.friction, e.damping].map(f64::to_bits))
+            .collect()
+    };
+    let one = in_pool(1, run);
+    let two = in_pool(2, run);
+    let outside = run();
+    let rolling = one.contacts.rolling.iter().filter(|e| e.alive).count();
+    assert!(
+        rolling > 2_000,
+        "{rolling} rolling contacts: the pass must be split into many chunks"
+    );
+    assert!(one.energy.friction > 0.0, "the contacts slipped");
+    assert_eq!(bits(&one), bits(&two));
+    assert_eq!(bits(&one), bits(&outside));
+}
+
 /// The AVX2 + FMA copies of the contact, bond and integration loops (`step::simd`) give the
 /// baseline copies' numbers to the bit, through consolidation, shear, cracks and the
 /// energy ledger: the same results on any x86-64 CPU. (Where the CPU lacks AVX2 both runs
