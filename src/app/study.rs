@@ -68,7 +68,7 @@ pub struct StudyArgs {
     /// Runs side by side (default: one per thread): each shares the threads, so fewer at
     /// once finish each sooner, as a time limit may need (1: one run on every thread).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=1024),
-          conflicts_with_all = ["list", "plan", "report_only", "merge"])]
+          conflicts_with_all = ["list", "report_only", "merge"])]
     pub runs_at_once: Option<u16>,
 }
 
@@ -110,11 +110,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
         let part = args
             .shard
             .map_or(0..plan.runs.len(), |s| s.runs(plan.runs.len()));
-        for run in &plan.runs[part] {
-            let done = run_files::read_summary(&plan.run_dir(&out, run)).is_some();
-            outln!("{}\t{}", run.name, if done { "finished" } else { "to run" });
-        }
-        return Ok(());
+        return print_plan(&plan, &plan.runs[part], &out, args.runs_at_once);
     }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     // The parts of a study share its folder: each holds the runs it runs instead
@@ -222,6 +218,66 @@ pub fn run(args: StudyArgs) -> Result<()> {
         drop(lock);
         eprintln!("{message}; run the same command again to continue");
         std::process::exit(EXIT_RUNS_LEFT);
+    }
+    Ok(())
+}
+
+/// `--plan`: each run, finished or to run with the cost model's wall time on this
+/// machine (docs/cost.md), and the whole: what a call would run, and about how long it
+/// takes with the threads shared as the runner shares them (`--runs-at-once`).
+fn print_plan(
+    plan: &Plan,
+    runs: &[shearbox::study::PlannedRun],
+    out: &Path,
+    runs_at_once: Option<u16>,
+) -> Result<()> {
+    use shearbox::study::specimens::{self, SpecimenStore};
+    let to_run: Vec<bool> = runs
+        .iter()
+        .map(|r| run_files::read_summary(&plan.run_dir(out, r)).is_none())
+        .collect();
+    let pending = to_run.iter().filter(|t| **t).count();
+    let cores = rayon::current_num_threads();
+    let at_once = runs_at_once.map_or(cores, |n| usize::from(n).min(cores));
+    let workers = at_once.min(pending).max(1);
+    let threads = (cores / workers).max(1);
+    // The packing's rate on one run's threads, measured now (a second or so).
+    let rate = match pending {
+        0 => None,
+        _ => rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .ok()
+            .and_then(|pool| pool.install(|| shearbox::labs::cost::packing_rate(1000))),
+    };
+    let store = SpecimenStore::new(out);
+    let mut built = std::collections::HashSet::new();
+    let mut total_s = 0.0;
+    for (run, todo) in runs.iter().zip(to_run) {
+        if !todo {
+            outln!("{}\tfinished", run.name);
+            continue;
+        }
+        // The first run of a specimen builds it, the others mount it.
+        let first = built.insert(specimens::key(&run.spec.specimen));
+        let ready = !first || store.is_ready(&run.spec.specimen);
+        match rate {
+            Some(rate) => {
+                let s = shearbox::study::time_limit::model_seconds(&run.spec, rate, ready);
+                total_s += s;
+                outln!("{}\tto run\tabout {}", run.name, duration(s));
+            }
+            None => outln!("{}\tto run", run.name),
+        }
+    }
+    match rate {
+        Some(rate) if pending > 0 => outln!(
+            "# {pending} of {} runs to run, {workers} at once on {threads} thread(s) each: about {} on this machine (the cost model at {:.1} M particle-steps/s measured now; docs/cost.md)",
+            runs.len(),
+            duration(total_s / workers as f64),
+            rate / 1e6
+        ),
+        _ => outln!("# {} of {} runs finished", runs.len() - pending, runs.len()),
     }
     Ok(())
 }

@@ -337,3 +337,39 @@ fn a_study_at_its_time_limit_exits_75_saying_what_is_left() {
     );
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn the_plan_gives_each_run_and_the_whole_an_estimate_before_any_work() {
+    let d = temp_dir("cluster-plan");
+    let spec = d.join("cluster.toml");
+    std::fs::write(&spec, STUDY).unwrap();
+    let out = d.join("study");
+    let r = succeeded(
+        "--plan",
+        spawn(&[
+            "study",
+            s(&spec),
+            "--out",
+            s(&out),
+            "--plan",
+            "--runs-at-once",
+            "1",
+        ]),
+    );
+    let text = String::from_utf8_lossy(&r.stdout);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), RUNS.len() + 1, "{text}");
+    for (line, run) in lines.iter().zip(RUNS) {
+        assert!(
+            line.starts_with(&format!("{run}\tto run\tabout ")),
+            "{line}"
+        );
+    }
+    assert!(
+        lines[3].starts_with("# 3 of 3 runs to run, 1 at once on"),
+        "{}",
+        lines[3]
+    );
+    assert!(!out.exists(), "--plan wrote {}", out.display());
+    std::fs::remove_dir_all(&d).unwrap();
+}
