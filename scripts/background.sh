@@ -3,9 +3,10 @@
 # a copy of the release binary, so the foreground can rebuild target/ meanwhile without
 # changing what the runs execute. What a new session on a fresh machine does first:
 #   scripts/background.sh [COPY_DIR]        (default /tmp/shearbox-bin; log in COPY_DIR)
-# The studies among them end with the session: by default 170 minutes from now (a session
-# here is three hours and this is its first step), or LONG_RUNS_MINUTES from now, or at
-# LONG_RUNS_UNTIL (seconds since the epoch); LONG_RUNS_MINUTES=0 sets no end.
+# The studies among them end with the session: by default 160 minutes from now (a session
+# here is three hours and this is its first step; the rest is for committing what
+# finished), or LONG_RUNS_MINUTES from now, or at LONG_RUNS_UNTIL (seconds since the
+# epoch); LONG_RUNS_MINUTES=0 sets no end.
 # Stop it with: pkill -f long_runs.sh; pkill -f "COPY_DIR/shearbox"
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +19,7 @@ start=$(date +%s)
 cargo build --release --quiet
 cargo build --release --quiet --example joint_load_share
 mkdir -p "$dir"
-minutes=${LONG_RUNS_MINUTES:-170}
+minutes=${LONG_RUNS_MINUTES:-160}
 if [ -z "${LONG_RUNS_UNTIL:-}" ] && [ "$minutes" -gt 0 ]; then
     # Counted from the start of this script: the build above takes minutes of the session.
     LONG_RUNS_UNTIL=$((start + 60 * minutes))
