@@ -211,44 +211,13 @@ fn contact_loop<const ROLLING: bool>(
                     ci * chunk + k,
                     "rolling table out of contact order"
                 );
-                if apart(p, i, j) {
-                    e.alive = false;
-                    c.law = Law::Open;
-                    c.fs = 0.0;
+                let Some(r) = rolling_contact(c, &mut e.alive, &mut e.state, props, inp) else {
                     continue;
-                }
-                let kin = kinematics(p, i, j, inp.dt);
-                let pp = &props[c.class as usize];
-                let (ri, rj) = (p.radius[i], p.radius[j]);
-                let r = laws::rolling::force(
-                    pp.kn,
-                    pp.ks,
-                    pp.friction,
-                    pp.rolling_friction,
-                    ri,
-                    rj,
-                    &kin,
-                    &mut c.fs,
-                    &mut e.state.moment,
-                );
-                if inp.energy {
-                    strain += laws::rolling::strain_energy(
-                        pp.kn,
-                        pp.ks,
-                        ri,
-                        rj,
-                        kin.overlap,
-                        c.fs,
-                        e.state.moment,
-                    );
-                }
+                };
+                strain += r.strain;
                 touching += 1;
                 dissipated += r.dissipated;
-                *o = PairOut {
-                    f: r.f,
-                    mi: r.mi,
-                    mj: r.mj,
-                };
+                *o = r.out;
                 continue;
             }
             Law::Open | Law::Linear => {}
@@ -291,6 +260,63 @@ fn contact_loop<const ROLLING: bool>(
     sums.strain = strain;
     sums.touching = touching;
     sums
+}
+
+/// What a touching rolling contact gives in a step.
+struct RollingOut {
+    out: PairOut,
+    /// Its springs' energy (0 unless the ledger is kept).
+    strain: f64,
+    dissipated: f64,
+}
+
+/// One rolling contact's step, wherever its entry is: `None` when the disks have parted
+/// (the entry then dies and the contact opens), else its force, with the shear force and
+/// the moment updated in place.
+#[inline(always)]
+fn rolling_contact(
+    c: &mut Contact,
+    alive: &mut bool,
+    state: &mut RollingState,
+    props: &[PairProps],
+    inp: &ContactInputs,
+) -> Option<RollingOut> {
+    let p = inp.p;
+    let (i, j) = (c.i as usize, c.j as usize);
+    if apart(p, i, j) {
+        *alive = false;
+        c.law = Law::Open;
+        c.fs = 0.0;
+        return None;
+    }
+    let kin = kinematics(p, i, j, inp.dt);
+    let pp = &props[c.class as usize];
+    let (ri, rj) = (p.radius[i], p.radius[j]);
+    let r = laws::rolling::force(
+        pp.kn,
+        pp.ks,
+        pp.friction,
+        pp.rolling_friction,
+        ri,
+        rj,
+        &kin,
+        &mut c.fs,
+        &mut state.moment,
+    );
+    let strain = if inp.energy {
+        laws::rolling::strain_energy(pp.kn, pp.ks, ri, rj, kin.overlap, c.fs, state.moment)
+    } else {
+        0.0
+    };
+    Some(RollingOut {
+        out: PairOut {
+            f: r.f,
+            mi: r.mi,
+            mj: r.mj,
+        },
+        strain,
+        dissipated: r.dissipated,
+    })
 }
 
 /// The smooth-joint state the first applicable rule gives a pair that starts to touch.
@@ -338,39 +364,13 @@ pub fn side_laws(
     let sorted = (cs.rolling_sorted as usize).min(cs.rolling.len());
     for e in cs.rolling[sorted..].iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
-        let (i, j) = (ct.i as usize, ct.j as usize);
-        if apart(p, i, j) {
-            e.alive = false;
-            ct.law = Law::Open;
-            ct.fs = 0.0;
+        let Some(r) = rolling_contact(ct, &mut e.alive, &mut e.state, &cs.pair_props, inp) else {
             continue;
-        }
-        let kin = kinematics(p, i, j, inp.dt);
-        let pp = cs.pair_props[ct.class as usize];
-        let (ri, rj) = (p.radius[i], p.radius[j]);
-        let s = &mut e.state;
-        let r = laws::rolling::force(
-            pp.kn,
-            pp.ks,
-            pp.friction,
-            pp.rolling_friction,
-            ri,
-            rj,
-            &kin,
-            &mut ct.fs,
-            &mut s.moment,
-        );
-        if inp.energy {
-            sums.strain +=
-                laws::rolling::strain_energy(pp.kn, pp.ks, ri, rj, kin.overlap, ct.fs, s.moment);
-        }
+        };
+        sums.strain += r.strain;
         sums.touching += 1;
         sums.dissipated += r.dissipated;
-        out[e.contact as usize] = PairOut {
-            f: r.f,
-            mi: r.mi,
-            mj: r.mj,
-        };
+        out[e.contact as usize] = r.out;
     }
     for &c in new_joints {
         let ct = &mut cs.contacts[c as usize];

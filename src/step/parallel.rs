@@ -55,24 +55,10 @@ pub fn map_pair_chunks<A: Send, B: Send, R: Send>(
     out: &mut [B],
     work: impl Fn((usize, (&mut [A], &mut [B]))) -> R + Sync + Send,
 ) -> Vec<R> {
-    use rayon::prelude::*;
-    let chunk = chunk();
-    if serial(items.len()) {
-        items
-            .chunks_mut(chunk)
-            .zip(out.chunks_mut(chunk))
-            .enumerate()
-            .map(work)
-            .collect()
-    } else {
-        items
-            .par_chunks_mut(chunk)
-            .zip(out.par_chunks_mut(chunk))
-            .with_min_len(min_chunks_per_task())
-            .enumerate()
-            .map(work)
-            .collect()
-    }
+    let chunks = items.len().div_ceil(chunk());
+    map_pair_chunks_with(items, out, vec![(); chunks], |(ci, (slices, ()))| {
+        work((ci, slices))
+    })
 }
 
 /// `map_pair_chunks` with one more item per chunk (`extra[k]` goes with chunk k), handed
