@@ -75,9 +75,18 @@ pub struct StudyArgs {
 /// The exit status of a study that stopped at its time limit or left runs for later.
 pub const EXIT_RUNS_LEFT: i32 = 75;
 
+/// The longest limit taken: a year is past any job's wall time, and what is added to
+/// the clock stays far from its overflow.
+const LONGEST_TIME_LIMIT: Duration = Duration::from_secs(366 * 24 * 3600);
+
 fn parse_time_limit(text: &str) -> Result<Duration, String> {
-    humantime::parse_duration(text.trim())
-        .map_err(|e| format!("{e}; write a duration such as 2h30m, 90min or 45s (0 or more)"))
+    let d = humantime::parse_duration(text.trim()).map_err(|e| {
+        format!("{e}; write a duration such as 2h30m, 90min or 45s, from 0 to 366 days")
+    })?;
+    if d > LONGEST_TIME_LIMIT {
+        return Err("must lie in [0, 366 days]".into());
+    }
+    Ok(d)
 }
 
 pub fn run(args: StudyArgs) -> Result<()> {

@@ -148,6 +148,10 @@ fn lab_bench_profiles_and_threads_refuse_nonsense() {
         &["--time-limit", "-5m"],
     );
     refused(
+        &["study", "ci", "--out", out, "--time-limit", "5000years"],
+        &["--time-limit", "5000years", "366 days"],
+    );
+    refused(
         &["study", "ci", "--out", out, "--only-what-fits"],
         &["--time-limit"],
     );
