@@ -41,6 +41,15 @@ pub const CALIBRATIONS: &[JointCalibration] = &[
         friction: 0.8063,
         source: "assets/calibration/smooth-joint-draft-declared-stiffness.toml",
     },
+    // The study's particle size (standard): converged in 5 iterations at Kn 28.87,
+    // Ks 6.617 MPa/mm, φ 37.27° (docs/studies/long-runs.md).
+    JointCalibration {
+        dmin_mm: 0.28,
+        normal_stiffness_mpa_per_mm: 29.309,
+        shear_stiffness_mpa_per_mm: 18.8056,
+        friction: 0.8766,
+        source: "docs/studies/revision-1/calibration-standard/smooth-joint-standard.toml",
+    },
 ];
 
 /// The calibration whose particle size is nearest `dmin_mm` (by ratio: 0.4 mm is nearer
