@@ -246,10 +246,11 @@ fn print_plan(
         .map(|r| run_files::read_summary(&plan.run_dir(out, r)).is_none())
         .collect();
     let pending = to_run.iter().filter(|t| **t).count();
-    let cores = rayon::current_num_threads();
-    let at_once = runs_at_once.map_or(cores, |n| usize::from(n).min(cores));
-    let workers = at_once.min(pending).max(1);
-    let threads = (cores / workers).max(1);
+    let (workers, threads) = shearbox::study::runner::share_threads(
+        rayon::current_num_threads(),
+        runs_at_once.map_or(0, usize::from),
+        pending,
+    );
     // The packing's rate on one run's threads, measured now (a second or so).
     let rate = match pending {
         0 => None,

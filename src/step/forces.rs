@@ -99,36 +99,36 @@ pub fn contacts(cs: &mut ContactSet, out: &mut Vec<PairOut>, inp: &ContactInputs
         ..
     } = cs;
     let props = &*pair_props;
-    if !props.iter().any(|pp| pp.rolling_friction > 0.0) {
-        let work = |(ci, (cc, oo)): (usize, (&mut [Contact], &mut [PairOut]))| {
-            contact_chunk(ci, cc, oo, props, Rolling::none(), inp)
-        };
-        return sum_in_order(super::parallel::map_pair_chunks(contacts, out, work));
-    }
-    // The ordered rolling entries, cut where the chunks of contacts are cut: each chunk
-    // evaluates its own rolling contacts and owns their entries.
-    let sorted = (*rolling_sorted as usize).min(table.len());
     let chunk = super::parallel::chunk();
-    let mut runs = Vec::with_capacity(contacts.len().div_ceil(chunk));
-    let mut rest = &mut table[..sorted];
-    let mut base = 0;
-    for ci in 0..contacts.len().div_ceil(chunk) {
-        let end = ((ci + 1) * chunk) as u32;
-        let n = rest.partition_point(|e| e.contact < end);
-        let (run, tail) = std::mem::take(&mut rest).split_at_mut(n);
-        runs.push(Rolling {
-            entries: run,
-            base,
-            sorted,
-        });
-        base += n;
-        rest = tail;
+    let chunks = contacts.len().div_ceil(chunk);
+    // With rolling resistance, the ordered rolling entries cut where the chunks of contacts
+    // are cut: each chunk evaluates its own rolling contacts and owns their entries.
+    let mut runs: Vec<Option<Rolling>> = Vec::with_capacity(chunks);
+    if props.iter().any(|pp| pp.rolling_friction > 0.0) {
+        let sorted = (*rolling_sorted as usize).min(table.len());
+        let mut rest = &mut table[..sorted];
+        let mut base = 0;
+        for ci in 0..chunks {
+            let end = ((ci + 1) * chunk) as u32;
+            let n = rest.partition_point(|e| e.contact < end);
+            let (run, tail) = std::mem::take(&mut rest).split_at_mut(n);
+            runs.push(Some(Rolling {
+                entries: run,
+                base,
+                sorted,
+            }));
+            base += n;
+            rest = tail;
+        }
+    } else {
+        runs.resize_with(chunks, || None);
     }
     // The closure's argument is spelled out so its slices' lifetimes stay its own.
     #[allow(clippy::type_complexity)]
-    let work = |(ci, ((cc, oo), rr)): (usize, ((&mut [Contact], &mut [PairOut]), Rolling))| {
-        contact_chunk(ci, cc, oo, props, rr, inp)
-    };
+    let work =
+        |(ci, ((cc, oo), rr)): (usize, ((&mut [Contact], &mut [PairOut]), Option<Rolling>))| {
+            contact_chunk(ci, cc, oo, props, rr, inp)
+        };
     sum_in_order(super::parallel::map_pair_chunks_with(
         contacts, out, runs, work,
     ))
@@ -144,7 +144,7 @@ pub struct Rolling<'a> {
 }
 
 impl Rolling<'_> {
-    /// For a model without rolling resistance: the loop never looks.
+    /// For the loop of a model without rolling resistance, which never looks.
     fn none() -> Self {
         Rolling {
             entries: &mut [],
@@ -156,7 +156,8 @@ impl Rolling<'_> {
 
 super::simd::hot_loop! {
 /// Chunk `ci` of the contact list and its output slots; with `rolling` (some materials
-/// have a rolling friction) their pairs are handed to the rolling law (`side_laws`).
+/// have a rolling friction: the chunk's run of rolling entries) its rolling contacts are
+/// evaluated here and pairs that start to touch are made rolling ones (`side_laws`).
 /// Chosen once a chunk: the loop of a model without rolling resistance, every model of
 /// the study, does not test each pair for it.
 fn contact_chunk(
@@ -164,13 +165,12 @@ fn contact_chunk(
     cc: &mut [Contact],
     oo: &mut [PairOut],
     props: &[PairProps],
-    rolling: Rolling,
+    rolling: Option<Rolling>,
     inp: &ContactInputs,
 ) -> ChunkSums {
-    if props.iter().any(|pp| pp.rolling_friction > 0.0) {
-        contact_loop::<true>(ci, cc, oo, props, rolling, inp)
-    } else {
-        contact_loop::<false>(ci, cc, oo, props, rolling, inp)
+    match rolling {
+        Some(r) => contact_loop::<true>(ci, cc, oo, props, r, inp),
+        None => contact_loop::<false>(ci, cc, oo, props, Rolling::none(), inp),
     }
 }
 }

@@ -213,12 +213,7 @@ pub fn run_plan(
     } else {
         opts.threads
     };
-    let at_once = match opts.runs_at_once {
-        0 => cores,
-        n => n.min(cores),
-    };
-    let workers = at_once.min(pending.len()).max(1);
-    let threads_per_run = (cores / workers).max(1);
+    let (workers, threads_per_run) = share_threads(cores, opts.runs_at_once, pending.len());
     on_event(&StudyEvent::Planned {
         total,
         finished: already,
@@ -444,6 +439,18 @@ pub fn run_plan(
     }
     report.seconds = t0.elapsed().as_secs_f64();
     Ok(report)
+}
+
+/// (runs side by side, threads each) for `pending` runs on `cores` threads, at most
+/// `runs_at_once` at once (0: one per thread): what a call runs with, and what `--plan`
+/// estimates with.
+pub fn share_threads(cores: usize, runs_at_once: usize, pending: usize) -> (usize, usize) {
+    let at_once = match runs_at_once {
+        0 => cores,
+        n => n.min(cores),
+    };
+    let workers = at_once.min(pending).max(1);
+    (workers, (cores / workers).max(1))
 }
 
 /// Deletes each stored specimen whose runs all have their results in `out` (from this
