@@ -60,6 +60,9 @@ impl Plan {
             for profile in &spec.profiles {
                 for method in &spec.methods {
                     for &sn in &spec.normal_stresses_mpa {
+                        if variant.is_some_and(|v| !v.runs_case(profile, sn)) {
+                            continue;
+                        }
                         for &seed in &spec.seeds {
                             let mut scene = scene_for(&spec, profile, method, sn, seed);
                             let mut name = run_name(profile, method, sn, seed);

@@ -186,11 +186,22 @@ impl StudySpec {
     }
 
     pub fn run_count(&self) -> usize {
-        self.profiles.len()
-            * self.methods.len()
-            * self.normal_stresses_mpa.len()
-            * self.seeds.len()
-            * self.variants.len().max(1)
+        let per_case = self.methods.len() * self.seeds.len();
+        if self.variants.is_empty() {
+            return self.profiles.len() * self.normal_stresses_mpa.len() * per_case;
+        }
+        let cases: usize = self
+            .variants
+            .iter()
+            .map(|v| {
+                self.profiles
+                    .iter()
+                    .flat_map(|p| self.normal_stresses_mpa.iter().map(move |&s| (p, s)))
+                    .filter(|(p, s)| v.runs_case(p, *s))
+                    .count()
+            })
+            .sum();
+        cases * per_case
     }
 
     /// Checks the study's own fields; the scene fields are checked when the plan resolves
@@ -287,7 +298,12 @@ impl StudySpec {
                 &format!("the sweep has {n} runs, more than the {MAX_RUNS} a study may have"),
             ));
         }
-        super::variants::validate(&self.variants, self.frontier.as_ref(), file)?;
+        super::variants::validate(
+            &self.variants,
+            self.frontier.as_ref(),
+            (&self.profiles, &self.normal_stresses_mpa),
+            file,
+        )?;
         self.validate_criteria(file)
     }
 

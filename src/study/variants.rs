@@ -19,6 +19,20 @@ pub struct Variant {
     /// `path = value` in TOML syntax, applied in order over the study's own settings.
     #[serde(default)]
     pub set: Vec<String>,
+    /// The sweep's cases (profile, normal stress) this variant runs, every method and seed
+    /// of each; empty, all of them. A setting that costs as much as the reference or more
+    /// (a smaller step, a slower shear) is measured on the cases that answer its question
+    /// rather than on every case of the sweep.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cases: Vec<Case>,
+}
+
+/// One case of a study's sweep.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    pub profile: String,
+    pub normal_stress_mpa: f64,
 }
 
 /// What the variants are measured against: a finished study's folder (whose plan holds the
@@ -46,6 +60,15 @@ const FIXED: [&str; 7] = [
 ];
 
 impl Variant {
+    /// Whether this variant runs the sweep's case (profile, σn).
+    pub fn runs_case(&self, profile: &str, normal_stress_mpa: f64) -> bool {
+        self.cases.is_empty()
+            || self
+                .cases
+                .iter()
+                .any(|c| c.profile == profile && c.normal_stress_mpa == normal_stress_mpa)
+    }
+
     /// Each `set` line as (path, value).
     pub fn assignments(&self) -> Vec<(&str, &str)> {
         self.set
@@ -72,6 +95,7 @@ impl Variant {
 pub fn validate(
     variants: &[Variant],
     frontier: Option<&FrontierSpec>,
+    sweep: (&[String], &[f64]),
     file: &str,
 ) -> Result<(), StudyError> {
     let err = |field: String, value: &str, why: &str| StudyError::Field {
@@ -99,6 +123,38 @@ pub fn validate(
                 &format!("{:?}", v.name),
                 "is listed twice",
             ));
+        }
+        let (profiles, stresses) = sweep;
+        for (j, c) in v.cases.iter().enumerate() {
+            let field = format!("variants.{}.cases[{j}]", v.name);
+            if !profiles.contains(&c.profile) {
+                return Err(err(
+                    format!("{field}.profile"),
+                    &format!("{:?}", c.profile),
+                    &format!(
+                        "must be one of the study's profiles: {}",
+                        profiles.join(", ")
+                    ),
+                ));
+            }
+            if !stresses.contains(&c.normal_stress_mpa) {
+                let list: Vec<String> = stresses.iter().map(f64::to_string).collect();
+                return Err(err(
+                    format!("{field}.normal_stress_mpa"),
+                    &c.normal_stress_mpa.to_string(),
+                    &format!(
+                        "must be one of the study's normal stresses: {} MPa",
+                        list.join(", ")
+                    ),
+                ));
+            }
+            if v.cases[..j].contains(c) {
+                return Err(err(
+                    field,
+                    &format!("{} at {} MPa", c.profile, c.normal_stress_mpa),
+                    "is listed twice",
+                ));
+            }
         }
         for (j, (path, value)) in v.assignments().into_iter().enumerate() {
             let field = format!("variants.{}.set[{j}]", v.name);

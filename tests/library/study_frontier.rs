@@ -195,3 +195,77 @@ fn a_reference_run_of_another_scene_is_not_compared() {
     assert!(e.contains("another scene"), "{e}");
     let _ = std::fs::remove_dir_all(&base);
 }
+
+#[test]
+fn a_variant_runs_only_the_cases_it_names() {
+    // A costly setting measured on the cases that answer its question: the plan holds
+    // those runs and no others, in the sweep's order, and counts them so.
+    let text = r#"
+name = "fr"
+quality = "draft"
+profiles = ["sawtooth15", "jrc10-12"]
+methods = ["genesis"]
+normal_stresses_mpa = [4.0, 1.0]
+seeds = [1, 2]
+max_shear_mm = 0.5
+[[variants]]
+name = "all"
+[[variants]]
+name = "slow"
+cases = [{ profile = "jrc10-12", normal_stress_mpa = 4.0 }]
+set = ["test.shear_velocity_m_s = 0.05"]
+[[variants]]
+name = "two"
+cases = [
+    { profile = "jrc10-12", normal_stress_mpa = 1.0 },
+    { profile = "sawtooth15", normal_stress_mpa = 1.0 },
+]
+"#;
+    let spec = StudySpec::parse(text, "test.toml").unwrap();
+    assert_eq!(spec.run_count(), 8 + 2 + 4);
+    let p = Plan::new(spec, "test.toml").unwrap();
+    let names: Vec<&str> = p.runs.iter().map(|r| r.name.as_str()).collect();
+    assert_eq!(names.len(), 14);
+    assert_eq!(
+        names[8..],
+        [
+            "jrc10-12-genesis-sn4-seed1-slow",
+            "jrc10-12-genesis-sn4-seed2-slow",
+            "sawtooth15-genesis-sn1-seed1-two",
+            "sawtooth15-genesis-sn1-seed2-two",
+            "jrc10-12-genesis-sn1-seed1-two",
+            "jrc10-12-genesis-sn1-seed2-two",
+        ]
+    );
+    assert_eq!(names[0], "sawtooth15-genesis-sn4-seed1-all");
+    // A case outside the sweep is refused by name, with the sweep's own list.
+    let bad = |extra: &str| {
+        let t = format!("{text}{extra}");
+        StudySpec::parse(&t, "test.toml")
+            .and_then(|s| Plan::new(s, "test.toml"))
+            .err()
+            .unwrap()
+            .to_string()
+    };
+    let case = |c: &str| bad(&format!("[[variants]]\nname = \"x\"\ncases = [{c}]\n"));
+    let e = case("{ profile = \"sawtooth25\", normal_stress_mpa = 1.0 }");
+    assert!(
+        e.contains("variants.x.cases[0].profile")
+            && e.contains("sawtooth25")
+            && e.contains("sawtooth15, jrc10-12"),
+        "{e}"
+    );
+    let e = case("{ profile = \"jrc10-12\", normal_stress_mpa = 2.0 }");
+    assert!(
+        e.contains("variants.x.cases[0].normal_stress_mpa") && e.contains("4, 1 MPa"),
+        "{e}"
+    );
+    let twice = "{ profile = \"jrc10-12\", normal_stress_mpa = 1.0 }";
+    let e = case(&format!("{twice}, {twice}"));
+    assert!(
+        e.contains("variants.x.cases[1]") && e.contains("twice"),
+        "{e}"
+    );
+    let e = case("{ profile = \"jrc10-12\", sigma = 1.0 }");
+    assert!(e.contains("sigma"), "{e}");
+}
