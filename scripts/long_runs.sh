@@ -38,6 +38,16 @@ study_in_time() {
     return "$rc"
 }
 runs_left=
+# A single command whose run in flight a session's end would lose: start it only with
+# about MINUTES left (a later session runs it instead).
+fits() {
+    [ -z "$until" ] && return 0
+    local left=$(((until - $(date +%s)) / 60))
+    if [ "$left" -lt "$1" ]; then
+        echo "not starting $2: $left min left, it needs about $1"
+        return 1
+    fi
+}
 # The draft studies behind the README's tables.
 for name in sawtooth planar bond-removal smooth-joint; do
     "$bin" study "$name" --quality draft --out "$out/$name-draft" || exit $?
@@ -64,7 +74,7 @@ if [ -e "$paper/summary.json" ]; then
     :
 elif [ -e "$paper/checkpoint.json" ]; then
     "$bin" resume "$paper" --threads 2 || exit $?
-else
+elif fits 50 "the paper servo run (genesis 21 min, then 0.2 mm of shear)"; then
     "$bin" run default --batch --quality paper --threads 2 --set test.max_shear_mm=0.2 \
         --set output.figures=false --checkpoint-every 0.02 --out "$paper" --replace || exit $?
 fi
