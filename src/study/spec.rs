@@ -185,23 +185,25 @@ impl StudySpec {
         self.specimen.length_mm.unwrap_or(100.0)
     }
 
+    /// The runs the plan will hold. A variant's `cases` are checked to be distinct cases of
+    /// the sweep before this counts them (`validate`).
     pub fn run_count(&self) -> usize {
-        let per_case = self.methods.len() * self.seeds.len();
-        if self.variants.is_empty() {
-            return self.profiles.len() * self.normal_stresses_mpa.len() * per_case;
-        }
-        let cases: usize = self
-            .variants
-            .iter()
-            .map(|v| {
-                self.profiles
-                    .iter()
-                    .flat_map(|p| self.normal_stresses_mpa.iter().map(move |&s| (p, s)))
-                    .filter(|(p, s)| v.runs_case(p, *s))
-                    .count()
-            })
-            .sum();
-        cases * per_case
+        let all = self.profiles.len() * self.normal_stresses_mpa.len();
+        let cases: usize = if self.variants.is_empty() {
+            all
+        } else {
+            self.variants
+                .iter()
+                .map(|v| {
+                    if v.cases.is_empty() {
+                        all
+                    } else {
+                        v.cases.len()
+                    }
+                })
+                .sum()
+        };
+        cases * self.methods.len() * self.seeds.len()
     }
 
     /// Checks the study's own fields; the scene fields are checked when the plan resolves
@@ -290,6 +292,12 @@ impl StudySpec {
                 "must be ≥ 0 mm (0: no checkpoints)",
             ));
         }
+        super::variants::validate(
+            &self.variants,
+            self.frontier.as_ref(),
+            (&self.profiles, &self.normal_stresses_mpa),
+            file,
+        )?;
         let n = self.run_count();
         if n > MAX_RUNS {
             return Err(err(
@@ -298,12 +306,6 @@ impl StudySpec {
                 &format!("the sweep has {n} runs, more than the {MAX_RUNS} a study may have"),
             ));
         }
-        super::variants::validate(
-            &self.variants,
-            self.frontier.as_ref(),
-            (&self.profiles, &self.normal_stresses_mpa),
-            file,
-        )?;
         self.validate_criteria(file)
     }
 
