@@ -72,6 +72,67 @@ fn kinematics(p: &ParticleSet, i: usize, j: usize, dt: f64) -> PairKinematics {
     )
 }
 
+/// The four arrays a pair's kinematics reads, cut to one length: a pair's two indices are
+/// checked once against it, and the compiler drops the eight checks of the loads that
+/// follow (a fifth of the contact loop's instructions, by callgrind).
+#[derive(Clone, Copy)]
+struct Motion<'a> {
+    pos: &'a [[f64; 2]],
+    vel: &'a [[f64; 2]],
+    omega: &'a [f64],
+    radius: &'a [f64],
+}
+
+impl<'a> Motion<'a> {
+    #[inline(always)]
+    fn of(p: &'a ParticleSet) -> Self {
+        let n = p.pos.len();
+        Motion {
+            pos: &p.pos[..n],
+            vel: &p.vel[..n],
+            omega: &p.omega[..n],
+            radius: &p.radius[..n],
+        }
+    }
+
+    /// `i` and `j` checked against the common length, once.
+    #[inline(always)]
+    fn check(&self, i: usize, j: usize) {
+        let n = self.pos.len();
+        assert!(
+            i < n && j < n,
+            "pair ({i}, {j}) names a particle past the {n} there are"
+        );
+    }
+
+    /// `forces::apart` on the checked pair.
+    #[inline(always)]
+    fn apart(&self, i: usize, j: usize) -> bool {
+        let (pi, pj) = (self.pos[i], self.pos[j]);
+        let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
+        // `apart` adds its zero gap; dropped here, it changes reach only from −0 to +0,
+        // which squares the same.
+        let reach = self.radius[i] + self.radius[j];
+        dx * dx + dy * dy >= reach * reach
+    }
+
+    /// `forces::kinematics` on the checked pair.
+    #[inline(always)]
+    fn kinematics(&self, i: usize, j: usize, dt: f64) -> PairKinematics {
+        PairKinematics::new(
+            self.pos[i],
+            self.pos[j],
+            self.radius[i],
+            self.radius[j],
+            self.vel[i],
+            self.vel[j],
+            self.omega[i],
+            self.omega[j],
+            dt,
+        )
+    }
+}
+
 #[inline(always)]
 fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
     apart_by(p, i, j, 0.0)
@@ -186,6 +247,7 @@ fn contact_loop<const ROLLING: bool>(
     inp: &ContactInputs,
 ) -> ChunkSums {
     let p = inp.p;
+    let motion = Motion::of(p);
     let chunk = super::parallel::chunk();
     let mut sums = ChunkSums::default();
     // The chunk's scalar sums in registers: as fields of `sums` (which holds vectors, so
@@ -195,6 +257,7 @@ fn contact_loop<const ROLLING: bool>(
     for (k, (c, o)) in cc.iter_mut().zip(oo.iter_mut()).enumerate() {
         *o = PairOut::default();
         let (i, j) = (c.i as usize, c.j as usize);
+        motion.check(i, j);
         match c.law {
             Law::SmoothJoint | Law::ContactBond => continue,
             Law::Rolling => {
@@ -222,14 +285,14 @@ fn contact_loop<const ROLLING: bool>(
             }
             Law::Open | Law::Linear => {}
         }
-        if apart(p, i, j) {
+        if motion.apart(i, j) {
             if c.law != Law::Open {
                 c.law = Law::Open;
                 c.fs = 0.0;
             }
             continue;
         }
-        let kin = kinematics(p, i, j, inp.dt);
+        let kin = motion.kinematics(i, j, inp.dt);
         if c.law == Law::Open {
             if !inp.rules.is_empty() && claims(inp.rules, p, i, j, &kin).is_some() {
                 sums.new_joints.push((ci * chunk + k) as u32);
@@ -532,6 +595,7 @@ fn bond_chunk(
     energy: bool,
 ) -> ChunkSums {
     let chunk = super::parallel::chunk();
+    let motion = Motion::of(p);
     let mut sums = ChunkSums::default();
     let mut strain = 0.0;
     for (k, (b, o)) in bb.iter_mut().zip(oo.iter_mut()).enumerate() {
@@ -539,7 +603,9 @@ fn bond_chunk(
         if b.broken {
             continue;
         }
-        let kin = kinematics(p, b.i as usize, b.j as usize, dt);
+        let (i, j) = (b.i as usize, b.j as usize);
+        motion.check(i, j);
+        let kin = motion.kinematics(i, j, dt);
         let r = laws::parallel_bond::force(b, &kin);
         if r.event != Breakage::None {
             sums.dissipated += r.dissipated;

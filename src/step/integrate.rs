@@ -57,7 +57,13 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
     // branches: the sign of a jiggling particle's velocity is a coin toss, and three
     // mispredicted branches per particle cost more than the rest of its update. The
     // product by ±1 or 0 is exact, so this is bit-identical to the branching form.
-    let sign = (v > 0.0) as i32 as f64 - (v < 0.0) as i32 as f64;
+    // The sign as a choice between ±1 (copied from v) and 0: four instructions against
+    // the conversions of two comparisons; the same three values.
+    let sign = if v > 0.0 || v < 0.0 {
+        1.0f64.copysign(v)
+    } else {
+        0.0
+    };
     f - alpha * f.abs() * sign
 }
 
@@ -66,8 +72,7 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
 /// bits are.
 #[inline(always)]
 fn gather(index: &PairIndex, out: &[PairOut], q: usize, f: &mut [f64; 2], m: &mut f64) {
-    for ci in index.as_i(q) {
-        let o = &out[ci];
+    for o in &out[index.as_i(q)] {
         f[0] -= o.f[0];
         f[1] -= o.f[1];
         *m += o.mi;
