@@ -59,17 +59,7 @@ pub struct ContactInputs<'a> {
 
 #[inline(always)]
 fn kinematics(p: &ParticleSet, i: usize, j: usize, dt: f64) -> PairKinematics {
-    PairKinematics::new(
-        p.pos[i],
-        p.pos[j],
-        p.radius[i],
-        p.radius[j],
-        p.vel[i],
-        p.vel[j],
-        p.omega[i],
-        p.omega[j],
-        dt,
-    )
+    Motion::of(p).kinematics(i, j, dt)
 }
 
 /// The four arrays a pair's kinematics reads, cut to one length: a pair's two indices are
@@ -105,18 +95,18 @@ impl<'a> Motion<'a> {
         );
     }
 
-    /// `forces::apart` on the checked pair.
+    /// Whether the checked pair's circles are apart (touching is overlap > 0).
     #[inline(always)]
     fn apart(&self, i: usize, j: usize) -> bool {
         let (pi, pj) = (self.pos[i], self.pos[j]);
         let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
-        // `apart` adds its zero gap; dropped here, it changes reach only from −0 to +0,
-        // which squares the same.
+        // `apart_by` with a zero gap, whose addition would change the reach only from −0
+        // to +0, which squares the same.
         let reach = self.radius[i] + self.radius[j];
         dx * dx + dy * dy >= reach * reach
     }
 
-    /// `forces::kinematics` on the checked pair.
+    /// The checked pair's geometry and relative motion over a step `dt`.
     #[inline(always)]
     fn kinematics(&self, i: usize, j: usize, dt: f64) -> PairKinematics {
         PairKinematics::new(
@@ -135,7 +125,7 @@ impl<'a> Motion<'a> {
 
 #[inline(always)]
 fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
-    apart_by(p, i, j, 0.0)
+    Motion::of(p).apart(i, j)
 }
 
 /// Whether the circles are apart by at least `gap`.
