@@ -24,6 +24,13 @@ pub struct MeasureArgs {
     /// Final interval the residual strength is the mean over, mm (the summary's: 1)
     #[arg(long, default_value_t = shear_curve::RESIDUAL_INTERVAL_MM)]
     pub residual_interval_mm: f64,
+    /// The set normal stress, MPa: adds how closely σn held it (`normal_stress_hold`, as in
+    /// the summary), against σn0 + K·dn with --cns-stiffness
+    #[arg(long)]
+    pub normal_stress: Option<f64>,
+    /// Constant normal stiffness K of the test, MPa/mm (with --normal-stress)
+    #[arg(long, requires = "normal_stress")]
+    pub cns_stiffness: Option<f64>,
 }
 
 #[derive(serde::Deserialize)]
@@ -93,6 +100,20 @@ pub fn run(args: MeasureArgs) -> Result<()> {
             shearbox::labs::limits::Range::closed(0.0, 100.0, "mm"),
         )?;
     }
+    if let Some(sn) = args.normal_stress {
+        super::flags::num(
+            "--normal-stress",
+            sn,
+            shearbox::labs::limits::NORMAL_STRESS_MPA,
+        )?;
+    }
+    if let Some(k) = args.cns_stiffness {
+        super::flags::num(
+            "--cns-stiffness",
+            k,
+            shearbox::labs::limits::CNS_STIFFNESS_MPA_PER_MM,
+        )?;
+    }
     let windows = shear_curve::Windows {
         peak_filter_mm: args.peak_filter_mm,
         dilation_window_mm: args.dilation_window_mm,
@@ -108,6 +129,18 @@ pub fn run(args: MeasureArgs) -> Result<()> {
         let m = shear_curve::measure_with(&curve_points(&h), &windows);
         let mut v = serde_json::to_value(m)?;
         v["history"] = serde_json::Value::String(name);
+        if let Some(sn) = args.normal_stress {
+            let k = args.cns_stiffness.unwrap_or(0.0);
+            let hold = shearbox::measure::normal_hold::hold(
+                &h.iter()
+                    .map(|r| {
+                        let target = sn + k * r.normal_disp_mm;
+                        (r.shear_disp_mm, r.normal_stress_mpa, target)
+                    })
+                    .collect::<Vec<_>>(),
+            );
+            v["normal_stress_hold"] = serde_json::to_value(hold)?;
+        }
         outln!("{}", serde_json::to_string(&v)?);
     }
     Ok(())

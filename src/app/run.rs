@@ -261,8 +261,14 @@ fn drive(test: DirectShear, scene: &Scene, dir: &Path, quiet: bool) -> Result<()
     for w in &s.warnings {
         eprintln!("warning: {w}");
     }
+    let hold = s.normal_stress_hold.map_or(String::new(), |h| {
+        format!(
+            ", σn off its target by {:.2}% rms ({:.1}% at most over 0.3 mm)",
+            h.rms_percent, h.filtered_max_percent
+        )
+    });
     outln!(
-        "peak τ {:.3} MPa at {:.3} mm, peak dilation {:.2}°, residual {:.3} MPa, cracks {} tensile / {} shear, {} particles, {:.0} s → {}",
+        "peak τ {:.3} MPa at {:.3} mm, peak dilation {:.2}°, residual {:.3} MPa, cracks {} tensile / {} shear{hold}, {} particles, {:.0} s → {}",
         s.peak_shear_stress_mpa,
         s.shear_disp_at_peak_mm,
         s.peak_dilation_deg,

@@ -365,6 +365,11 @@ pub struct ShearSummary {
     /// budget ran out first, which the warnings say).
     #[serde(default)]
     pub consolidation_settled: bool,
+    /// How closely σn followed the servo's target over the shear records
+    /// (`measure::normal_hold`; absent without records, and in summaries of builds before
+    /// it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub normal_stress_hold: Option<crate::measure::normal_hold::NormalStressHold>,
 }
 
 /// Above this inertial number the peak strength of a direct shear test is no longer the
@@ -391,6 +396,17 @@ impl ShearSpec {
         let p = &self.specimen.profile;
         let amplitude = p.max_height_mm() - p.min_height_mm();
         self.box_gap_mm + amplitude.max(0.0) + self.specimen.mean_diameter_mm()
+    }
+
+    /// The normal stress the servo holds at a normal displacement `normal_disp_mm` (MPa):
+    /// the set σn under CNL, σn0 + K·displacement under CNS.
+    pub fn normal_stress_target_mpa(&self, normal_disp_mm: f64) -> f64 {
+        match self.loading {
+            NormalLoading::Cnl => self.normal_stress_mpa,
+            NormalLoading::Cns {
+                stiffness_mpa_per_mm,
+            } => self.normal_stress_mpa + stiffness_mpa_per_mm * normal_disp_mm,
+        }
     }
 
     pub fn inertial_number(&self) -> f64 {
@@ -625,13 +641,8 @@ impl DirectShear {
         } else {
             0.0
         };
-        if shearing
-            && let NormalLoading::Cns {
-                stiffness_mpa_per_mm,
-            } = self.spec.loading
-        {
-            self.servo.target_pa =
-                (self.spec.normal_stress_mpa + stiffness_mpa_per_mm * self.normal_disp_mm()) * 1e6;
+        if shearing && matches!(self.spec.loading, NormalLoading::Cns { .. }) {
+            self.servo.target_pa = self.spec.normal_stress_target_mpa(self.normal_disp_mm()) * 1e6;
         }
         let vn = self.servo.normal_speed(&self.sim);
         let n = self.servo.into_material;
@@ -903,6 +914,14 @@ pub fn summarise(
         .iter()
         .map(|r| r.normal_disp_mm)
         .fold(f64::NEG_INFINITY, f64::max);
+    s.normal_stress_hold = crate::measure::normal_hold::hold(
+        &h.iter()
+            .map(|r| {
+                let target = spec.normal_stress_target_mpa(r.normal_disp_mm);
+                (r.shear_disp_mm, r.normal_stress_mpa, target)
+            })
+            .collect::<Vec<_>>(),
+    );
     if m.peak_at_end && finished {
         s.warnings.push(format!(
             "the peak lies at the end of the record ({:.2} mm): the shear stress was still rising, so the strength was not reached — shear further",

@@ -4,6 +4,7 @@
 
 pub mod circles;
 pub mod joint_load;
+pub mod normal_hold;
 pub mod shear_curve;
 
 pub use circles::{CircleReading, MeasurementCircle};

@@ -59,10 +59,10 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
     // product by ±1 or 0 is exact, so this is bit-identical to the branching form.
     // The sign as a choice between ±1 (copied from v) and 0: four instructions against
     // the conversions of two comparisons; the same three values.
-    let sign = if v > 0.0 || v < 0.0 {
-        1.0f64.copysign(v)
-    } else {
+    let sign = if v == 0.0 || v.is_nan() {
         0.0
+    } else {
+        1.0f64.copysign(v)
     };
     f - alpha * f.abs() * sign
 }
@@ -276,7 +276,8 @@ mod tests {
         };
         let values = [0.0, -0.0, 1e-300, -3.7, 2.5e6, -1e-12, 0.1, 7.0 / 3.0];
         for &f in &values {
-            for &v in &values {
+            // A velocity that is not a number has no sign either (the step stops on it).
+            for &v in values.iter().chain(&[f64::NAN]) {
                 for a in [0.0, 0.3, 0.7, 1.0] {
                     let (x, y) = (damped(f, v, a), branching(f, v, a));
                     assert_eq!(x.to_bits(), y.to_bits(), "f {f} v {v} α {a}: {x} vs {y}");

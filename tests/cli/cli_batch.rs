@@ -168,6 +168,44 @@ fn an_overridden_normal_stress_is_what_the_run_says_it_ran() {
     let summary: serde_json::Value =
         serde_json::from_str(&read(&out.join("summary.json"))).unwrap();
     assert_eq!(summary["normal_stress_mpa"], 2.0);
+    // How closely σn held its 2 MPa while shearing, in the summary and, from the history
+    // alone, by `measure`: one function over the same records (history.csv round-trips
+    // every f64), so the same numbers exactly.
+    let hold = &summary["normal_stress_hold"];
+    let (rms, max, within) = (
+        hold["rms_percent"].as_f64().unwrap(),
+        hold["max_percent"].as_f64().unwrap(),
+        hold["within_one_percent"].as_f64().unwrap(),
+    );
+    assert!(
+        0.0 <= rms && rms <= max && (0.0..=1.0).contains(&within),
+        "{hold}"
+    );
+    let m = Command::new(BIN)
+        .arg("measure")
+        .arg(&out)
+        .args(["--normal-stress", "2"])
+        .output()
+        .unwrap();
+    assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
+    let measured: serde_json::Value = serde_json::from_slice(&m.stdout).unwrap();
+    assert_eq!(&measured["normal_stress_hold"], hold);
+    for (args, word) in [
+        (
+            vec!["--normal-stress", "0"],
+            "--normal-stress 0: must lie in (0, 200] MPa",
+        ),
+        (vec!["--cns-stiffness", "1"], "--normal-stress"),
+    ] {
+        let m = Command::new(BIN)
+            .arg("measure")
+            .arg(&out)
+            .args(&args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&m.stderr);
+        assert!(!m.status.success() && err.contains(word), "{args:?}: {err}");
+    }
 
     // --quiet: the result line alone, no header, estimate or progress.
     let quiet = d.join("quiet");

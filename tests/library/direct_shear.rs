@@ -86,8 +86,11 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     let (h, s) = run("planar-genesis", 1.0, 1.2, |_| {});
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     eprintln!(
-        "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm",
-        s.peak_shear_stress_mpa, s.residual_shear_stress_mpa, s.max_normal_disp_mm
+        "planar genesis: peak {:.3}, plateau {plateau:.3}, residual {:.3} MPa, max dn {:.4} mm, σn hold {:?}",
+        s.peak_shear_stress_mpa,
+        s.residual_shear_stress_mpa,
+        s.max_normal_disp_mm,
+        s.normal_stress_hold
     );
     // μ_j = sj_friction() (0.8063). Once sliding, every smooth joint sits on its Coulomb limit
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
@@ -114,6 +117,16 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
         s.max_normal_disp_mm < 0.05,
         "dilation {} mm",
         s.max_normal_disp_mm
+    );
+    // The servo holds σn on a sliding plane (docs/measurements.md, "The normal stress's
+    // hold"): a record samples one step, so the pairs forming and parting across the
+    // joint show as a deviation of 1.79% rms (5.9% at most), but σn averaged over the
+    // peak's 0.3 mm window stays within 1.12% of 1 MPa. Asserted with a third in hand: a
+    // change that loosens the servo (α 0.2: 3.2% rms; α 1.2 oscillates, 88%) fails.
+    let hold = s.normal_stress_hold.expect("shear records");
+    assert!(
+        hold.rms_percent < 2.4 && hold.filtered_max_percent < 1.5,
+        "{hold:?}"
     );
 }
 
@@ -229,11 +242,19 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
         .atan()
         .to_degrees();
     eprintln!(
-        "saw-tooth 15° at 1 MPa: plateau {plateau:.3} vs Patton {patton:.3}, dilation angle {dil:.1}°, cracks {}/{}",
-        s.cracks_tensile, s.cracks_shear
+        "saw-tooth 15° at 1 MPa: plateau {plateau:.3} vs Patton {patton:.3}, dilation angle {dil:.1}°, cracks {}/{}, σn hold {:?}",
+        s.cracks_tensile, s.cracks_shear, s.normal_stress_hold
     );
     assert!((plateau / patton - 1.0).abs() < 0.05);
     assert!((dil - 15.0).abs() < 4.0);
+    // The platen rises at tan 15° of the shear speed and the servo keeps σn on it: 2.63%
+    // rms a record, 2.53% at most averaged over 0.3 mm (the teeth are three disks high,
+    // and the block rides from one disk to the next). Asserted with a third in hand.
+    let hold = s.normal_stress_hold.expect("shear records");
+    assert!(
+        hold.rms_percent < 3.5 && hold.filtered_max_percent < 3.4,
+        "{hold:?}"
+    );
     assert!(
         s.cracks_tensile + s.cracks_shear < 20,
         "sliding should break few bonds"
