@@ -66,6 +66,12 @@ pub struct ShearSpec {
         skip_serializing_if = "is_default_consolidation_tolerance"
     )]
     pub consolidation_tolerance: f64,
+    /// The platen servo's integral time constant, in steps (0: proportional only).
+    #[serde(
+        default = "default_servo_integral_steps",
+        skip_serializing_if = "is_default_servo_integral_steps"
+    )]
+    pub servo_integral_steps: f64,
     /// What the scene itself makes doubtful, known before the run (a smooth joint's
     /// defaults calibrated at another particle size); the summary's warnings repeat it.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -84,6 +90,19 @@ fn default_consolidation_tolerance() -> f64 {
 }
 fn is_default_consolidation_tolerance(v: &f64) -> bool {
     *v == CONSOLIDATION_TOLERANCE
+}
+
+/// The servo's integral time unless a scene says otherwise: it removes the standing error
+/// of a proportional servo behind a dilating joint (docs/model.md, "Servo walls"). Shorter
+/// ones hold σn closer while a coarse joint shears (docs/measurements.md, "The normal
+/// stress's hold"); this one is what every result so far ran with.
+pub const SERVO_INTEGRAL_STEPS: f64 = 2000.0;
+
+fn default_servo_integral_steps() -> f64 {
+    SERVO_INTEGRAL_STEPS
+}
+fn is_default_servo_integral_steps(v: &f64) -> bool {
+    *v == SERVO_INTEGRAL_STEPS
 }
 
 impl ShearSpec {
@@ -132,6 +151,11 @@ impl ShearSpec {
             "consolidation_tolerance",
             self.consolidation_tolerance,
             limits::CONSOLIDATION_TOLERANCE,
+        )?;
+        check(
+            "servo_integral_steps",
+            self.servo_integral_steps,
+            limits::SERVO_INTEGRAL_STEPS,
         )?;
         if let NormalLoading::Cns {
             stiffness_mpa_per_mm: k,
@@ -489,7 +513,7 @@ impl DirectShear {
             alpha: 0.5,
             max_speed: (10.0 * spec.shear_velocity_m_s).max(0.05),
             carry: [0.0, 0.0],
-            integral_steps: 2000.0,
+            integral_steps: spec.servo_integral_steps,
             integral_pa_s: 0.0,
         };
         let mut ds = DirectShear {

@@ -167,6 +167,8 @@ pub const CONSOLIDATION_MAX_STEPS: Range = Range::closed(1.0, 1e9, "steps");
 /// size, docs/cost.md) would keep it from ever ending; above 20% the shear would start
 /// under a load that is not the test's.
 pub const CONSOLIDATION_TOLERANCE: Range = Range::closed(1e-3, 0.2, "");
+/// The platen servo's integral time in steps; 0 is a proportional servo (PFC's).
+pub const SERVO_INTEGRAL_STEPS: Range = Range::closed(0.0, 1e6, "steps");
 /// 1 is the true density; beyond 10 000 the step is 100 times the critical one's scale
 /// and no quasi-static test is left to protect.
 pub const DENSITY_SCALE: Range = Range::closed(1.0, 1e4, "");

@@ -220,6 +220,14 @@ pub struct TestSection {
     /// its default (1%).
     #[serde(skip_serializing_if = "is_default_consolidation_tolerance")]
     pub consolidation_tolerance: f64,
+    /// The platen servo's integral time in steps (0: proportional only). Left out of a
+    /// file at its default (2 000).
+    #[serde(skip_serializing_if = "is_default_servo_integral_steps")]
+    pub servo_integral_steps: f64,
+}
+
+fn is_default_servo_integral_steps(v: &f64) -> bool {
+    *v == crate::labs::direct_shear::SERVO_INTEGRAL_STEPS
 }
 
 fn is_default_consolidation_tolerance(v: &f64) -> bool {
@@ -244,6 +252,7 @@ impl Default for TestSection {
             reduce_timestep: false,
             density_scale: 1.0,
             consolidation_tolerance: crate::labs::direct_shear::CONSOLIDATION_TOLERANCE,
+            servo_integral_steps: crate::labs::direct_shear::SERVO_INTEGRAL_STEPS,
         }
     }
 }
@@ -623,6 +632,7 @@ impl Scene {
         let density_scale = ck.num("test.density_scale", t.density_scale)?;
         let consolidation_tolerance =
             ck.num("test.consolidation_tolerance", t.consolidation_tolerance)?;
+        let servo_integral_steps = ck.num("test.servo_integral_steps", t.servo_integral_steps)?;
         Ok(ShearSpec {
             specimen,
             box_gap_mm: gap,
@@ -638,6 +648,7 @@ impl Scene {
             timestep,
             density_scale,
             consolidation_tolerance,
+            servo_integral_steps,
             input_warnings: self.input_warnings(),
         })
     }

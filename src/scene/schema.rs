@@ -141,6 +141,11 @@ pub const NUMBERS: &[NumberField] = &[
         limits::CONSOLIDATION_TOLERANCE,
     ),
     number(
+        "test.servo_integral_steps",
+        "platen servo's integral time",
+        limits::SERVO_INTEGRAL_STEPS,
+    ),
+    number(
         "test.density_scale",
         "density scaling factor",
         limits::DENSITY_SCALE,

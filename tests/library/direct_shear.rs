@@ -131,6 +131,29 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
 }
 
 #[test]
+fn a_shorter_servo_integral_holds_the_normal_stress_within_one_percent_while_shearing() {
+    // The 15° saw-tooth of the next test but one, with the servo's integral time cut from
+    // 2 000 steps to 100 (`test.servo_integral_steps`): the platen follows each tooth's
+    // rise instead of lagging it. Measured at draft: 0.63% rms a record (2.63% at 2 000),
+    // 0.35% at most over 0.3 mm (2.53%), with the sliding plateau 1.300 MPa against
+    // 1.287 at 2 000 and Patton's 1.315 (docs/measurements.md, "The normal stress's
+    // hold"). Asserted with a third in hand on the hold, and on Patton as that test does.
+    let (h, s) = run("sawtooth15-genesis", 1.0, 1.2, |s| {
+        s.test.servo_integral_steps = 100.0;
+    });
+    let hold = s.normal_stress_hold.expect("shear records");
+    assert!(
+        hold.rms_percent < 0.85 && hold.filtered_max_percent < 0.5,
+        "{hold:?}"
+    );
+    let patton = ((0.96 * sj_friction()).atan().to_degrees() + 15.0)
+        .to_radians()
+        .tan();
+    let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
+    assert!((plateau / patton - 1.0).abs() < 0.05, "plateau {plateau}");
+}
+
+#[test]
 fn smooth_joint_in_one_assembly_locks_up_past_dmin() {
     // The study's mechanism (Fig. 10): a disk whose centre crosses the joint plane as the
     // blocks slide meets a disk of the other block on its own side, and that new contact
