@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use shearbox::labs::direct_shear::{ShearRecord, curve_points};
+use shearbox::labs::direct_shear::{NormalLoading, ShearRecord, curve_points, normal_stress_hold};
 use shearbox::measure::shear_curve;
 
 #[derive(Args, Debug)]
@@ -130,15 +130,13 @@ pub fn run(args: MeasureArgs) -> Result<()> {
         let mut v = serde_json::to_value(m)?;
         v["history"] = serde_json::Value::String(name);
         if let Some(sn) = args.normal_stress {
-            let k = args.cns_stiffness.unwrap_or(0.0);
-            let hold = shearbox::measure::normal_hold::hold(
-                &h.iter()
-                    .map(|r| {
-                        let target = sn + k * r.normal_disp_mm;
-                        (r.shear_disp_mm, r.normal_stress_mpa, target)
-                    })
-                    .collect::<Vec<_>>(),
-            );
+            let loading = match args.cns_stiffness {
+                Some(stiffness_mpa_per_mm) => NormalLoading::Cns {
+                    stiffness_mpa_per_mm,
+                },
+                None => NormalLoading::Cnl,
+            };
+            let hold = normal_stress_hold(&h, loading, sn);
             v["normal_stress_hold"] = serde_json::to_value(hold)?;
         }
         outln!("{}", serde_json::to_string(&v)?);

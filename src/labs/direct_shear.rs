@@ -28,6 +28,36 @@ pub enum NormalLoading {
     Cns { stiffness_mpa_per_mm: f64 },
 }
 
+impl NormalLoading {
+    /// The normal stress the servo holds at a normal displacement `normal_disp_mm` (MPa)
+    /// of a test set to `sn0`: `sn0` under CNL, sn0 + K·displacement under CNS.
+    pub fn target_mpa(&self, sn0: f64, normal_disp_mm: f64) -> f64 {
+        match *self {
+            NormalLoading::Cnl => sn0,
+            NormalLoading::Cns {
+                stiffness_mpa_per_mm,
+            } => sn0 + stiffness_mpa_per_mm * normal_disp_mm,
+        }
+    }
+}
+
+/// How closely a history's σn followed the target of `loading` from `sn0`
+/// (`measure::normal_hold`): what the summary reports and `shearbox measure` recomputes.
+pub fn normal_stress_hold(
+    h: &[ShearRecord],
+    loading: NormalLoading,
+    sn0: f64,
+) -> Option<crate::measure::normal_hold::NormalStressHold> {
+    let records: Vec<_> = h
+        .iter()
+        .map(|r| {
+            let target = loading.target_mpa(sn0, r.normal_disp_mm);
+            (r.shear_disp_mm, r.normal_stress_mpa, target)
+        })
+        .collect();
+    crate::measure::normal_hold::hold(&records)
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ShearSpec {
     pub specimen: SpecimenSpec,
@@ -425,12 +455,8 @@ impl ShearSpec {
     /// The normal stress the servo holds at a normal displacement `normal_disp_mm` (MPa):
     /// the set σn under CNL, σn0 + K·displacement under CNS.
     pub fn normal_stress_target_mpa(&self, normal_disp_mm: f64) -> f64 {
-        match self.loading {
-            NormalLoading::Cnl => self.normal_stress_mpa,
-            NormalLoading::Cns {
-                stiffness_mpa_per_mm,
-            } => self.normal_stress_mpa + stiffness_mpa_per_mm * normal_disp_mm,
-        }
+        self.loading
+            .target_mpa(self.normal_stress_mpa, normal_disp_mm)
     }
 
     pub fn inertial_number(&self) -> f64 {
@@ -938,14 +964,7 @@ pub fn summarise(
         .iter()
         .map(|r| r.normal_disp_mm)
         .fold(f64::NEG_INFINITY, f64::max);
-    s.normal_stress_hold = crate::measure::normal_hold::hold(
-        &h.iter()
-            .map(|r| {
-                let target = spec.normal_stress_target_mpa(r.normal_disp_mm);
-                (r.shear_disp_mm, r.normal_stress_mpa, target)
-            })
-            .collect::<Vec<_>>(),
-    );
+    s.normal_stress_hold = normal_stress_hold(h, spec.loading, spec.normal_stress_mpa);
     if m.peak_at_end && finished {
         s.warnings.push(format!(
             "the peak lies at the end of the record ({:.2} mm): the shear stress was still rising, so the strength was not reached — shear further",

@@ -95,15 +95,29 @@ impl<'a> Motion<'a> {
         );
     }
 
-    /// Whether the checked pair's circles are apart (touching is overlap > 0).
+    /// The checked pair's squared centre distance and the sum of its radii.
     #[inline(always)]
-    fn apart(&self, i: usize, j: usize) -> bool {
+    fn distance2_and_reach(&self, i: usize, j: usize) -> (f64, f64) {
         let (pi, pj) = (self.pos[i], self.pos[j]);
         let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
-        // `apart_by` with a zero gap, whose addition would change the reach only from −0
-        // to +0, which squares the same.
-        let reach = self.radius[i] + self.radius[j];
-        dx * dx + dy * dy >= reach * reach
+        (dx * dx + dy * dy, self.radius[i] + self.radius[j])
+    }
+
+    /// Whether the checked pair's circles are apart by at least `gap`.
+    #[inline(always)]
+    fn apart_by(&self, i: usize, j: usize, gap: f64) -> bool {
+        let (d2, reach) = self.distance2_and_reach(i, j);
+        let reach = reach + gap;
+        d2 >= reach * reach
+    }
+
+    /// `apart_by` with no gap, for the hot loop: adding a zero gap would change the reach
+    /// only from −0 to +0, which squares the same, and costs the loop 3% of its
+    /// instructions (callgrind).
+    #[inline(always)]
+    fn apart(&self, i: usize, j: usize) -> bool {
+        let (d2, reach) = self.distance2_and_reach(i, j);
+        d2 >= reach * reach
     }
 
     /// The checked pair's geometry and relative motion over a step `dt`.
@@ -131,10 +145,7 @@ fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
 /// Whether the circles are apart by at least `gap`.
 #[inline(always)]
 fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
-    let (pi, pj) = (p.pos[i], p.pos[j]);
-    let (dx, dy) = (pj[0] - pi[0], pj[1] - pi[1]);
-    let reach = p.radius[i] + p.radius[j] + gap;
-    dx * dx + dy * dy >= reach * reach
+    Motion::of(p).apart_by(i, j, gap)
 }
 
 /// Ball–ball contacts under the linear law, the hot loop. Smooth joints and contact

@@ -72,6 +72,14 @@ fn specimen(spec: &ShearSpec) -> Specimen {
         .clone()
 }
 
+/// Patton's τ/σn for the 15° saw-tooth: tan(φ + 15°), φ the basic friction the smooth
+/// joints mobilise when sliding (a planar joint of them slides at 0.96 μ_j).
+fn patton_15() -> f64 {
+    ((0.96 * sj_friction()).atan().to_degrees() + 15.0)
+        .to_radians()
+        .tan()
+}
+
 fn mean(rs: &[ShearRecord], from: f64, to: f64, f: fn(&ShearRecord) -> f64) -> f64 {
     let v: Vec<f64> = rs
         .iter()
@@ -146,9 +154,7 @@ fn a_shorter_servo_integral_holds_the_normal_stress_within_one_percent_while_she
         hold.rms_percent < 0.85 && hold.filtered_max_percent < 0.5,
         "{hold:?}"
     );
-    let patton = ((0.96 * sj_friction()).atan().to_degrees() + 15.0)
-        .to_radians()
-        .tan();
+    let patton = patton_15();
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     assert!((plateau / patton - 1.0).abs() < 0.05, "plateau {plateau}");
 }
@@ -255,9 +261,7 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     // damping is measured from the box's averaged rise, the plateau no longer depends on
     // the rate (measured from rest it was 1.473 and 1.370; docs/model.md, "Local
     // damping"). The teeth are three disks high and the plateau ripples: 5%.
-    let patton = ((0.96 * sj_friction()).atan().to_degrees() + 15.0)
-        .to_radians()
-        .tan();
+    let patton = patton_15();
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     // Sliding up the teeth: dilation at the asperity angle, within 4° (disk-scale bumps).
     let dil = ((h.last().unwrap().normal_disp_mm - mean(&h, 0.45, 0.55, |r| r.normal_disp_mm))
