@@ -122,11 +122,13 @@ fn is_default_consolidation_tolerance(v: &f64) -> bool {
     *v == CONSOLIDATION_TOLERANCE
 }
 
-/// The servo's integral time unless a scene says otherwise: it removes the standing error
-/// of a proportional servo behind a dilating joint (docs/model.md, "Servo walls"). Shorter
-/// ones hold σn closer while a coarse joint shears (docs/measurements.md, "The normal
-/// stress's hold"); this one is what every result so far ran with.
+/// The servo's integral time at standard and paper unless a scene says otherwise: it
+/// removes the standing error of a proportional servo behind a dilating joint
+/// (docs/model.md, "Servo walls"), and holds σn within 1% there while shearing.
 pub const SERVO_INTEGRAL_STEPS: f64 = 2000.0;
+
+/// Draft's: its coarse teeth outrun a 2 000-step integral (`Quality::servo_integral_steps`).
+pub const DRAFT_SERVO_INTEGRAL_STEPS: f64 = 100.0;
 
 fn default_servo_integral_steps() -> f64 {
     SERVO_INTEGRAL_STEPS

@@ -66,6 +66,18 @@ impl Quality {
         }
     }
 
+    /// The platen servo's integral time (steps) unless a scene sets it. Draft's coarse
+    /// teeth rise by more per step (0.5 m/s, a step 2.9× standard's: 7× the shear a step),
+    /// and with 2 000 steps the platen lagged them: σn 2.6% rms off its target on a 15°
+    /// saw-tooth while shearing, 0.63% with 100 (docs/measurements.md, "The normal
+    /// stress's hold"). Standard and paper hold σn within 1% with 2 000.
+    pub fn servo_integral_steps(self) -> f64 {
+        match self {
+            Quality::Draft => crate::labs::direct_shear::DRAFT_SERVO_INTEGRAL_STEPS,
+            Quality::Standard | Quality::Paper => crate::labs::direct_shear::SERVO_INTEGRAL_STEPS,
+        }
+    }
+
     pub fn record_every_mm(self) -> f64 {
         match self {
             Quality::Draft => 0.02,
@@ -220,14 +232,11 @@ pub struct TestSection {
     /// its default (1%).
     #[serde(skip_serializing_if = "is_default_consolidation_tolerance")]
     pub consolidation_tolerance: f64,
-    /// The platen servo's integral time in steps (0: proportional only). Left out of a
-    /// file at its default (2 000).
-    #[serde(skip_serializing_if = "is_default_servo_integral_steps")]
-    pub servo_integral_steps: f64,
-}
-
-fn is_default_servo_integral_steps(v: &f64) -> bool {
-    *v == crate::labs::direct_shear::SERVO_INTEGRAL_STEPS
+    /// The platen servo's integral time in steps (0: proportional only). Default: from
+    /// the quality (`Quality::servo_integral_steps`). A run folder's scene.toml writes it
+    /// out unless it is 2 000 at standard or paper, the value every build left out.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub servo_integral_steps: Option<f64>,
 }
 
 fn is_default_consolidation_tolerance(v: &f64) -> bool {
@@ -252,7 +261,7 @@ impl Default for TestSection {
             reduce_timestep: false,
             density_scale: 1.0,
             consolidation_tolerance: crate::labs::direct_shear::CONSOLIDATION_TOLERANCE,
-            servo_integral_steps: crate::labs::direct_shear::SERVO_INTEGRAL_STEPS,
+            servo_integral_steps: None,
         }
     }
 }
@@ -340,6 +349,13 @@ impl Scene {
         s.joint.sj_normal_stiffness_mpa_per_mm = Some(kn);
         s.joint.sj_shear_stiffness_mpa_per_mm = Some(ks);
         s.joint.sj_friction = Some(mu);
+        // Draft's shorter integral is written out, so its runs are told apart from the
+        // draft runs before it, which ran with 2 000 steps and left the field out; 2 000
+        // at standard and paper stays out, so their run ids are the ones they had.
+        let servo = (s.test.servo_integral_steps).unwrap_or(s.quality.servo_integral_steps());
+        let legacy = crate::labs::direct_shear::SERVO_INTEGRAL_STEPS;
+        s.test.servo_integral_steps =
+            (servo != legacy || s.quality.servo_integral_steps() != legacy).then_some(servo);
         s
     }
 
@@ -632,7 +648,11 @@ impl Scene {
         let density_scale = ck.num("test.density_scale", t.density_scale)?;
         let consolidation_tolerance =
             ck.num("test.consolidation_tolerance", t.consolidation_tolerance)?;
-        let servo_integral_steps = ck.num("test.servo_integral_steps", t.servo_integral_steps)?;
+        let servo_integral_steps = ck.num(
+            "test.servo_integral_steps",
+            t.servo_integral_steps
+                .unwrap_or(self.quality.servo_integral_steps()),
+        )?;
         Ok(ShearSpec {
             specimen,
             box_gap_mm: gap,

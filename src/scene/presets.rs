@@ -142,6 +142,30 @@ mod tests {
     }
 
     #[test]
+    fn a_run_folder_names_the_servo_integral_a_run_used() {
+        // The integral time a run used is in its scene.toml, whichever quality chose it,
+        // and reading that file back runs the same servo; 2 000 steps at standard and
+        // paper stays out, as every build before draft's shorter default wrote it, so
+        // those runs keep their ids (docs/studies/revision-1/ holds them).
+        let steps = |quality: Quality, set: Option<f64>| {
+            let mut s = preset("sawtooth25-genesis").unwrap();
+            s.quality = quality;
+            s.test.servo_integral_steps = set;
+            let text = s.run_toml().unwrap();
+            let back = Scene::parse(&text, "scene.toml").unwrap();
+            let ran = back.resolve("scene.toml").unwrap().servo_integral_steps;
+            assert_eq!(ran, s.resolve("x").unwrap().servo_integral_steps);
+            (back.test.servo_integral_steps, ran)
+        };
+        assert_eq!(steps(Quality::Standard, None), (None, 2000.0));
+        assert_eq!(steps(Quality::Paper, Some(2000.0)), (None, 2000.0));
+        assert_eq!(steps(Quality::Standard, Some(100.0)), (Some(100.0), 100.0));
+        assert_eq!(steps(Quality::Draft, None), (Some(100.0), 100.0));
+        assert_eq!(steps(Quality::Draft, Some(2000.0)), (Some(2000.0), 2000.0));
+        assert_eq!(steps(Quality::Draft, Some(0.0)), (Some(0.0), 0.0));
+    }
+
+    #[test]
     fn a_preset_round_trips_through_toml() {
         let s = preset("sawtooth25-bond-removal").unwrap();
         let text = toml::to_string(&s).unwrap();

@@ -34,7 +34,7 @@ fn template() -> Scene {
     s.specimen.fine_band_mm = Some(0.0);
     s.specimen.grading_mm = Some(0.0);
     s.test.consolidation_tolerance = 0.02;
-    s.test.servo_integral_steps = 1.0;
+    s.test.servo_integral_steps = Some(1.0);
     s
 }
 

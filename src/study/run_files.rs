@@ -114,7 +114,10 @@ pub fn status(dir: &Path, scene: &Scene) -> Result<RunStatus, StudyError> {
     let same = std::fs::read_to_string(dir.join(SCENE))
         .ok()
         .and_then(|t| Scene::parse(&t, SCENE).ok())
-        .is_some_and(|s| s.for_run() == scene.for_run());
+        // The file as written, against this scene as it would be written: a field the file
+        // left out takes this build's default only if the scene would leave it out too
+        // (draft's servo integral was left out at 2 000 steps and is written at 100).
+        .is_some_and(|s| s == scene.for_run());
     if same {
         Ok(RunStatus::Finished(Box::new(summary)))
     } else {
@@ -211,6 +214,40 @@ mod tests {
         // No summary: simply not finished, nothing to say.
         std::fs::remove_file(dir.join(SUMMARY)).unwrap();
         assert_eq!(verified_summary(&dir).unwrap_err(), "");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_draft_run_of_the_long_servo_integral_is_another_scene() {
+        // A finished draft run whose scene.toml left the servo's integral time out ran
+        // with the 2 000 steps every quality had then; today's draft scene runs 100.
+        let dir = std::env::temp_dir().join(format!("shearbox-servo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        finished_run(&dir);
+        let mut scene = crate::scene::presets::preset("sawtooth15-genesis").unwrap();
+        scene.quality = crate::scene::Quality::Draft;
+        let mut before = scene.for_run();
+        before.test.servo_integral_steps = None;
+        std::fs::write(dir.join(SCENE), toml::to_string(&before).unwrap()).unwrap();
+        assert!(matches!(
+            status(&dir, &scene),
+            Err(StudyError::Stale { .. })
+        ));
+        // The same run at standard left it out and still does: finished.
+        let mut standard = scene.clone();
+        standard.quality = crate::scene::Quality::Standard;
+        write_scene(&dir, &standard).unwrap();
+        assert!(
+            !std::fs::read_to_string(dir.join(SCENE))
+                .unwrap()
+                .contains("servo_integral_steps")
+        );
+        assert!(matches!(
+            status(&dir, &standard),
+            Ok(RunStatus::Finished(_))
+        ));
+        write_scene(&dir, &scene).unwrap();
+        assert!(matches!(status(&dir, &scene), Ok(RunStatus::Finished(_))));
         let _ = std::fs::remove_dir_all(&dir);
     }
 

@@ -136,22 +136,34 @@ fn check_fig22(test: &DirectShear, snaps: &[Snapshot]) {
         .count();
     assert_eq!(frames, snaps.len());
 
-    // The tensile crack curve is drawn red where the axes put its last point.
+    // The tensile crack curve is drawn red where the axes put its last segment. The curve
+    // is dashed (3.7 on, 1.6 off, in line widths), so its very end may fall in a gap:
+    // look along the segment's last 20 px, more than a dash period.
     let (w, ph) = (1400, 700);
     let img = plot.render(w, ph).unwrap();
     let layout = plot.layout(w, ph).unwrap();
-    let [x, y] = layout
-        .data_to_px(2, last.shear_disp_mm, last.cracks_tensile as f64)
-        .unwrap();
-    let found = (-3i64..=3).any(|dy| {
-        (-3i64..=3).any(|dx| {
-            let (px, py) = ((x as i64 + dx) as u32, (y as i64 + dy) as u32);
-            img.pixel(px, py).is_some_and(is_red)
+    let before = &h[h.len() - 2];
+    let px = |r: &ShearRecord| {
+        layout
+            .data_to_px(2, r.shear_disp_mm, r.cracks_tensile as f64)
+            .unwrap()
+    };
+    let ([x1, y1], [x0, y0]) = (px(last), px(before));
+    let length = ((x1 - x0).powi(2) + (y1 - y0).powi(2)).sqrt().max(1e-9);
+    let reach = 20.0_f64.min(length);
+    let found = (0..=40).any(|k| {
+        let t = reach * k as f64 / 40.0 / length;
+        let (x, y) = (x1 + (x0 - x1) * t, y1 + (y0 - y1) * t);
+        (-2i64..=2).any(|dy| {
+            (-2i64..=2).any(|dx| {
+                let (px, py) = ((x as i64 + dx) as u32, (y as i64 + dy) as u32);
+                img.pixel(px, py).is_some_and(is_red)
+            })
         })
     });
     assert!(
         found,
-        "no red at the tensile crack curve's end ({x:.0}, {y:.0})"
+        "no red along the tensile crack curve's last segment, ending at ({x1:.0}, {y1:.0})"
     );
 
     let a = fig.render_png().unwrap();

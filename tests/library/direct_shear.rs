@@ -104,7 +104,8 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     // and the joint's normals are vertical, so the plateau is μ_j σn; with 1 mm disks only
     // ~20 pairs cross a 60 mm joint at a time and each new pair's shear spring starts
     // unloaded, so it ripples by a few per cent: asserted within 7% of μ_j (measured
-    // 0.777 = 0.96 μ_j here at draft's 0.5 m/s, 0.766 at 0.2 m/s).
+    // 0.769 = 0.95 μ_j here at draft's 0.5 m/s; 0.777 with the 2 000-step servo integral
+    // draft had before, 0.766 with it at 0.2 m/s).
     assert!(
         (plateau / sj_friction() - 1.0).abs() < 0.07,
         "plateau τ/σn = {plateau}"
@@ -128,35 +129,34 @@ fn planar_genesis_joint_slides_on_a_plateau_at_its_friction_without_dilating() {
     );
     // The servo holds σn on a sliding plane (docs/measurements.md, "The normal stress's
     // hold"): a record samples one step, so the pairs forming and parting across the
-    // joint show as a deviation of 1.79% rms (5.9% at most), but σn averaged over the
-    // peak's 0.3 mm window stays within 1.12% of 1 MPa. Asserted with a third in hand: a
-    // change that loosens the servo (α 0.2: 3.2% rms; α 1.2 oscillates, 88%) fails.
+    // joint show as a deviation of 0.82% rms (1.9% at most), and σn averaged over the
+    // peak's 0.3 mm window stays within 0.37% of 1 MPa. Asserted with a third in hand: a
+    // servo that lags (draft's 2 000-step integral before: 1.79% rms, 1.12% over 0.3 mm)
+    // or oscillates (α 1.2: 88%) fails.
     let hold = s.normal_stress_hold.expect("shear records");
     assert!(
-        hold.rms_percent < 2.4 && hold.filtered_max_percent < 1.5,
+        hold.rms_percent < 1.1 && hold.filtered_max_percent < 0.5,
         "{hold:?}"
     );
 }
 
 #[test]
-fn a_shorter_servo_integral_holds_the_normal_stress_within_one_percent_while_shearing() {
-    // The 15° saw-tooth of the next test but one, with the servo's integral time cut from
-    // 2 000 steps to 100 (`test.servo_integral_steps`): the platen follows each tooth's
-    // rise instead of lagging it. Measured at draft: 0.63% rms a record (2.63% at 2 000),
-    // 0.35% at most over 0.3 mm (2.53%), with the sliding plateau 1.300 MPa against
-    // 1.287 at 2 000 and Patton's 1.315 (docs/measurements.md, "The normal stress's
-    // hold"). Asserted with a third in hand on the hold, and on Patton as that test does.
-    let (h, s) = run("sawtooth15-genesis", 1.0, 1.2, |s| {
-        s.test.servo_integral_steps = 100.0;
+fn a_long_servo_integral_lags_the_coarse_teeth() {
+    // The 15° saw-tooth of the next test but one with the integral time every quality had
+    // before draft's became 100 steps (`Quality::servo_integral_steps`): the platen lags
+    // each tooth's rise. Measured at draft: 2.63% rms a record, 2.53% at most over 0.3 mm,
+    // against 0.63% and 0.35% with 100 (docs/measurements.md, "The normal stress's hold").
+    // Asserted above 2% and 1.5%: the scene's value must reach the servo, and a change that
+    // makes 100 steps no better than 2 000 should be seen here.
+    let (_, s) = run("sawtooth15-genesis", 1.0, 1.2, |s| {
+        s.test.servo_integral_steps = Some(2000.0);
     });
     let hold = s.normal_stress_hold.expect("shear records");
+    eprintln!("saw-tooth 15° at 1 MPa, 2 000-step integral: σn hold {hold:?}");
     assert!(
-        hold.rms_percent < 0.85 && hold.filtered_max_percent < 0.5,
+        hold.rms_percent > 2.0 && hold.filtered_max_percent > 1.5,
         "{hold:?}"
     );
-    let patton = patton_15();
-    let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
-    assert!((plateau / patton - 1.0).abs() < 0.05, "plateau {plateau}");
 }
 
 #[test]
@@ -257,10 +257,11 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     // Patton: τ = σn tan(φ + i), i = 15°, with φ the basic friction the smooth joints
     // mobilise when sliding: a planar joint of them slides at 0.96 μ_j (above), so
     // φ = atan(0.96 × 0.8063) = 37.7° and τ = 1.314 MPa at 1 MPa (1.370 with μ_j itself).
-    // Measured 1.287 at draft's 0.5 m/s and 1.289 at 0.2 m/s: since the rising block's
-    // damping is measured from the box's averaged rise, the plateau no longer depends on
-    // the rate (measured from rest it was 1.473 and 1.370; docs/model.md, "Local
-    // damping"). The teeth are three disks high and the plateau ripples: 5%.
+    // Measured 1.300 at draft's 0.5 m/s (1.287 with a 2 000-step servo integral, 1.289
+    // with it at 0.2 m/s): since the rising block's damping is measured from the box's
+    // averaged rise, the plateau no longer depends on the rate (measured from rest it was
+    // 1.473 and 1.370; docs/model.md, "Local damping"). The teeth are three disks high and
+    // the plateau ripples: 5%.
     let patton = patton_15();
     let plateau = mean(&h, 0.5, 1.2, |r| r.shear_stress_mpa);
     // Sliding up the teeth: dilation at the asperity angle, within 4° (disk-scale bumps).
@@ -274,12 +275,13 @@ fn sawtooth15_slides_near_patton_at_low_normal_stress() {
     );
     assert!((plateau / patton - 1.0).abs() < 0.05);
     assert!((dil - 15.0).abs() < 4.0);
-    // The platen rises at tan 15° of the shear speed and the servo keeps σn on it: 2.63%
-    // rms a record, 2.53% at most averaged over 0.3 mm (the teeth are three disks high,
-    // and the block rides from one disk to the next). Asserted with a third in hand.
+    // The platen rises at tan 15° of the shear speed and draft's 100-step servo integral
+    // keeps σn on it (issue 16, item 4: within 1%): 0.63% rms a record, 0.35% at most
+    // averaged over 0.3 mm (docs/measurements.md, "The normal stress's hold"). Asserted
+    // with a third in hand.
     let hold = s.normal_stress_hold.expect("shear records");
     assert!(
-        hold.rms_percent < 3.5 && hold.filtered_max_percent < 3.4,
+        hold.rms_percent < 0.85 && hold.filtered_max_percent < 0.5,
         "{hold:?}"
     );
     assert!(
@@ -361,8 +363,9 @@ fn the_platen_servo_settles_at_a_small_time_step() {
     // At 0.28 of the critical step (the step of standard-quality particles) the platen
     // servo once swung σn between 0.50 and 4.3 MPa for 1 MPa and never settled: the upper
     // block's vertical damping was measured from the servo-driven platen (docs/model.md,
-    // "Local damping"). Measured from rest, this specimen settles to 1.0000 MPa in about
-    // 15 000 steps; 60 000 leaves room for another packing, against 200 000 spent swinging.
+    // "Local damping"). Measured from rest, this specimen settles to 1.0000 MPa in 11 000
+    // steps with draft's 100-step servo integral (about 15 000 with 2 000); 60 000 leaves
+    // room for another packing, against 200 000 spent swinging.
     let mut t = mounted("planar-genesis", 1.0, 0.1, |s| {
         s.test.timestep_safety = 0.28
     });

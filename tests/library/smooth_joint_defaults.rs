@@ -96,3 +96,33 @@ fn the_committed_draft_runs_are_the_scenes_a_study_plans_today() {
         assert_eq!(run.scene.run_toml().unwrap(), committed, "{}", run.name);
     }
 }
+
+/// The committed frontier runs at standard particles (the 0.5–0.75 mm and 1 m/s variants)
+/// and the references keep their run ids through changes of draft's defaults: their
+/// scene.toml, planned again today, is the same to the byte (draft's shorter servo
+/// integral is written out; standard's 2 000 steps stays out, as it always was).
+#[test]
+fn the_committed_standard_frontier_runs_are_the_scenes_a_study_plans_today() {
+    let mut compared = 0;
+    for study in ["frontier", "reference"] {
+        let (spec, file) = studies::load(study).unwrap();
+        let plan = Plan::new(spec, &file).unwrap();
+        let dir = std::path::Path::new("docs/studies/revision-1")
+            .join(study)
+            .join("runs");
+        for run in plan
+            .runs
+            .iter()
+            .filter(|r| r.scene.quality != Quality::Draft)
+        {
+            let path = dir.join(&run.name).join("scene.toml");
+            if let Ok(committed) = std::fs::read_to_string(&path) {
+                assert_eq!(run.scene.run_toml().unwrap(), committed, "{}", run.name);
+                compared += 1;
+            }
+        }
+    }
+    // Six were committed when this test was written (0.5–0.75 mm on four cases, 1 m/s on
+    // two); a folder renamed or lost should fail here rather than compare nothing.
+    assert!(compared >= 6, "{compared} committed runs compared");
+}
