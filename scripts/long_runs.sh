@@ -48,10 +48,14 @@ fits() {
         return 1
     fi
 }
-# The draft studies behind the README's tables.
-for name in sawtooth planar bond-removal smooth-joint; do
-    "$bin" study "$name" --quality draft --out "$out/$name-draft" || exit $?
-done
+# The draft studies behind the README's tables come after the references (below): since
+# session 27 draft's servo integral is 100 steps, so their runs of the 2 000 steps before
+# are other scenes and run again, and the references are what issue 16 waits on.
+draft_studies() {
+    for name in smooth-joint planar jrc sawtooth bond-removal; do
+        study_in_time "$name" --quality draft --out "$out/$name-draft" || exit $?
+    done
+}
 # The smooth joint calibrated at the study's particle size (issue 12), from the draft
 # calibration's values; each planar test is a run folder under the work folder, its
 # finished ones kept in the repository.
@@ -78,8 +82,6 @@ elif fits 50 "the paper servo run (genesis 21 min, then 0.2 mm of shear)"; then
     "$bin" run default --batch --quality paper --threads 2 --set test.max_shear_mm=0.2 \
         --set output.figures=false --checkpoint-every 0.02 --out "$paper" --replace || exit $?
 fi
-# The README's JRC table on this model revision (60 runs, about 2 h alone).
-"$bin" study jrc --quality draft --out "$out/jrc-draft" || exit $?
 # Everything below runs shear box genesis at the study's particle size with the smooth
 # joint's default values, the calibration nearest that size: until the standard
 # calibration is listed (src/scene/joint_defaults.rs, CALIBRATIONS) that is draft's, and
@@ -93,6 +95,7 @@ fi
 # against them (docs/frontier.md): 68 runs, cheapest first, whose cheap ones fill the end
 # of a session the next reference run would not fit in.
 study_in_time reference --out "$out/reference" || exit $?
+draft_studies
 study_in_time frontier --out "$out/frontier" || exit $?
 [ -z "$runs_left" ] || exit 0
 # Fig. 9 on the study's whole specimen at its particle size, with the standard smooth-joint
