@@ -60,7 +60,7 @@ pub struct StudyArgs {
           conflicts_with_all = ["list", "plan", "report_only", "merge"])]
     pub time_limit: Option<Duration>,
     /// With --time-limit: start a run from scratch only if it is predicted to end within
-    /// the time left (the cost model, 1.5× until a run of this call has finished, then
+    /// the time left (the cost model, 1.25× until a run of this call has finished, then
     /// scaled by what the finished runs took); a later run in plan order that fits goes
     /// instead. For machines whose checkpoints do not outlive the job.
     #[arg(long, requires = "time_limit")]
@@ -502,5 +502,19 @@ fn print_event(ev: &StudyEvent) {
                 .join(", "),
             eta_s.map_or("—".into(), duration)
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::Args;
+
+    #[test]
+    fn the_help_states_the_margin_the_runner_applies_to_its_first_runs() {
+        // It once said 1.5× while the runner applied 1.25×.
+        let cmd = super::StudyArgs::augment_args(clap::Command::new("study"));
+        let help = cmd.clone().render_long_help().to_string();
+        let margin = format!("{}×", shearbox::study::time_limit::FIRST_MARGIN);
+        assert!(help.contains(&margin), "no {margin} in {help}");
     }
 }
