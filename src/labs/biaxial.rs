@@ -112,7 +112,7 @@ impl BiaxialTest {
                 alpha: 0.5,
                 max_speed: 0.5,
                 carry: [0.0, 0.0],
-                integral_steps: 2000.0,
+                integral_steps: super::direct_shear::SERVO_INTEGRAL_STEPS,
                 integral_pa_s: 0.0,
             })
             .collect();

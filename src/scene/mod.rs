@@ -340,6 +340,13 @@ impl Scene {
             .unwrap_or(self.quality.particle_size_mm(self.joint.method).0)
     }
 
+    /// The platen servo's integral time (steps): the scene's, or its quality's.
+    pub fn servo_integral_steps(&self) -> f64 {
+        self.test
+            .servo_integral_steps
+            .unwrap_or(self.quality.servo_integral_steps())
+    }
+
     /// The scene as its run runs it: the defaults that depend on the particle size (the
     /// smooth joint's) written out, so a run folder's scene.toml, and with it the run id,
     /// says which values the run used, whatever a later build defaults to.
@@ -352,10 +359,10 @@ impl Scene {
         // Draft's shorter integral is written out, so its runs are told apart from the
         // draft runs before it, which ran with 2 000 steps and left the field out; 2 000
         // at standard and paper stays out, so their run ids are the ones they had.
-        let servo = (s.test.servo_integral_steps).unwrap_or(s.quality.servo_integral_steps());
+        let servo = s.servo_integral_steps();
         let legacy = crate::labs::direct_shear::SERVO_INTEGRAL_STEPS;
-        s.test.servo_integral_steps =
-            (servo != legacy || s.quality.servo_integral_steps() != legacy).then_some(servo);
+        let left_out = servo == legacy && s.quality.servo_integral_steps() == legacy;
+        s.test.servo_integral_steps = (!left_out).then_some(servo);
         s
     }
 
@@ -648,11 +655,8 @@ impl Scene {
         let density_scale = ck.num("test.density_scale", t.density_scale)?;
         let consolidation_tolerance =
             ck.num("test.consolidation_tolerance", t.consolidation_tolerance)?;
-        let servo_integral_steps = ck.num(
-            "test.servo_integral_steps",
-            t.servo_integral_steps
-                .unwrap_or(self.quality.servo_integral_steps()),
-        )?;
+        let servo_integral_steps =
+            ck.num("test.servo_integral_steps", self.servo_integral_steps())?;
         Ok(ShearSpec {
             specimen,
             box_gap_mm: gap,

@@ -57,11 +57,6 @@ pub struct ContactInputs<'a> {
     pub energy: bool,
 }
 
-#[inline(always)]
-fn kinematics(p: &ParticleSet, i: usize, j: usize, dt: f64) -> PairKinematics {
-    Motion::of(p).kinematics(i, j, dt)
-}
-
 /// The four arrays a pair's kinematics reads, cut to one length: a pair's two indices are
 /// checked once against it, and the compiler drops the eight checks of the loads that
 /// follow (a fifth of the contact loop's instructions, by callgrind).
@@ -135,17 +130,6 @@ impl<'a> Motion<'a> {
             dt,
         )
     }
-}
-
-#[inline(always)]
-fn apart(p: &ParticleSet, i: usize, j: usize) -> bool {
-    Motion::of(p).apart(i, j)
-}
-
-/// Whether the circles are apart by at least `gap`.
-#[inline(always)]
-fn apart_by(p: &ParticleSet, i: usize, j: usize, gap: f64) -> bool {
-    Motion::of(p).apart_by(i, j, gap)
 }
 
 /// Ball–ball contacts under the linear law, the hot loop. Smooth joints and contact
@@ -275,7 +259,8 @@ fn contact_loop<const ROLLING: bool>(
                     ci * chunk + k,
                     "rolling table out of contact order"
                 );
-                let Some(r) = rolling_contact(c, &mut e.alive, &mut e.state, props, inp) else {
+                let Some(r) = rolling_contact(c, &mut e.alive, &mut e.state, props, inp, &motion)
+                else {
                     continue;
                 };
                 strain += r.strain;
@@ -344,16 +329,18 @@ fn rolling_contact(
     state: &mut RollingState,
     props: &[PairProps],
     inp: &ContactInputs,
+    motion: &Motion,
 ) -> Option<RollingOut> {
     let p = inp.p;
     let (i, j) = (c.i as usize, c.j as usize);
-    if apart(p, i, j) {
+    motion.check(i, j);
+    if motion.apart(i, j) {
         *alive = false;
         c.law = Law::Open;
         c.fs = 0.0;
         return None;
     }
-    let kin = kinematics(p, i, j, inp.dt);
+    let kin = motion.kinematics(i, j, inp.dt);
     let pp = &props[c.class as usize];
     let (ri, rj) = (p.radius[i], p.radius[j]);
     let r = laws::rolling::force(
@@ -411,6 +398,7 @@ pub fn side_laws(
     inp: &ContactInputs,
 ) -> ChunkSums {
     let p = inp.p;
+    let motion = Motion::of(p);
     let mut sums = ChunkSums::default();
     for &c in new_rolling {
         let ct = &mut cs.contacts[c as usize];
@@ -428,7 +416,8 @@ pub fn side_laws(
     let sorted = (cs.rolling_sorted as usize).min(cs.rolling.len());
     for e in cs.rolling[sorted..].iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
-        let Some(r) = rolling_contact(ct, &mut e.alive, &mut e.state, &cs.pair_props, inp) else {
+        let Some(r) = rolling_contact(ct, &mut e.alive, &mut e.state, &cs.pair_props, inp, &motion)
+        else {
             continue;
         };
         sums.strain += r.strain;
@@ -439,7 +428,8 @@ pub fn side_laws(
     for &c in new_joints {
         let ct = &mut cs.contacts[c as usize];
         let (i, j) = (ct.i as usize, ct.j as usize);
-        let kin = kinematics(p, i, j, inp.dt);
+        motion.check(i, j);
+        let kin = motion.kinematics(i, j, inp.dt);
         if let Some(state) = claims(inp.rules, p, i, j, &kin) {
             cs.smooth_joints.push(SideEntry {
                 key: ct.key(),
@@ -455,12 +445,13 @@ pub fn side_laws(
     for e in cs.smooth_joints.iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
         let (i, j) = (ct.i as usize, ct.j as usize);
+        motion.check(i, j);
         let hold = if e.state.geometric {
             laws::smooth_joint::HOLD_GAP * p.radius[i].min(p.radius[j])
         } else {
             0.0
         };
-        if apart_by(p, i, j, hold) {
+        if motion.apart_by(i, j, hold) {
             if inp.energy {
                 // Shaped faces part at the hold gap still interpenetrating (U_n > 0): the
                 // springs' energy leaves with the contact: their energy where the disks are
@@ -470,7 +461,7 @@ pub fn side_laws(
                 // O(dt)); the slip of the step that brought them here is friction as ever.
                 let props = &inp.joints[e.state.joint as usize];
                 let (ri, rj) = (p.radius[i], p.radius[j]);
-                let kin = kinematics(p, i, j, inp.dt);
+                let kin = motion.kinematics(i, j, inp.dt);
                 let mut now = e.state;
                 let r = laws::smooth_joint::force(props, ri, rj, &kin, &mut now);
                 let power = r.f[0] * (p.vel[j][0] - p.vel[i][0])
@@ -488,7 +479,7 @@ pub fn side_laws(
         }
         let props = &inp.joints[e.state.joint as usize];
         let kin = if props.spin {
-            kinematics(p, i, j, inp.dt)
+            motion.kinematics(i, j, inp.dt)
         } else {
             PairKinematics::new(
                 p.pos[i],
@@ -537,7 +528,8 @@ pub fn side_laws(
     for e in cs.contact_bonds.iter_mut().filter(|e| e.alive) {
         let ct = &mut cs.contacts[e.contact as usize];
         let (i, j) = (ct.i as usize, ct.j as usize);
-        let kin = kinematics(p, i, j, inp.dt);
+        motion.check(i, j);
+        let kin = motion.kinematics(i, j, inp.dt);
         let pp = cs.pair_props[ct.class as usize];
         let r = laws::contact_bond::force(pp.kn, pp.ks, &kin, &mut e.state);
         if r.event != Breakage::None {
