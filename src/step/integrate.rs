@@ -67,21 +67,43 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
     f - alpha * f.abs() * sign
 }
 
-/// Adds to particle `q`'s force and moment the terms of its pairs in `index`, in pair
-/// order (as `i`, then as `j`), whatever the chunking: the sum's order is fixed, so its
-/// bits are.
+/// Adds to the force and moment of particle `k` of a chunk the terms of its pairs in
+/// `index`, in pair order (as `i`, then as `j`), whatever the chunking: the sum's order is
+/// fixed, so its bits are.
 #[inline(always)]
-fn gather(index: &PairIndex, out: &[PairOut], q: usize, f: &mut [f64; 2], m: &mut f64) {
-    for o in &out[index.as_i(q)] {
+fn gather(index: &ChunkIndex, out: &[PairOut], k: usize, f: &mut [f64; 2], m: &mut f64) {
+    let own = index.i_start[k] as usize..index.i_start[k + 1] as usize;
+    for o in &out[own] {
         f[0] -= o.f[0];
         f[1] -= o.f[1];
         *m += o.mi;
     }
-    for &cj in index.as_j(q) {
+    let listed = index.j_start[k] as usize..index.j_start[k + 1] as usize;
+    for &cj in &index.j_items[listed] {
         let o = &out[cj as usize];
         f[0] += o.f[0];
         f[1] += o.f[1];
         *m += o.mj;
+    }
+}
+
+/// A `PairIndex` cut to one chunk's particles: its starts indexed by the particle's place
+/// in the chunk, one slot more than the chunk, so the loop's `k` and `k + 1` are in range
+/// by the loop's own bound and need no check each.
+struct ChunkIndex<'a> {
+    i_start: &'a [u32],
+    j_start: &'a [u32],
+    j_items: &'a [u32],
+}
+
+impl<'a> ChunkIndex<'a> {
+    #[inline(always)]
+    fn of(index: &'a PairIndex, base: usize, len: usize) -> Self {
+        ChunkIndex {
+            i_start: &index.i_start[base..base + len + 1],
+            j_start: &index.j_start[base..base + len + 1],
+            j_items: &index.j_items,
+        }
     }
 }
 
@@ -174,26 +196,45 @@ fn integrate_chunk(
         group,
     } = *fixed;
     let has_bonds = !inp.bond_out.is_empty();
+    // Every per-particle array cut to the chunk, as `forces::Motion` cuts a pair's: the
+    // loop's index is then in range of each by its own bound, and the loads below need no
+    // check each.
+    let len = xs.len();
+    let own = base..base + len;
+    let (vs, ws, fs, ms) = (&mut vs[..len], &mut ws[..len], &mut fs[..len], &mut ms[..len]);
+    let (ext_f, ext_m, pos_ref) = (
+        &inp.ext_f[own.clone()],
+        &inp.ext_m[own.clone()],
+        &inp.pos_ref[own.clone()],
+    );
+    let (inv_mass, inv_inertia, mass, group) = (
+        &inv_mass[own.clone()],
+        &inv_inertia[own.clone()],
+        &mass[own.clone()],
+        &group[own],
+    );
+    let contacts = ChunkIndex::of(inp.contacts, base, len);
+    let bonds = has_bonds.then(|| ChunkIndex::of(inp.bonds, base, len));
     let mut s = IntegrateSums::default();
-    for k in 0..xs.len() {
+    for k in 0..len {
         let q = base + k;
-        let mut f = inp.ext_f[q];
-        let mut m = inp.ext_m[q];
-        gather(inp.contacts, inp.contact_out, q, &mut f, &mut m);
-        if has_bonds {
-            gather(inp.bonds, inp.bond_out, q, &mut f, &mut m);
+        let mut f = ext_f[k];
+        let mut m = ext_m[k];
+        gather(&contacts, inp.contact_out, k, &mut f, &mut m);
+        if let Some(bonds) = &bonds {
+            gather(bonds, inp.bond_out, k, &mut f, &mut m);
         }
         if let Some(g) = inp.gravity {
-            f[0] += mass[q] * g[0];
-            f[1] += mass[q] * g[1];
+            f[0] += mass[k] * g[0];
+            f[1] += mass[k] * g[1];
         }
         fs[k] = f;
         ms[k] = m;
-        let im = inv_mass[q];
+        let im = inv_mass[k];
         let v_old = vs[k];
         let frame = if inp.damping > 0.0 {
             inp.damping_frames
-                .get(group[q] as usize)
+                .get(group[k] as usize)
                 .copied()
                 .unwrap_or([0.0; 2])
         } else {
@@ -215,7 +256,7 @@ fn integrate_chunk(
         let x = &mut xs[k];
         x[0] += v_new[0] * inp.dt;
         x[1] += v_new[1] * inp.dt;
-        let r = inp.pos_ref[q];
+        let r = pos_ref[k];
         let d2 = (x[0] - r[0]).powi(2) + (x[1] - r[1]).powi(2);
         s.max_disp2 = s.max_disp2.max(d2);
         if !(x[0].is_finite() && x[1].is_finite() && v_new[0].is_finite() && v_new[1].is_finite())
@@ -231,7 +272,7 @@ fn integrate_chunk(
             } else {
                 m
             };
-            w_new = w_old + md * inv_inertia[q] * inp.dt;
+            w_new = w_old + md * inv_inertia[k] * inp.dt;
             ws[k] = w_new;
             if !w_new.is_finite() && s.non_finite.is_none() {
                 s.non_finite = Some(q);
@@ -247,10 +288,10 @@ fn integrate_chunk(
             s.damping_work += (d[0] * (vm[0] - frame[0]) + d[1] * (vm[1] - frame[1])) * inp.dt;
             s.frame_work += (d[0] * frame[0] + d[1] * frame[1]) * inp.dt;
             if let Some(g) = inp.gravity {
-                s.gravity_work += mass[q] * (g[0] * vm[0] + g[1] * vm[1]) * inp.dt;
+                s.gravity_work += mass[k] * (g[0] * vm[0] + g[1] * vm[1]) * inp.dt;
             }
-            if inp.rotation && inv_inertia[q] > 0.0 {
-                s.kinetic += 0.5 / inv_inertia[q] * w_old * w_new;
+            if inp.rotation && inv_inertia[k] > 0.0 {
+                s.kinetic += 0.5 / inv_inertia[k] * w_old * w_new;
                 s.damping_work += (md - m) * 0.5 * (w_old + w_new) * inp.dt;
             }
         }
