@@ -1,6 +1,6 @@
 //! The speed–accuracy frontier (docs/frontier.md): each setting's error against the
-//! reference, one marker per setting, over the wall time one test costs, with the
-//! reference's own seed scatter as a band the error cannot be read below.
+//! reference, one marker per setting, over the time one test costs, with the reference's
+//! own seed scatter as a band the error cannot be read below.
 
 use shearbox_render::{Color, Dash, MarkerShape, Plot, Series, series_color};
 
@@ -14,10 +14,11 @@ pub struct FrontierPoint {
     pub error: f64,
 }
 
-/// `y_label` names the error and its unit; `scatter` is the reference's seed scatter in
-/// the same unit, drawn as a dashed line.
+/// `x_label` says how the minutes were counted; `y_label` names the error and its unit;
+/// `scatter` is the reference's seed scatter in the same unit, drawn as a dashed line.
 pub fn error_against_time(
     title: &str,
+    x_label: &str,
     y_label: &str,
     points: &[FrontierPoint],
     scatter: Option<f64>,
@@ -37,7 +38,7 @@ pub fn error_against_time(
         MarkerShape::TriangleUp,
         MarkerShape::Diamond,
     ];
-    let mut plot = Plot::new("Wall time per test, genesis included (min)", y_label).title(title);
+    let mut plot = Plot::new(x_label, y_label).title(title);
     for (k, p) in pts.iter().enumerate() {
         plot = plot.with_series(
             Series::markers(p.name.clone(), vec![[p.minutes, p.error]], shapes[k % 4])

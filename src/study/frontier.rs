@@ -7,6 +7,13 @@
 //! (mm) and the peak dilation angle (degrees). A variant's row keeps the worst case of
 //! each, signed. A test costs its own wall time plus its specimen's genesis, as a user
 //! running that one test pays both.
+//!
+//! Wall times come from whatever machine and load each run met: the same reference run
+//! took 2 h 7 min in one session and 36 min in the next. So a test's cost is also counted
+//! as work, its particle-steps, with the genesis turned into particle-steps at the rate
+//! the run itself stepped at (it shared the run's machine and load); the speed-up is the
+//! ratio of works, which no machine changes, and the minutes a report shows are that
+//! work at one rate, the fastest the reference ran at (`fastest_rate`).
 
 use serde::Serialize;
 
@@ -23,6 +30,10 @@ pub struct Numbers {
     pub seconds: f64,
     pub genesis_seconds: f64,
     pub particles: f64,
+    /// Particle-steps of the test, the genesis's included (`work`).
+    pub work: f64,
+    /// Particle-steps per wall second of the test's own stepping (None without a time).
+    pub rate: Option<f64>,
 }
 
 impl Numbers {
@@ -37,8 +48,35 @@ impl Numbers {
             seconds: s.wall_seconds,
             genesis_seconds: s.genesis_seconds,
             particles: s.particles as f64,
+            work: work(s.particles, s.steps, s.wall_seconds, s.genesis_seconds),
+            rate: rate(s.particles, s.steps, s.wall_seconds),
         }
     }
+}
+
+/// Particle-steps per wall second of a run's stepping.
+fn rate(particles: usize, steps: u64, wall_seconds: f64) -> Option<f64> {
+    let ps = particles as f64 * steps as f64;
+    (wall_seconds > 0.0 && ps > 0.0).then(|| ps / wall_seconds)
+}
+
+/// A test's work in particle-steps: its own, and its genesis's wall time at the rate the
+/// test stepped at. The genesis steps a specimen of the same disks on the same machine,
+/// so its seconds convert at that rate; a run without a time counts its steps alone.
+pub fn work(particles: usize, steps: u64, wall_seconds: f64, genesis_seconds: f64) -> f64 {
+    let ps = particles as f64 * steps as f64;
+    match rate(particles, steps, wall_seconds) {
+        Some(r) => ps + genesis_seconds.max(0.0) * r,
+        None => ps,
+    }
+}
+
+/// The fastest of the runs' stepping rates (particle-steps per wall second): the one rate
+/// at which a report turns every test's work into minutes. The report takes it over the
+/// reference's runs, which are all one size and setting, so the fastest is the one that
+/// met the least other load: the nearest to the machine alone.
+pub fn fastest_rate<'a>(runs: impl Iterator<Item = &'a RunResult>) -> Option<f64> {
+    runs.filter_map(|r| Numbers::of(r).rate).reduce(f64::max)
 }
 
 /// Mean and sample standard deviation (None below two values).
@@ -85,7 +123,10 @@ pub struct CaseRow {
     pub reference_cracks_scatter: Option<f64>,
     pub cracks_error: Option<f64>,
     pub particles: f64,
-    /// Mean over the case's seeds of the test's wall time plus its genesis (s).
+    /// Mean over the case's seeds of the test's work, its genesis's included (`work`).
+    pub particle_steps_per_test: f64,
+    pub reference_particle_steps_per_test: f64,
+    /// Mean over the case's seeds of the test's wall time plus its genesis (s), as run.
     pub seconds_per_test: f64,
     /// The genesis's share of it (s).
     pub genesis_seconds: f64,
@@ -102,11 +143,18 @@ pub struct VariantRow {
     pub cases: usize,
     pub runs: usize,
     pub particles: f64,
+    /// Mean work of a test over the cases, its genesis's included (`work`).
+    pub particle_steps_per_test: f64,
+    pub reference_particle_steps_per_test: f64,
+    /// That work at the report's one rate (`fastest_rate`), in seconds: the time axis.
+    pub seconds_at_rate: Option<f64>,
+    pub reference_seconds_at_rate: Option<f64>,
+    /// Wall seconds per test as run (genesis included), on whatever machine each ran.
     pub seconds_per_test: f64,
     pub genesis_seconds: f64,
     /// The reference's over the same cases.
     pub reference_seconds_per_test: f64,
-    /// Reference's seconds per test over this variant's seconds per test.
+    /// The reference's work per test over this variant's.
     pub speedup: Option<f64>,
     pub peak_error: Option<f64>,
     pub reference_peak_scatter: Option<f64>,
@@ -160,6 +208,7 @@ pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Ve
         let ((dil, _), (rdil, rdil_sd)) = both(|n| n.peak_dilation_deg);
         let ((res, _), (rres, rres_sd)) = both(|n| n.residual_mpa);
         let ((cr, _), (rcr, rcr_sd)) = both(|n| n.cracks);
+        let ((work, _), (rwork, _)) = both(|n| n.work);
         let cost = |n: &Numbers| n.seconds + n.genesis_seconds;
         let ((secs, _), (rsecs, _)) = (
             mean_sd(&mine.iter().map(cost).collect::<Vec<_>>()),
@@ -193,6 +242,8 @@ pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Ve
             reference_cracks_scatter: pct(rcr_sd, rcr),
             cracks_error: relative(cr, rcr),
             particles: stat(&mine, |n| n.particles).0,
+            particle_steps_per_test: work,
+            reference_particle_steps_per_test: rwork,
             seconds_per_test: secs,
             genesis_seconds: stat(&mine, |n| n.genesis_seconds).0,
             reference_seconds_per_test: rsecs,
@@ -216,8 +267,15 @@ fn largest(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
     values.flatten().filter(|v| v.is_finite()).reduce(f64::max)
 }
 
-/// A variant's row from its cases (`runs`: its finished runs).
-pub fn variant_row(name: &str, description: &str, runs: usize, cases: &[CaseRow]) -> VariantRow {
+/// A variant's row from its cases (`runs`: its finished runs; `rate`: the report's one
+/// rate, `fastest_rate`, which turns work into time).
+pub fn variant_row(
+    name: &str,
+    description: &str,
+    runs: usize,
+    cases: &[CaseRow],
+    rate: Option<f64>,
+) -> VariantRow {
     let n = cases.len() as f64;
     let mean = |f: fn(&CaseRow) -> f64| {
         if cases.is_empty() {
@@ -228,16 +286,23 @@ pub fn variant_row(name: &str, description: &str, runs: usize, cases: &[CaseRow]
     };
     let seconds = mean(|c| c.seconds_per_test);
     let reference = mean(|c| c.reference_seconds_per_test);
+    let work = mean(|c| c.particle_steps_per_test);
+    let reference_work = mean(|c| c.reference_particle_steps_per_test);
+    let at_rate = |w: f64| rate.filter(|_| !cases.is_empty()).map(|r| w / r);
     VariantRow {
         variant: name.to_string(),
         description: description.to_string(),
         cases: cases.len(),
         runs,
         particles: mean(|c| c.particles),
+        particle_steps_per_test: work,
+        reference_particle_steps_per_test: reference_work,
+        seconds_at_rate: at_rate(work),
+        reference_seconds_at_rate: at_rate(reference_work),
         seconds_per_test: seconds,
         genesis_seconds: mean(|c| c.genesis_seconds),
         reference_seconds_per_test: reference,
-        speedup: (seconds > 0.0 && !cases.is_empty()).then(|| reference / seconds),
+        speedup: (work > 0.0 && !cases.is_empty()).then(|| reference_work / work),
         peak_error: worst(cases.iter().map(|c| c.peak_error)),
         reference_peak_scatter: largest(cases.iter().map(|c| c.reference_peak_scatter)),
         disp_at_peak_error_mm: worst(cases.iter().map(|c| Some(c.disp_at_peak_error_mm))),
@@ -267,5 +332,15 @@ mod tests {
             Some(0.1)
         );
         assert_eq!(relative(1.0, 0.0), None);
+    }
+
+    #[test]
+    fn a_genesis_counts_as_work_at_its_run_s_own_rate() {
+        // 1 000 disks, 10 000 steps in 100 s: 10⁵ particle-steps/s, so a 20 s genesis is
+        // 2·10⁶ more; the same run on a machine twice as fast has the same work.
+        assert_eq!(work(1000, 10_000, 100.0, 20.0), 1.2e7);
+        assert_eq!(work(1000, 10_000, 50.0, 10.0), 1.2e7);
+        assert_eq!(work(1000, 10_000, 0.0, 20.0), 1e7);
+        assert_eq!(rate(1000, 10_000, 0.0), None);
     }
 }

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::analysis::{RunRow, run_row};
-use super::frontier::{CaseRow, VariantRow, cases, variant_row};
+use super::frontier::{CaseRow, VariantRow, cases, fastest_rate, variant_row};
 use super::plan::Plan;
 use super::report::{REPORT, StudyReport};
 use super::results::{self, RunResult};
@@ -67,12 +67,16 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
     let rows: Vec<RunRow> = results.iter().map(|r| run_row(r, c)).collect();
     let (reference_name, reference) = reference_runs(plan, &results)?;
     let reference: Vec<&RunResult> = reference.iter().collect();
+    // One rate for every test's minutes, so a reference run made in a session three times
+    // slower than the variants' does not make them look faster: the fastest the reference
+    // ran at, or without reference runs the fastest of this study's.
+    let rate = fastest_rate(reference.iter().copied()).or_else(|| fastest_rate(results.iter()));
     let mut all_cases: Vec<CaseRow> = Vec::new();
     let mut variants: Vec<VariantRow> = Vec::new();
     for v in &plan.spec.variants {
         let mine: Vec<&RunResult> = results.iter().filter(|r| r.run.variant == v.name).collect();
         let c = cases(&v.name, &mine, &reference);
-        variants.push(variant_row(&v.name, &v.description, mine.len(), &c));
+        variants.push(variant_row(&v.name, &v.description, mine.len(), &c, rate));
         all_cases.extend(c);
     }
     let mut files = vec![out.join(REPORT)];
@@ -96,9 +100,10 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
     let table = variants_markdown(&variants);
     output::atomic_write(&out.join("frontier.md"), table.as_bytes())?;
     files.push(out.join("frontier.md"));
-    let (figs, figures_error) = figures(plan, out, &variants, &mut files);
+    let (figs, figures_error) = figures(plan, out, &variants, rate, &mut files);
     let text = markdown(
         plan,
+        rate,
         &reference_name,
         reference.len(),
         &rows,
@@ -134,19 +139,31 @@ fn minutes(s: f64) -> String {
     format!("{:.1}", s / 60.0)
 }
 
+fn giga(particle_steps: f64) -> String {
+    format!("{:.1}", particle_steps / 1e9)
+}
+
+/// The report's one rate, in words, for the axis and the text.
+fn rate_words(rate: Option<f64>) -> String {
+    rate.map_or("no run with a time".into(), |r| {
+        format!("{:.1} M particle-steps/s", r / 1e6)
+    })
+}
+
 pub fn variants_markdown(rows: &[VariantRow]) -> String {
     let mut m = String::from(
-        "| variant | cases | runs | particles | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | residual err % | cracks err % |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| variant | cases | runs | particles | G particle-steps/test | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | residual err % | cracks err % |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let _ = writeln!(
             m,
-            "| {} | {} | {} | {:.0} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} |",
+            "| {} | {} | {} | {:.0} | {} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} |",
             r.variant,
             r.cases,
             r.runs,
             r.particles,
-            minutes(r.seconds_per_test),
+            giga(r.particle_steps_per_test),
+            r.seconds_at_rate.map_or("—".into(), minutes),
             r.speedup.map_or("—".into(), |s| format!("{s:.2}×")),
             pct(r.peak_error, 1),
             r.reference_peak_scatter
@@ -164,12 +181,12 @@ pub fn variants_markdown(rows: &[VariantRow]) -> String {
 
 fn cases_markdown(rows: &[CaseRow]) -> String {
     let mut m = String::from(
-        "| variant | profile | method | σn MPa | seeds (ref) | τp MPa (ref) | err % | u at peak mm (ref) | dilation ° (ref) | residual MPa (ref) | cracks (ref) | min/test (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| variant | profile | method | σn MPa | seeds (ref) | τp MPa (ref) | err % | u at peak mm (ref) | dilation ° (ref) | residual MPa (ref) | cracks (ref) | G particle-steps/test (ref) | wall min/test as run (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for c in rows {
         let _ = writeln!(
             m,
-            "| {} | {} | {} | {} | {} ({}) | {:.3} ({:.3}) | {} | {:.3} ({:.3}) | {:.2} ({:.2}) | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) |",
+            "| {} | {} | {} | {} | {} ({}) | {:.3} ({:.3}) | {} | {:.3} ({:.3}) | {:.2} ({:.2}) | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) | {} ({}) |",
             c.variant,
             c.profile,
             c.method,
@@ -187,6 +204,8 @@ fn cases_markdown(rows: &[CaseRow]) -> String {
             c.reference_residual_shear_stress_mpa,
             c.cracks,
             c.reference_cracks,
+            giga(c.particle_steps_per_test),
+            giga(c.reference_particle_steps_per_test),
             minutes(c.seconds_per_test),
             minutes(c.reference_seconds_per_test),
         );
@@ -202,6 +221,7 @@ fn figures(
     plan: &Plan,
     out: &Path,
     variants: &[VariantRow],
+    rate: Option<f64>,
     files: &mut Vec<PathBuf>,
 ) -> (Figures, Option<String>) {
     use crate::figures::{FigureOptions, FrontierPoint, error_against_time, write_plot_png_svg};
@@ -233,10 +253,10 @@ fn figures(
         let mut points: Vec<FrontierPoint> = variants
             .iter()
             .filter_map(|v| {
-                error(v).map(|e| FrontierPoint {
+                Some(FrontierPoint {
                     name: v.variant.clone(),
-                    minutes: v.seconds_per_test / 60.0,
-                    error: e.abs(),
+                    minutes: v.seconds_at_rate? / 60.0,
+                    error: error(v)?.abs(),
                 })
             })
             .collect();
@@ -245,7 +265,7 @@ fn figures(
         if !compared.is_empty() {
             let s = compared
                 .iter()
-                .map(|v| v.reference_seconds_per_test)
+                .filter_map(|v| v.reference_seconds_at_rate)
                 .sum::<f64>();
             points.insert(
                 0,
@@ -257,7 +277,11 @@ fn figures(
             );
         }
         let sd = variants.iter().filter_map(scatter).reduce(f64::max);
-        let written = error_against_time(title, label, &points, sd)
+        let x_label = format!(
+            "Minutes per test, genesis included, at {}",
+            rate_words(rate)
+        );
+        let written = error_against_time(title, &x_label, label, &points, sd)
             .and_then(|plot| write_plot_png_svg(&dir, name, &plot, &opts));
         match written {
             Ok(paths) => {
@@ -278,6 +302,7 @@ fn figures(
     plan: &Plan,
     _: &Path,
     _: &[VariantRow],
+    _: Option<f64>,
     _: &mut Vec<PathBuf>,
 ) -> (Figures, Option<String>) {
     let why = plan
@@ -290,6 +315,7 @@ fn figures(
 #[allow(clippy::too_many_arguments)]
 fn markdown(
     plan: &Plan,
+    rate: Option<f64>,
     reference_name: &str,
     reference_runs: usize,
     rows: &[RunRow],
@@ -350,7 +376,8 @@ fn markdown(
     let _ = writeln!(m, "\n## Variants\n");
     let _ = writeln!(
         m,
-        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper); a case compares seed means. The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. Speed-up is the reference's wall time per test over the variant's; wall times are of a shared machine and vary by about 15% (README, \"Speed\").\n"
+        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper); a case compares seed means. The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. A test's cost is its work: its particle-steps, with its genesis's wall time turned into particle-steps at the rate the run itself stepped at. Speed-up is the reference's work per test over the variant's, which no machine or load changes; the minutes are that work at one rate, {}, the fastest any reference run stepped at (the nearest to the machine alone; the runs met different machines and loads: their wall times as run are in the cases' table and `frontier.csv`).\n",
+        rate_words(rate)
     );
     m.push_str(table);
     let _ = writeln!(m, "\n## Figures\n");
@@ -360,7 +387,8 @@ fn markdown(
     for (caption, path) in figs {
         let _ = writeln!(
             m,
-            "![{caption}]({path})\n\n*{caption}: worst-case error against wall time per test; dashed, the reference's seed scatter.*\n"
+            "![{caption}]({path})\n\n*{caption}: worst-case error against the minutes a test costs at {}; dashed, the reference's seed scatter.*\n",
+            rate_words(rate)
         );
     }
     let _ = writeln!(m, "## Cases\n");

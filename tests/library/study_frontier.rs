@@ -102,6 +102,20 @@ reference_study = "{}"
     // A test's cost includes its specimen's genesis, timed where it was built.
     assert!(f.genesis_seconds > 0.0 && r.genesis_seconds > 0.0);
     assert!(fast.seconds_per_test > fast.genesis_seconds && fast.genesis_seconds > 0.0);
+    // The speed-up is of work, the particle-steps with the genesis's seconds at the run's
+    // own rate, which a slower machine or a busier session does not change: the two
+    // summaries' works, exactly (the same arithmetic). A 20× faster shear needs fewer.
+    let work = |s: &shearbox::labs::direct_shear::ShearSummary| {
+        shearbox::study::frontier::work(s.particles, s.steps, s.wall_seconds, s.genesis_seconds)
+    };
+    assert_eq!(fast.speedup, Some(work(&r) / work(&f)), "{fast:?}");
+    assert!(fast.speedup.unwrap() > 1.0 && f.steps < r.steps, "{fast:?}");
+    // Its minutes are that work at the report's one rate, the fastest the reference ran at.
+    // With one reference run, that is its own rate (to rounding: a product and a quotient).
+    let rate = fast.particle_steps_per_test / fast.seconds_at_rate.unwrap();
+    let own = r.particles as f64 * r.steps as f64 / r.wall_seconds;
+    assert!((rate - own).abs() < 1e-12 * own, "{rate} against {own}");
+    assert!((fast.reference_seconds_at_rate.unwrap() * rate - work(&r)).abs() < 1e-12 * work(&r));
     // One seed: no scatter to show.
     assert_eq!(fast.reference_peak_scatter, None);
     for name in [
