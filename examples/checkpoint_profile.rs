@@ -11,10 +11,14 @@ fn stepped(sim: &mut shearbox::Simulation, steps: u64) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let dir = args.first().expect("usage: checkpoint_profile RUN_FOLDER STEPS [THREADS]");
+    let dir = args
+        .first()
+        .expect("usage: checkpoint_profile RUN_FOLDER STEPS [THREADS]");
     let steps: u64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(200);
     let threads: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
-    let (mut test, _) = shearbox::run_folder::read_checkpoint_file(&Path::new(dir).join("checkpoint.json"), None).unwrap();
+    let (mut test, _) =
+        shearbox::run_folder::read_checkpoint_file(&Path::new(dir).join("checkpoint.json"), None)
+            .unwrap();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -379,12 +379,16 @@ fn write(plan: &Plan, out: &std::path::Path) -> Result<()> {
         for v in &r.frontier {
             let pct = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:+.1}%", 100.0 * x));
             outln!(
-                "  {}: {} cases, {:.1} min a test{}, peak {}, dilation {}",
+                "  {}: {} cases, {} a test{}, peak {}, dilation {}",
                 v.variant,
                 v.cases,
-                v.seconds_per_test / 60.0,
+                v.seconds_at_rate.map_or("—".into(), |s| format!(
+                    "{:.1} G particle-steps, {:.1} min",
+                    v.particle_steps_per_test / 1e9,
+                    s / 60.0
+                )),
                 v.speedup.map_or(String::new(), |s| format!(
-                    " ({s:.2}× the reference's speed)"
+                    " ({s:.2}× less work than the reference's)"
                 )),
                 pct(v.peak_error),
                 v.peak_dilation_error_deg
