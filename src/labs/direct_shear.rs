@@ -399,6 +399,10 @@ pub struct ShearSummary {
     /// blocks; a stored specimen mounted again keeps its builder's time.
     #[serde(default)]
     pub genesis_seconds: f64,
+    /// The genesis's work, its blocks' particles × steps summed: what its seconds cost in
+    /// a number no machine changes (none in summaries written before it was kept).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub genesis_particle_steps: Option<f64>,
     pub method: String,
     pub profile: String,
     pub finished: bool,
@@ -817,6 +821,12 @@ impl DirectShear {
             (s.consolidation_steps, s.consolidation_settled) = (c.steps, c.settled);
         }
         s.genesis_seconds = self.genesis_seconds;
+        s.genesis_particle_steps = (!self.genesis.is_empty()).then(|| {
+            self.genesis
+                .iter()
+                .map(|g| g.particles as f64 * g.steps as f64)
+                .sum()
+        });
         s
     }
 

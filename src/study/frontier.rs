@@ -11,7 +11,8 @@
 //! Wall times come from whatever machine and load each run met: the same reference run
 //! took 2 h 7 min in one session and 36 min in the next. So a test's cost is also counted
 //! as work, its particle-steps, with the genesis turned into particle-steps at the rate
-//! the run itself stepped at (it shared the run's machine and load); the speed-up is the
+//! the run itself stepped at where its summary does not count the genesis's
+//! particle-steps itself (`genesis_particle_steps`); the speed-up is the
 //! ratio of works, which no machine changes, and the minutes a report shows are that
 //! work at one rate, the fastest the reference ran at (`fastest_rate`).
 
@@ -48,7 +49,10 @@ impl Numbers {
             seconds: s.wall_seconds,
             genesis_seconds: s.genesis_seconds,
             particles: s.particles as f64,
-            work: work(s.particles, s.steps, s.wall_seconds, s.genesis_seconds),
+            work: match s.genesis_particle_steps {
+                Some(g) => s.particles as f64 * s.steps as f64 + g,
+                None => work(s.particles, s.steps, s.wall_seconds, s.genesis_seconds),
+            },
             rate: rate(s.particles, s.steps, s.wall_seconds),
         }
     }
@@ -60,9 +64,11 @@ fn rate(particles: usize, steps: u64, wall_seconds: f64) -> Option<f64> {
     (wall_seconds > 0.0 && ps > 0.0).then(|| ps / wall_seconds)
 }
 
-/// A test's work in particle-steps: its own, and its genesis's wall time at the rate the
-/// test stepped at. The genesis steps a specimen of the same disks on the same machine,
-/// so its seconds convert at that rate; a run without a time counts its steps alone.
+/// A test's work in particle-steps for a summary that does not count its genesis's
+/// (`genesis_particle_steps`, kept since session 29): its own, and its genesis's wall time
+/// at the rate the test stepped at. The genesis steps a specimen of the same disks on the
+/// same machine, so its seconds convert at that rate, as far as the two met the same
+/// load; a run without a time counts its steps alone.
 pub fn work(particles: usize, steps: u64, wall_seconds: f64, genesis_seconds: f64) -> f64 {
     let ps = particles as f64 * steps as f64;
     match rate(particles, steps, wall_seconds) {

@@ -102,11 +102,11 @@ reference_study = "{}"
     // A test's cost includes its specimen's genesis, timed where it was built.
     assert!(f.genesis_seconds > 0.0 && r.genesis_seconds > 0.0);
     assert!(fast.seconds_per_test > fast.genesis_seconds && fast.genesis_seconds > 0.0);
-    // The speed-up is of work, the particle-steps with the genesis's seconds at the run's
-    // own rate, which a slower machine or a busier session does not change: the two
-    // summaries' works, exactly (the same arithmetic). A 20× faster shear needs fewer.
+    // The speed-up is of work, the particle-steps of the test and of its genesis, which a
+    // slower machine or a busier session does not change: the two summaries' works,
+    // exactly. Both mounted the same genesis, so a 20× faster shear needs less.
     let work = |s: &shearbox::labs::direct_shear::ShearSummary| {
-        shearbox::study::frontier::work(s.particles, s.steps, s.wall_seconds, s.genesis_seconds)
+        s.particles as f64 * s.steps as f64 + s.genesis_particle_steps.expect("genesis work")
     };
     assert_eq!(fast.speedup, Some(work(&r) / work(&f)), "{fast:?}");
     assert!(fast.speedup.unwrap() > 1.0 && f.steps < r.steps, "{fast:?}");
