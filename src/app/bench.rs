@@ -41,12 +41,7 @@ fn cost() -> Result<()> {
     let mut test = DirectShear::prepare(spec)?;
     let genesis_s = t0.elapsed().as_secs_f64();
     let genesis_steps = test.sim.steps as f64;
-    // Two-block genesis steps each block on its own: the work is Σ steps × its particles.
-    let genesis_work: f64 = test
-        .genesis
-        .iter()
-        .map(|g| g.steps as f64 * g.particles as f64)
-        .sum();
+    let genesis_work = shearbox::genesis::particle_steps(&test.genesis);
     let t1 = Instant::now();
     while test.advance(500)? == Phase::Consolidating {}
     let consolidation_s = t1.elapsed().as_secs_f64();

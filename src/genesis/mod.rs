@@ -121,6 +121,15 @@ pub struct GenesisReport {
     pub phases: Vec<String>,
 }
 
+/// A genesis's work, each block's particles × its steps summed: a two-block genesis steps
+/// each block on its own. The same on any machine, where its seconds are not.
+pub fn particle_steps(blocks: &[GenesisReport]) -> f64 {
+    blocks
+        .iter()
+        .map(|g| g.steps as f64 * g.particles as f64)
+        .sum()
+}
+
 #[derive(Debug, Error)]
 pub enum GenesisError {
     #[error("genesis: {field} = {value} is invalid: {why}")]

@@ -821,12 +821,8 @@ impl DirectShear {
             (s.consolidation_steps, s.consolidation_settled) = (c.steps, c.settled);
         }
         s.genesis_seconds = self.genesis_seconds;
-        s.genesis_particle_steps = (!self.genesis.is_empty()).then(|| {
-            self.genesis
-                .iter()
-                .map(|g| g.particles as f64 * g.steps as f64)
-                .sum()
-        });
+        s.genesis_particle_steps =
+            (!self.genesis.is_empty()).then(|| crate::genesis::particle_steps(&self.genesis));
         s
     }
 

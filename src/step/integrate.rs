@@ -5,7 +5,7 @@
 use rayon::prelude::*;
 
 use super::forces::PairOut;
-use super::pair_index::PairIndex;
+use super::pair_index::{ChunkIndex, PairIndex};
 use crate::state::ParticleSet;
 
 pub struct IntegrateInputs<'a> {
@@ -72,38 +72,16 @@ fn damped(f: f64, v: f64, alpha: f64) -> f64 {
 /// fixed, so its bits are.
 #[inline(always)]
 fn gather(index: &ChunkIndex, out: &[PairOut], k: usize, f: &mut [f64; 2], m: &mut f64) {
-    let own = index.i_start[k] as usize..index.i_start[k + 1] as usize;
-    for o in &out[own] {
+    for o in &out[index.as_i(k)] {
         f[0] -= o.f[0];
         f[1] -= o.f[1];
         *m += o.mi;
     }
-    let listed = index.j_start[k] as usize..index.j_start[k + 1] as usize;
-    for &cj in &index.j_items[listed] {
+    for &cj in index.as_j(k) {
         let o = &out[cj as usize];
         f[0] += o.f[0];
         f[1] += o.f[1];
         *m += o.mj;
-    }
-}
-
-/// A `PairIndex` cut to one chunk's particles: its starts indexed by the particle's place
-/// in the chunk, one slot more than the chunk, so the loop's `k` and `k + 1` are in range
-/// by the loop's own bound and need no check each.
-struct ChunkIndex<'a> {
-    i_start: &'a [u32],
-    j_start: &'a [u32],
-    j_items: &'a [u32],
-}
-
-impl<'a> ChunkIndex<'a> {
-    #[inline(always)]
-    fn of(index: &'a PairIndex, base: usize, len: usize) -> Self {
-        ChunkIndex {
-            i_start: &index.i_start[base..base + len + 1],
-            j_start: &index.j_start[base..base + len + 1],
-            j_items: &index.j_items,
-        }
     }
 }
 
@@ -213,8 +191,8 @@ fn integrate_chunk(
         &mass[own.clone()],
         &group[own],
     );
-    let contacts = ChunkIndex::of(inp.contacts, base, len);
-    let bonds = has_bonds.then(|| ChunkIndex::of(inp.bonds, base, len));
+    let contacts = inp.contacts.chunk(base, len);
+    let bonds = has_bonds.then(|| inp.bonds.chunk(base, len));
     let mut s = IntegrateSums::default();
     for k in 0..len {
         let q = base + k;

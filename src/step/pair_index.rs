@@ -38,14 +38,37 @@ impl PairIndex {
         }
     }
 
-    #[inline]
-    pub fn as_i(&self, p: usize) -> std::ops::Range<usize> {
-        self.i_start[p] as usize..self.i_start[p + 1] as usize
+    /// The index cut to the particles `base..base + len`, addressed by their place in it.
+    #[inline(always)]
+    pub fn chunk(&self, base: usize, len: usize) -> ChunkIndex<'_> {
+        ChunkIndex {
+            i_start: &self.i_start[base..base + len + 1],
+            j_start: &self.j_start[base..base + len + 1],
+            j_items: &self.j_items,
+        }
+    }
+}
+
+/// A `PairIndex` cut to one chunk of particles: its starts hold one slot more than the
+/// chunk, so a loop over the chunk's places `k` has `k` and `k + 1` in range by its own
+/// bound and its loads need no check each (the integration's gather, the hot loop).
+pub struct ChunkIndex<'a> {
+    i_start: &'a [u32],
+    j_start: &'a [u32],
+    j_items: &'a [u32],
+}
+
+impl ChunkIndex<'_> {
+    /// The pairs where the chunk's particle `k` is `i`: one contiguous range.
+    #[inline(always)]
+    pub fn as_i(&self, k: usize) -> std::ops::Range<usize> {
+        self.i_start[k] as usize..self.i_start[k + 1] as usize
     }
 
-    #[inline]
-    pub fn as_j(&self, p: usize) -> &[u32] {
-        &self.j_items[self.j_start[p] as usize..self.j_start[p + 1] as usize]
+    /// The pairs where the chunk's particle `k` is `j`, in increasing pair order.
+    #[inline(always)]
+    pub fn as_j(&self, k: usize) -> &[u32] {
+        &self.j_items[self.j_start[k] as usize..self.j_start[k + 1] as usize]
     }
 }
 
@@ -53,15 +76,26 @@ impl PairIndex {
 mod tests {
     use super::*;
 
+    const PAIRS: [(u32, u32); 4] = [(0, 1), (0, 2), (1, 2), (2, 3)];
+
     #[test]
     fn ranges_and_lists_cover_every_pair_once() {
-        let pairs = [(0u32, 1u32), (0, 2), (1, 2), (2, 3)];
-        let ix = PairIndex::build(4, pairs.iter().copied());
+        let ix = PairIndex::build(4, PAIRS.iter().copied());
+        let ix = ix.chunk(0, 4);
         assert_eq!(ix.as_i(0), 0..2);
         assert_eq!(ix.as_i(1), 2..3);
         assert_eq!(ix.as_i(3), 4..4);
         assert_eq!(ix.as_j(2), &[1, 2]);
         assert_eq!(ix.as_j(3), &[3]);
         assert!(ix.as_j(0).is_empty());
+    }
+
+    #[test]
+    fn a_chunk_addresses_its_particles_by_their_place_in_it() {
+        let ix = PairIndex::build(4, PAIRS.iter().copied());
+        let tail = ix.chunk(2, 2);
+        assert_eq!(tail.as_i(0), 3..4);
+        assert_eq!(tail.as_j(0), &[1, 2]);
+        assert_eq!(tail.as_j(1), &[3]);
     }
 }

@@ -10,11 +10,9 @@
 //!
 //! Wall times come from whatever machine and load each run met: the same reference run
 //! took 2 h 7 min in one session and 36 min in the next. So a test's cost is also counted
-//! as work, its particle-steps, with the genesis turned into particle-steps at the rate
-//! the run itself stepped at where its summary does not count the genesis's
-//! particle-steps itself (`genesis_particle_steps`); the speed-up is the
-//! ratio of works, which no machine changes, and the minutes a report shows are that
-//! work at one rate, the fastest the reference ran at (`fastest_rate`).
+//! as work, its particle-steps and its genesis's (`work`); the speed-up is the ratio of
+//! works, which no machine changes, and the minutes a report shows are that work at one
+//! rate, the fastest the reference ran at (`fastest_rate`).
 
 use serde::Serialize;
 
@@ -49,10 +47,13 @@ impl Numbers {
             seconds: s.wall_seconds,
             genesis_seconds: s.genesis_seconds,
             particles: s.particles as f64,
-            work: match s.genesis_particle_steps {
-                Some(g) => s.particles as f64 * s.steps as f64 + g,
-                None => work(s.particles, s.steps, s.wall_seconds, s.genesis_seconds),
-            },
+            work: work(
+                s.particles,
+                s.steps,
+                s.wall_seconds,
+                s.genesis_seconds,
+                s.genesis_particle_steps,
+            ),
             rate: rate(s.particles, s.steps, s.wall_seconds),
         }
     }
@@ -64,17 +65,22 @@ fn rate(particles: usize, steps: u64, wall_seconds: f64) -> Option<f64> {
     (wall_seconds > 0.0 && ps > 0.0).then(|| ps / wall_seconds)
 }
 
-/// A test's work in particle-steps for a summary that does not count its genesis's
-/// (`genesis_particle_steps`, kept since session 29): its own, and its genesis's wall time
-/// at the rate the test stepped at. The genesis steps a specimen of the same disks on the
-/// same machine, so its seconds convert at that rate, as far as the two met the same
-/// load; a run without a time counts its steps alone.
-pub fn work(particles: usize, steps: u64, wall_seconds: f64, genesis_seconds: f64) -> f64 {
+/// A test's work in particle-steps: its own and its genesis's, counted
+/// (`genesis_particle_steps`, kept since session 29) or, for an older summary, its
+/// genesis's wall time at the rate the test stepped at: the genesis ran on the same
+/// machine, as far as the two met the same load. A run without a time and without the
+/// count counts its own steps alone.
+pub fn work(
+    particles: usize,
+    steps: u64,
+    wall_seconds: f64,
+    genesis_seconds: f64,
+    genesis_particle_steps: Option<f64>,
+) -> f64 {
     let ps = particles as f64 * steps as f64;
-    match rate(particles, steps, wall_seconds) {
-        Some(r) => ps + genesis_seconds.max(0.0) * r,
-        None => ps,
-    }
+    let genesis = genesis_particle_steps
+        .or_else(|| rate(particles, steps, wall_seconds).map(|r| genesis_seconds.max(0.0) * r));
+    ps + genesis.unwrap_or(0.0)
 }
 
 /// The fastest of the runs' stepping rates (particle-steps per wall second): the one rate
@@ -344,9 +350,9 @@ mod tests {
     fn a_genesis_counts_as_work_at_its_run_s_own_rate() {
         // 1 000 disks, 10 000 steps in 100 s: 10⁵ particle-steps/s, so a 20 s genesis is
         // 2·10⁶ more; the same run on a machine twice as fast has the same work.
-        assert_eq!(work(1000, 10_000, 100.0, 20.0), 1.2e7);
-        assert_eq!(work(1000, 10_000, 50.0, 10.0), 1.2e7);
-        assert_eq!(work(1000, 10_000, 0.0, 20.0), 1e7);
+        assert_eq!(work(1000, 10_000, 100.0, 20.0, None), 1.2e7);
+        assert_eq!(work(1000, 10_000, 50.0, 10.0, None), 1.2e7);
+        assert_eq!(work(1000, 10_000, 0.0, 20.0, None), 1e7);
         assert_eq!(rate(1000, 10_000, 0.0), None);
     }
 }

@@ -376,7 +376,7 @@ fn markdown(
     let _ = writeln!(m, "\n## Variants\n");
     let _ = writeln!(
         m,
-        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper); a case compares seed means. The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. A test's cost is its work: its particle-steps, with its genesis's wall time turned into particle-steps at the rate the run itself stepped at. Speed-up is the reference's work per test over the variant's, which no machine or load changes; the minutes are that work at one rate, {}, the fastest any reference run stepped at (the nearest to the machine alone; the runs met different machines and loads: their wall times as run are in the cases' table and `frontier.csv`).\n",
+        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper); a case compares seed means. The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. A test's cost is its work: its particle-steps and its genesis's (for a summary older than that count, its genesis's wall time at the rate the run itself stepped at). Speed-up is the reference's work per test over the variant's, which no machine or load changes; the minutes are that work at one rate, {}, the fastest any reference run stepped at (the nearest to the machine alone; the runs met different machines and loads: their wall times as run are in the cases' table and `frontier.csv`).\n",
         rate_words(rate)
     );
     m.push_str(table);
