@@ -205,11 +205,12 @@ pub struct RunArgs {
     /// Particle size and loading rate together: draft, standard or paper (default: the
     /// scene's own, `standard` for the presets).
     ///
-    /// What each costs on a 2-core laptop for the 100 × 40 mm specimen (README, "Speed"):
-    /// draft, 0.8–1.2 mm disks at 0.5 m/s, about 4 200 disks, a 5 mm test in about a
-    /// minute; standard, the study's rock size 0.28–0.42 mm at 0.2 m/s, about 34 000
-    /// disks, 20–25 min; paper, the study's genesis size 0.14–0.21 mm at 0.1 m/s, about
-    /// 138 000 disks, hours. Their errors against converged references are measured by
+    /// What each costs for the 100 × 40 mm specimen and 5 mm of shear: draft, 0.8–1.2 mm
+    /// disks at 0.5 m/s, about 4 200 disks and 85 000 steps; standard, the study's rock
+    /// size 0.28–0.42 mm at 0.2 m/s, about 34 000 disks and 570 000 steps; paper, the
+    /// study's genesis size 0.14–0.21 mm at 0.1 m/s, about 137 000 disks and over two
+    /// million steps. `run --batch` prints its estimate in minutes on this machine before
+    /// any work (docs/cost.md). Their errors against converged references are measured by
     /// `shearbox study frontier` (docs/frontier.md; under way).
     #[arg(long)]
     pub quality: Option<String>,
