@@ -163,6 +163,28 @@ impl Shared {
     }
 }
 
+/// The order the pending runs start in. Seed by seed (stably, so the plan's order holds
+/// within a seed): a study that takes several sessions gives every case its first seed
+/// before it repeats one, so its report covers the whole sweep early and later seeds add
+/// the scatter; a profile's runs at one seed stay together and share their genesis.
+/// With several workers the first run of every specimen then goes first, so the workers
+/// build different specimens side by side and the other runs find theirs ready.
+pub fn run_order<'a>(
+    mut pending: Vec<&'a PlannedRun>,
+    seeds: &[u64],
+    workers: usize,
+) -> Vec<&'a PlannedRun> {
+    pending.sort_by_key(|r| seeds.iter().position(|&s| s == r.seed));
+    if workers <= 1 {
+        return pending;
+    }
+    let mut seen = std::collections::HashSet::new();
+    let (first, rest): (Vec<&PlannedRun>, Vec<&PlannedRun>) = pending
+        .into_iter()
+        .partition(|r| seen.insert(specimens::key(&r.spec.specimen)));
+    first.into_iter().chain(rest).collect()
+}
+
 /// Runs every unfinished run of the plan into `out/runs/<name>/`. Returns when all have
 /// finished, failed or stopped (the stop flag makes each worker checkpoint and return).
 pub fn run_plan(
@@ -197,23 +219,17 @@ pub fn run_plan(
     }
     let total = selected.len();
     let already = total - pending.len();
-    // The first run of every specimen goes first, so the workers build different
-    // specimens side by side and the other runs find theirs ready.
-    let mut seen = std::collections::HashSet::new();
-    let (first, rest): (Vec<&PlannedRun>, Vec<&PlannedRun>) = pending
-        .iter()
-        .partition(|r| seen.insert(specimens::key(&r.spec.specimen)));
-    let pending: Vec<&PlannedRun> = first.into_iter().chain(rest).collect();
-    let store = SpecimenStore::new(out);
-    for run in &pending {
-        store.expect(&run.spec.specimen);
-    }
     let cores = if opts.threads == 0 {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
         opts.threads
     };
     let (workers, threads_per_run) = share_threads(cores, opts.runs_at_once, pending.len());
+    let pending = run_order(pending, &plan.spec.seeds, workers);
+    let store = SpecimenStore::new(out);
+    for run in &pending {
+        store.expect(&run.spec.specimen);
+    }
     on_event(&StudyEvent::Planned {
         total,
         finished: already,

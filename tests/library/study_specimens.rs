@@ -113,3 +113,61 @@ fn a_stored_specimen_loads_back_exactly_and_a_damaged_file_is_rebuilt() {
     assert_eq!(reread.counts(), (0, 1));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn pending_runs_start_seed_by_seed_and_a_specimens_runs_stay_together() {
+    // The reference study's shape: two profiles, two stresses, three seeds. No run is
+    // made; the order is the plan's, rearranged.
+    let text = r#"
+name = "order"
+quality = "draft"
+profiles = ["jrc10-12", "sawtooth25"]
+methods = ["genesis"]
+normal_stresses_mpa = [4.0, 1.0]
+seeds = [1, 2, 3]
+max_shear_mm = 0.5
+"#;
+    let spec = shearbox::study::StudySpec::parse(text, "order.toml").unwrap();
+    let plan = Plan::new(spec, "order.toml").unwrap();
+    let seeds = plan.spec.seeds.clone();
+    let names = |workers: usize, skip: usize| -> Vec<String> {
+        let pending = plan.runs.iter().skip(skip).collect();
+        shearbox::study::runner::run_order(pending, &seeds, workers)
+            .iter()
+            .map(|r| r.name.clone())
+            .collect()
+    };
+    // As a multi-session study continues after the three 4 MPa JRC runs: every case's
+    // first seed before any second one, each profile's two stresses side by side.
+    let one = names(1, 3);
+    assert_eq!(
+        one[..3],
+        [
+            "jrc10-12-genesis-sn1-seed1",
+            "sawtooth25-genesis-sn4-seed1",
+            "sawtooth25-genesis-sn1-seed1",
+        ]
+    );
+    assert_eq!(one.len(), 9);
+    let seed_of = |n: &str| n.rsplit("seed").next().unwrap().parse::<u64>().unwrap();
+    assert!(
+        one.windows(2).all(|w| seed_of(&w[0]) <= seed_of(&w[1])),
+        "{one:?}"
+    );
+    // With two workers each specimen's first run goes first (seed by seed), so the
+    // workers build different specimens side by side.
+    let two = names(2, 0);
+    let firsts: Vec<&str> = two[..6].iter().map(String::as_str).collect();
+    assert_eq!(
+        firsts,
+        [
+            "jrc10-12-genesis-sn4-seed1",
+            "sawtooth25-genesis-sn4-seed1",
+            "jrc10-12-genesis-sn4-seed2",
+            "sawtooth25-genesis-sn4-seed2",
+            "jrc10-12-genesis-sn4-seed3",
+            "sawtooth25-genesis-sn4-seed3",
+        ]
+    );
+    assert_eq!(two[6], "jrc10-12-genesis-sn1-seed1");
+}
