@@ -175,6 +175,40 @@ pub struct VariantRow {
     pub reference_dilation_scatter_deg: Option<f64>,
     pub residual_error: Option<f64>,
     pub cracks_error: Option<f64>,
+    /// The cases the plan gives the variant (compared or not yet).
+    pub planned_cases: usize,
+    /// Within the study's bar on every case it runs (`within_bar`); empty while undecided.
+    pub within_bar: Option<bool>,
+}
+
+/// The accuracy a variant must keep on every case (`[frontier]` of the study file): peak
+/// strength within `peak` (a fraction) of the reference and peak dilation within
+/// `dilation_deg`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bar {
+    pub peak: f64,
+    pub dilation_deg: f64,
+}
+
+impl Bar {
+    fn holds(&self, c: &CaseRow) -> bool {
+        c.peak_error.is_some_and(|e| e.abs() <= self.peak)
+            && c.peak_dilation_error_deg.abs() <= self.dilation_deg
+    }
+}
+
+/// Whether a variant keeps within the bar on every case it runs: no as soon as one
+/// compared case is outside it (more cases cannot bring it back), yes once all
+/// `planned_cases` are compared and within it, undecided while some lack runs or
+/// references.
+pub fn within_bar(cases: &[CaseRow], planned_cases: usize, bar: Bar) -> Option<bool> {
+    if cases.iter().any(|c| !bar.holds(c)) {
+        Some(false)
+    } else if planned_cases > 0 && cases.len() >= planned_cases {
+        Some(true)
+    } else {
+        None
+    }
 }
 
 /// The case key of a run.
@@ -286,6 +320,8 @@ pub fn variant_row(
     description: &str,
     runs: usize,
     cases: &[CaseRow],
+    planned_cases: usize,
+    bar: Bar,
     rate: Option<f64>,
 ) -> VariantRow {
     let n = cases.len() as f64;
@@ -324,6 +360,8 @@ pub fn variant_row(
         ),
         residual_error: worst(cases.iter().map(|c| c.residual_error)),
         cracks_error: worst(cases.iter().map(|c| c.cracks_error)),
+        planned_cases,
+        within_bar: within_bar(cases, planned_cases, bar),
     }
 }
 
@@ -344,6 +382,34 @@ mod tests {
             Some(0.1)
         );
         assert_eq!(relative(1.0, 0.0), None);
+    }
+
+    #[test]
+    fn the_bar_fails_on_one_case_and_holds_only_on_all() {
+        let bar = Bar {
+            peak: 0.05,
+            dilation_deg: 1.0,
+        };
+        let case = |peak_error: f64, dil: f64| CaseRow {
+            peak_error: Some(peak_error),
+            peak_dilation_error_deg: dil,
+            ..CaseRow::default()
+        };
+        // Within on both numbers, including the edges: yes only once all cases are in.
+        let good = [case(0.05, -1.0), case(-0.021, 0.3)];
+        assert_eq!(within_bar(&good, 2, bar), Some(true));
+        assert_eq!(within_bar(&good, 4, bar), None);
+        assert_eq!(within_bar(&[], 4, bar), None);
+        assert_eq!(within_bar(&[], 0, bar), None);
+        // One case outside on either number decides, whatever is still missing.
+        assert_eq!(within_bar(&[case(0.051, 0.0)], 4, bar), Some(false));
+        assert_eq!(within_bar(&[case(0.0, -1.01)], 4, bar), Some(false));
+        // A case whose error cannot be formed is not within.
+        let unknown = CaseRow {
+            peak_error: None,
+            ..CaseRow::default()
+        };
+        assert_eq!(within_bar(&[unknown], 1, bar), Some(false));
     }
 
     #[test]

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::analysis::{RunRow, run_row};
-use super::frontier::{CaseRow, VariantRow, cases, fastest_rate, variant_row};
+use super::frontier::{Bar, CaseRow, VariantRow, cases, fastest_rate, variant_row};
 use super::plan::Plan;
 use super::report::{REPORT, StudyReport};
 use super::results::{self, RunResult};
@@ -73,10 +73,34 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
     let rate = fastest_rate(reference.iter().copied()).or_else(|| fastest_rate(results.iter()));
     let mut all_cases: Vec<CaseRow> = Vec::new();
     let mut variants: Vec<VariantRow> = Vec::new();
+    let f = plan.spec.frontier.clone().unwrap_or_default();
+    let bar = Bar {
+        peak: f.peak_tolerance_pct / 100.0,
+        dilation_deg: f.dilation_tolerance_deg,
+    };
     for v in &plan.spec.variants {
         let mine: Vec<&RunResult> = results.iter().filter(|r| r.run.variant == v.name).collect();
         let c = cases(&v.name, &mine, &reference);
-        variants.push(variant_row(&v.name, &v.description, mine.len(), &c, rate));
+        let mut planned: Vec<(&str, &str, u64)> = Vec::new();
+        for r in plan.runs.iter().filter(|r| r.variant == v.name) {
+            let k = (
+                r.profile.as_str(),
+                r.method.as_str(),
+                r.normal_stress_mpa.to_bits(),
+            );
+            if !planned.contains(&k) {
+                planned.push(k);
+            }
+        }
+        variants.push(variant_row(
+            &v.name,
+            &v.description,
+            mine.len(),
+            &c,
+            planned.len(),
+            bar,
+            rate,
+        ));
         all_cases.extend(c);
     }
     let mut files = vec![out.join(REPORT)];
@@ -97,7 +121,11 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
         res?;
         files.push(out.join(name));
     }
-    let table = variants_markdown(&variants);
+    let table = format!(
+        "{}\n{}",
+        variants_markdown(&variants),
+        bar_words(&variants, bar)
+    );
     output::atomic_write(&out.join("frontier.md"), table.as_bytes())?;
     files.push(out.join("frontier.md"));
     let (figs, figures_error) = figures(plan, out, &variants, rate, &mut files);
@@ -152,14 +180,15 @@ fn rate_words(rate: Option<f64>) -> String {
 
 pub fn variants_markdown(rows: &[VariantRow]) -> String {
     let mut m = String::from(
-        "| variant | cases | runs | particles | G particle-steps/test | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | residual err % | cracks err % |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| variant | cases | runs | particles | G particle-steps/test | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | residual err % | cracks err % | within the bar |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let _ = writeln!(
             m,
-            "| {} | {} | {} | {:.0} | {} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} |",
+            "| {} | {} of {} | {} | {:.0} | {} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} | {} |",
             r.variant,
             r.cases,
+            r.planned_cases,
             r.runs,
             r.particles,
             giga(r.particle_steps_per_test),
@@ -174,8 +203,59 @@ pub fn variants_markdown(rows: &[VariantRow]) -> String {
                 .map_or("—".into(), |s| format!("{s:.2}")),
             pct(r.residual_error, 1),
             pct(r.cracks_error, 0),
+            match r.within_bar {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "—",
+            },
         );
     }
+    m
+}
+
+/// What the bar column says, in words: which variants keep within it on every case, and
+/// the cheapest of them, the one a quality preset can take.
+fn bar_words(rows: &[VariantRow], bar: Bar) -> String {
+    let names = |want: Option<bool>| -> Vec<&str> {
+        rows.iter()
+            .filter(|r| r.within_bar == want)
+            .map(|r| r.variant.as_str())
+            .collect()
+    };
+    let list = |v: Vec<&str>| {
+        if v.is_empty() {
+            "none".to_string()
+        } else {
+            v.iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    };
+    let cheapest = rows
+        .iter()
+        .filter(|r| r.within_bar == Some(true))
+        .filter_map(|r| r.speedup.map(|s| (r, s)))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    let mut m = format!(
+        "**The bar**: peak strength within {}% and peak dilation within {}° of the reference on every case a variant runs (`[frontier]` `peak_tolerance_pct`, `dilation_tolerance_deg`). Within it: {}. Outside it on at least one case: {}. Not decided yet (cases without runs or references): {}.",
+        100.0 * bar.peak,
+        bar.dilation_deg,
+        list(names(Some(true))),
+        list(names(Some(false))),
+        list(names(None)),
+    );
+    match cheapest {
+        Some((r, s)) => {
+            let _ = write!(
+                m,
+                " The cheapest within it: `{}`, {s:.2}× less work than the reference.",
+                r.variant
+            );
+        }
+        None => m.push_str(" No variant is within it on all its cases yet."),
+    }
+    m.push('\n');
     m
 }
 

@@ -37,7 +37,7 @@ pub struct Case {
 
 /// What the variants are measured against: a finished study's folder (whose plan holds the
 /// same profiles, methods and normal stresses), or one of this study's own variants.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FrontierSpec {
     /// A study folder (`--out` of `shearbox study`), relative to the working directory.
@@ -45,6 +45,33 @@ pub struct FrontierSpec {
     pub reference_study: Option<String>,
     #[serde(default)]
     pub reference_variant: Option<String>,
+    /// The accuracy a variant must keep on every case it runs to be within the report's
+    /// bar: peak strength within this many % of the reference's seed mean ...
+    #[serde(default = "default_peak_tolerance_pct")]
+    pub peak_tolerance_pct: f64,
+    /// ... and peak dilation within this many degrees (defaults: issue 16's targets for a
+    /// ten-minute test, 5% and 1°).
+    #[serde(default = "default_dilation_tolerance_deg")]
+    pub dilation_tolerance_deg: f64,
+}
+
+fn default_peak_tolerance_pct() -> f64 {
+    5.0
+}
+
+fn default_dilation_tolerance_deg() -> f64 {
+    1.0
+}
+
+impl Default for FrontierSpec {
+    fn default() -> Self {
+        FrontierSpec {
+            reference_study: None,
+            reference_variant: None,
+            peak_tolerance_pct: default_peak_tolerance_pct(),
+            dilation_tolerance_deg: default_dilation_tolerance_deg(),
+        }
+    }
 }
 
 /// Fields a variant may not set: the sweep's own axes and what the study sets for every
@@ -179,6 +206,22 @@ pub fn validate(
             "[frontier]",
             "compares variants: list at least one [[variants]]",
         ));
+    }
+    for (field, value, max) in [
+        ("frontier.peak_tolerance_pct", f.peak_tolerance_pct, 100.0),
+        (
+            "frontier.dilation_tolerance_deg",
+            f.dilation_tolerance_deg,
+            45.0,
+        ),
+    ] {
+        if !(value > 0.0 && value <= max) {
+            return Err(err(
+                field.into(),
+                &value.to_string(),
+                &format!("must lie in (0, {max}]"),
+            ));
+        }
     }
     match (&f.reference_study, &f.reference_variant) {
         (Some(_), None) => Ok(()),

@@ -82,6 +82,8 @@ reference_study = "{}"
     assert_eq!(same.peak_error, Some(0.0));
     assert_eq!(same.peak_dilation_error_deg, Some(0.0));
     assert_eq!(same.disp_at_peak_error_mm, Some(0.0));
+    // Zero error on its one planned case: within the default bar (5%, 1°), decided.
+    assert_eq!((same.planned_cases, same.within_bar), (1, Some(true)));
     // The fast variant's errors are its summary's numbers against the reference run's.
     let read = |dir: &Path| -> shearbox::labs::direct_shear::ShearSummary {
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
@@ -138,6 +140,18 @@ reference_study = "{}"
         md.contains("| fast |") && md.contains("study `ref`"),
         "{md}"
     );
+    // The bar's verdict follows the fast variant's own errors, and the report names the
+    // cheapest variant within it.
+    let fast_within = fast.peak_error.unwrap().abs() <= 0.05
+        && fast.peak_dilation_error_deg.unwrap().abs() <= 1.0;
+    assert_eq!(fast.within_bar, Some(fast_within), "{fast:?}");
+    let cheapest = if fast_within { "fast" } else { "same" };
+    let table = std::fs::read_to_string(out.join("frontier.md")).unwrap();
+    assert!(
+        table.contains("within the bar |")
+            && table.contains(&format!("The cheapest within it: `{cheapest}`")),
+        "{table}"
+    );
     let _ = std::fs::remove_dir_all(&base);
 }
 
@@ -171,6 +185,17 @@ fn a_variant_that_would_change_the_sweep_or_a_missing_reference_is_refused_by_na
     );
     let e = bad("[frontier]\nreference_variant = \"y\"");
     assert!(e.contains("list at least one [[variants]]"), "{e}");
+    let e = bad(
+        "[[variants]]\nname = \"x\"\n[frontier]\nreference_variant = \"x\"\npeak_tolerance_pct = 0",
+    );
+    assert!(
+        e.contains("frontier.peak_tolerance_pct") && e.contains("(0, 100]"),
+        "{e}"
+    );
+    let e = bad(
+        "[[variants]]\nname = \"x\"\n[frontier]\nreference_variant = \"x\"\ndilation_tolerance_deg = nan",
+    );
+    assert!(e.contains("frontier.dilation_tolerance_deg"), "{e}");
     // A reference folder that holds no study is named when the report is made.
     let out = scratch_dir("frontier-missing");
     let p = plan(&spec_text(
