@@ -92,7 +92,7 @@ pub fn fastest_rate<'a>(runs: impl Iterator<Item = &'a RunResult>) -> Option<f64
 }
 
 /// Mean and sample standard deviation (None below two values).
-fn mean_sd(values: &[f64]) -> (f64, Option<f64>) {
+pub(super) fn mean_sd(values: &[f64]) -> (f64, Option<f64>) {
     let n = values.len() as f64;
     let mean = values.iter().sum::<f64>() / n;
     let sd = (values.len() > 1)

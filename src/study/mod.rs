@@ -29,6 +29,7 @@ pub mod results;
 pub mod run_files;
 mod run_one;
 pub mod runner;
+pub mod scatter;
 pub mod shard;
 pub mod spec;
 pub mod specimens;

@@ -12,7 +12,7 @@ use super::findings::{Finding, Verdict, findings};
 use super::mode;
 use super::plan::{Plan, group_name};
 use super::results::{self, RunResult};
-use super::tables;
+use super::{scatter, tables};
 use crate::output;
 
 pub const REPORT: &str = "REPORT.md";
@@ -60,6 +60,14 @@ pub fn write_report(plan: &Plan, out: &Path) -> Result<StudyReport, StudyError> 
     put_csv("results.csv", &|p| output::write_csv(p, &rows))?;
     put_csv("envelopes.csv", &|p| output::write_csv(p, &envelopes))?;
     put_csv("findings.csv", &|p| output::write_csv(p, &found))?;
+    // Several seeds: each case's mean and scatter over them (`scatter`).
+    let scatter_md = if plan.spec.seeds.len() > 1 {
+        let sc = scatter::scatter(&results);
+        put_csv("scatter.csv", &|p| output::write_csv(p, &sc))?;
+        Some(scatter::scatter_markdown(&sc))
+    } else {
+        None
+    };
     let results_md = tables::results_markdown(&rows);
     let envelopes_md = tables::envelopes_markdown(&envelopes);
     for (name, text) in [("results.md", &results_md), ("envelopes.md", &envelopes_md)] {
@@ -76,7 +84,14 @@ pub fn write_report(plan: &Plan, out: &Path) -> Result<StudyReport, StudyError> 
         figures_error,
         frontier: Vec::new(),
     };
-    let text = markdown(plan, &report, &results_md, &envelopes_md, &figs);
+    let text = markdown(
+        plan,
+        &report,
+        &results_md,
+        &envelopes_md,
+        scatter_md.as_deref(),
+        &figs,
+    );
     output::atomic_write(&out.join(REPORT), text.as_bytes())?;
     report.files.dedup();
     Ok(report)
@@ -169,6 +184,7 @@ fn markdown(
     r: &StudyReport,
     results_md: &str,
     envelopes_md: &str,
+    scatter_md: Option<&str>,
     figs: &FigureList,
 ) -> String {
     let s = &plan.spec;
@@ -284,6 +300,14 @@ fn markdown(
         "Per profile and method: the least-squares line through the peaks, the best two-line fit (two σn at least on each side) and where its lines cross, the lowest σn whose run did not slide, and the mean errors against the criteria.\n"
     );
     m.push_str(envelopes_md);
+    if let Some(table) = scatter_md {
+        let _ = writeln!(m, "\n## Seed scatter\n");
+        let _ = writeln!(
+            m,
+            "Per case, the mean over its finished seeds ± their sample standard deviation (with it as % of the mean for strengths and cracks): the floor below which a difference between two settings cannot be told from another seed.\n"
+        );
+        m.push_str(table);
+    }
     let _ = writeln!(m, "\n## Runs\n");
     m.push_str(results_md);
     let _ = writeln!(m, "\n## Figures\n");

@@ -308,3 +308,45 @@ cases = [
     let e = case("{ profile = \"jrc10-12\", sigma = 1.0 }");
     assert!(e.contains("sigma"), "{e}");
 }
+
+#[test]
+fn a_study_of_several_seeds_reports_each_case_s_mean_and_sample_deviation() {
+    let out = scratch_dir("scatter");
+    let text = spec_text("two-seeds", "").replace("seeds = [1]", "seeds = [1, 2]");
+    let p = plan(&text);
+    assert_eq!(p.runs.len(), 2);
+    run(&p, &out);
+    report::write_report(&p, &out).unwrap();
+    let read = |k: usize| -> shearbox::labs::direct_shear::ShearSummary {
+        let dir = p.run_dir(&out, &p.runs[k]);
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+    };
+    let (a, b) = (read(0).peak_shear_stress_mpa, read(1).peak_shear_stress_mpa);
+    assert!(a != b, "two seeds, two specimens: the same peak {a}");
+    // Two values: mean (a + b)/2, sample SD |a − b|/√2.
+    let csv = std::fs::read_to_string(out.join("scatter.csv")).unwrap();
+    let mut lines = csv.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| -> f64 {
+        let k = head.iter().position(|h| *h == name).unwrap();
+        row[k].parse().unwrap()
+    };
+    assert_eq!(col("seeds"), 2.0);
+    assert!((col("peak_shear_stress_mpa") - 0.5 * (a + b)).abs() < 1e-12);
+    let sd = (a - b).abs() / 2f64.sqrt();
+    assert!((col("peak_shear_stress_sd_mpa") - sd).abs() < 1e-12 * sd.max(1.0));
+    let md = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    assert!(
+        md.contains("## Seed scatter") && md.contains("sawtooth15-genesis at 1 MPa | 2 |"),
+        "{md}"
+    );
+    // One seed: no scatter to report, and no file of it.
+    let one = scratch_dir("scatter-one");
+    let p1 = plan(&spec_text("one-seed", ""));
+    run(&p1, &one);
+    report::write_report(&p1, &one).unwrap();
+    assert!(!one.join("scatter.csv").exists());
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&one);
+}
