@@ -350,3 +350,37 @@ fn a_study_of_several_seeds_reports_each_case_s_mean_and_sample_deviation() {
     let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_dir_all(&one);
 }
+
+#[test]
+fn the_frontier_preset_s_paper_variant_runs_the_study_s_genesis_size_with_fast_s_settings() {
+    // The embedded frontier: `paper_fast` is `fast` with the study's genesis particle size
+    // at the joint, and keeps the reference's record interval, like every variant.
+    let spec = shearbox::study::presets::preset("frontier")
+        .unwrap()
+        .unwrap();
+    let p = Plan::new(spec, "frontier").unwrap();
+    let of = |variant: &str| -> Vec<&shearbox::study::PlannedRun> {
+        p.runs.iter().filter(|r| r.variant == variant).collect()
+    };
+    let (paper, fast) = (of("paper_fast"), of("fast"));
+    assert_eq!((paper.len(), fast.len()), (4, 4));
+    for (a, b) in paper.iter().zip(&fast) {
+        let (sa, sb) = (&a.spec, &b.spec);
+        assert_eq!(
+            (sa.specimen.dmin_mm, sa.specimen.dmax_mm),
+            (0.14, 0.21),
+            "{}",
+            a.name
+        );
+        assert_eq!((sb.specimen.dmin_mm, sb.specimen.dmax_mm), (0.28, 0.42));
+        let scale = |s: &shearbox::labs::direct_shear::ShearSpec| {
+            s.specimen.grading.map(|g| g.far_field_scale)
+        };
+        assert_eq!((scale(sa), scale(sb)), (Some(2.0), Some(2.0)));
+        assert_eq!(sa.shear_velocity_m_s, sb.shear_velocity_m_s);
+        assert_eq!(sa.density_scale, sb.density_scale);
+        assert_eq!(sa.record_every_mm, 0.01);
+        assert_eq!(sa.record_every_mm, sb.record_every_mm);
+        assert_eq!(sa.normal_stress_mpa, sb.normal_stress_mpa);
+    }
+}
