@@ -16,6 +16,7 @@
 
 use serde::Serialize;
 
+use super::plan::PlannedRun;
 use super::results::RunResult;
 
 /// The numbers a case is compared by, for one run.
@@ -211,24 +212,38 @@ pub fn within_bar(cases: &[CaseRow], planned_cases: usize, bar: Bar) -> Option<b
     }
 }
 
-/// The case key of a run.
-fn key(r: &RunResult) -> (String, String, u64) {
+/// A case: profile, method and normal stress (its bits, so it compares exactly).
+pub(super) type CaseKey = (String, String, u64);
+
+/// The case of a planned run.
+pub(super) fn case_key(run: &PlannedRun) -> CaseKey {
     (
-        r.run.profile.clone(),
-        r.run.method.clone(),
-        r.run.normal_stress_mpa.to_bits(),
+        run.profile.clone(),
+        run.method.clone(),
+        run.normal_stress_mpa.to_bits(),
     )
+}
+
+fn key(r: &RunResult) -> CaseKey {
+    case_key(&r.run)
+}
+
+/// The distinct cases of `runs`, in the order their first run appears.
+pub(super) fn case_keys<'a>(runs: impl Iterator<Item = &'a PlannedRun>) -> Vec<CaseKey> {
+    let mut keys = Vec::new();
+    for r in runs {
+        let k = case_key(r);
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys
 }
 
 /// Compares `variant`'s runs case by case with `reference`'s (same profile, method and
 /// normal stress; any seeds). A case without reference runs is left out.
 pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Vec<CaseRow> {
-    let mut keys: Vec<(String, String, u64)> = Vec::new();
-    for r in runs {
-        if !keys.contains(&key(r)) {
-            keys.push(key(r));
-        }
-    }
+    let keys = case_keys(runs.iter().map(|r| &r.run));
     let mut out = Vec::new();
     for k in keys {
         let mine: Vec<Numbers> = runs

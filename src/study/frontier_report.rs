@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::analysis::{RunRow, run_row};
-use super::frontier::{Bar, CaseRow, VariantRow, cases, fastest_rate, variant_row};
+use super::frontier::{Bar, CaseRow, VariantRow, case_keys, cases, fastest_rate, variant_row};
 use super::plan::Plan;
 use super::report::{REPORT, StudyReport};
 use super::results::{self, RunResult};
@@ -81,17 +81,7 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
     for v in &plan.spec.variants {
         let mine: Vec<&RunResult> = results.iter().filter(|r| r.run.variant == v.name).collect();
         let c = cases(&v.name, &mine, &reference);
-        let mut planned: Vec<(&str, &str, u64)> = Vec::new();
-        for r in plan.runs.iter().filter(|r| r.variant == v.name) {
-            let k = (
-                r.profile.as_str(),
-                r.method.as_str(),
-                r.normal_stress_mpa.to_bits(),
-            );
-            if !planned.contains(&k) {
-                planned.push(k);
-            }
-        }
+        let planned = case_keys(plan.runs.iter().filter(|r| r.variant == v.name));
         variants.push(variant_row(
             &v.name,
             &v.description,

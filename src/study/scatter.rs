@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
-use super::frontier::{Numbers, mean_sd};
+use super::frontier::{Numbers, case_key, case_keys, mean_sd};
 use super::results::RunResult;
 
 /// One case over its seeds. Standard deviations are empty below two seeds.
@@ -32,24 +32,12 @@ pub struct ScatterRow {
 
 /// The cases in the order their first run appears.
 pub fn scatter(results: &[RunResult]) -> Vec<ScatterRow> {
-    let key = |r: &RunResult| {
-        (
-            r.run.profile.clone(),
-            r.run.method.clone(),
-            r.run.normal_stress_mpa.to_bits(),
-        )
-    };
-    let mut keys = Vec::new();
-    for r in results {
-        if !keys.contains(&key(r)) {
-            keys.push(key(r));
-        }
-    }
+    let keys = case_keys(results.iter().map(|r| &r.run));
     keys.into_iter()
         .map(|k| {
             let runs: Vec<Numbers> = results
                 .iter()
-                .filter(|r| key(r) == k)
+                .filter(|r| case_key(&r.run) == k)
                 .map(Numbers::of)
                 .collect();
             let stat = |f: fn(&Numbers) -> f64| mean_sd(&runs.iter().map(f).collect::<Vec<_>>());
