@@ -16,6 +16,7 @@
 
 use serde::Serialize;
 
+use super::frontier_bar::{Bar, Certainty, within_bar};
 use super::plan::PlannedRun;
 use super::results::RunResult;
 
@@ -114,7 +115,15 @@ pub struct CaseRow {
     pub method: String,
     pub normal_stress_mpa: f64,
     pub seeds: usize,
+    /// The reference's seeds of the case, all of them (its scatter is over these).
     pub reference_seeds: usize,
+    /// What the variant's runs are compared with (`Comparison`); the reference's numbers
+    /// of the row are the means over those runs.
+    pub compared_with: Comparison,
+    /// Standard errors of the peak error (a fraction) and the dilation error (°), where a
+    /// scatter was measured for the comparison (`cases`).
+    pub peak_error_se: Option<f64>,
+    pub peak_dilation_error_se_deg: Option<f64>,
     pub peak_shear_stress_mpa: f64,
     pub reference_peak_shear_stress_mpa: f64,
     pub reference_peak_scatter: Option<f64>,
@@ -180,36 +189,33 @@ pub struct VariantRow {
     pub planned_cases: usize,
     /// Within the study's bar on every case it runs (`within_bar`); empty while undecided.
     pub within_bar: Option<bool>,
+    /// How sure that verdict is (`frontier_bar::Certainty`); empty while undecided.
+    pub bar_certainty: Option<Certainty>,
 }
 
-/// The accuracy a variant must keep on every case (`[frontier]` of the study file): peak
-/// strength within `peak` (a fraction) of the reference and peak dilation within
-/// `dilation_deg`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Bar {
-    pub peak: f64,
-    pub dilation_deg: f64,
+/// What a case compares the variant's runs with. A variant that changes only the test
+/// (velocity, density scaling, damping, step, tolerance) mounts the very specimens the
+/// reference ran, seed for seed, so its runs are compared with those runs alone: the
+/// specimens' scatter cancels and the error is the setting's own. A variant with other
+/// specimens (particle size, grading) is compared with the mean of all the reference's
+/// seeds, and its error holds the seed scatter.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Comparison {
+    SameSpecimens,
+    #[default]
+    SeedMeans,
 }
 
-impl Bar {
-    fn holds(&self, c: &CaseRow) -> bool {
-        c.peak_error.is_some_and(|e| e.abs() <= self.peak)
-            && c.peak_dilation_error_deg.abs() <= self.dilation_deg
-    }
-}
-
-/// Whether a variant keeps within the bar on every case it runs: no as soon as one
-/// compared case is outside it (more cases cannot bring it back), yes once all
-/// `planned_cases` are compared and within it, undecided while some lack runs or
-/// references.
-pub fn within_bar(cases: &[CaseRow], planned_cases: usize, bar: Bar) -> Option<bool> {
-    if cases.iter().any(|c| !bar.holds(c)) {
-        Some(false)
-    } else if planned_cases > 0 && cases.len() >= planned_cases {
-        Some(true)
-    } else {
-        None
-    }
+/// The same specimen: the same seed and specimen settings, and the same genesis reports
+/// (porosity, coordination, bonds and steps to the bit), which a deterministic genesis
+/// repeats exactly and a genesis changed between the sessions that ran the two would not.
+fn same_specimen(a: &RunResult, b: &RunResult) -> bool {
+    a.run.seed == b.run.seed
+        && a.run.spec.specimen == b.run.spec.specimen
+        && a.summary.particles == b.summary.particles
+        && !a.genesis.is_empty()
+        && a.genesis == b.genesis
 }
 
 /// A case: profile, method and normal stress (its bits, so it compares exactly).
@@ -241,47 +247,77 @@ pub(super) fn case_keys<'a>(runs: impl Iterator<Item = &'a PlannedRun>) -> Vec<C
 }
 
 /// Compares `variant`'s runs case by case with `reference`'s (same profile, method and
-/// normal stress; any seeds). A case without reference runs is left out.
+/// normal stress): with the reference's runs on the same specimens where every run of the
+/// case has one, else with all its seeds (`Comparison`). A case without reference runs is
+/// left out.
+///
+/// The standard error of an error: over seed means, the reference's seed SD σ times
+/// √(1/n + 1/n_ref), the variant's own scatter taken to be the reference's (one variant
+/// seed cannot measure it); over the same specimens, the sample SD of the pairs'
+/// differences over √pairs, and with a single pair its bound σ·√(2/n): two runs of one
+/// specimen differ by less than two of different seeds for any positive correlation
+/// between them, which one specimen under two settings has. Unknown without σ.
 pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Vec<CaseRow> {
     let keys = case_keys(runs.iter().map(|r| &r.run));
     let mut out = Vec::new();
     for k in keys {
-        let mine: Vec<Numbers> = runs
-            .iter()
-            .filter(|r| key(r) == k)
-            .map(|r| Numbers::of(r))
-            .collect();
-        let theirs: Vec<Numbers> = reference
-            .iter()
-            .filter(|r| key(r) == k)
-            .map(|r| Numbers::of(r))
-            .collect();
-        if theirs.is_empty() {
+        let mine_runs: Vec<&RunResult> = runs.iter().copied().filter(|r| key(r) == k).collect();
+        let all: Vec<&RunResult> = reference.iter().copied().filter(|r| key(r) == k).collect();
+        if all.is_empty() {
             continue;
         }
+        let pairs: Option<Vec<&RunResult>> = mine_runs
+            .iter()
+            .map(|m| all.iter().copied().find(|r| same_specimen(m, r)))
+            .collect();
+        let compared_with = if pairs.is_some() {
+            Comparison::SameSpecimens
+        } else {
+            Comparison::SeedMeans
+        };
+        let numbers =
+            |set: &[&RunResult]| -> Vec<Numbers> { set.iter().map(|r| Numbers::of(r)).collect() };
+        let mine = numbers(&mine_runs);
+        let theirs = numbers(pairs.as_deref().unwrap_or(&all));
+        let everyone = numbers(&all);
         let stat = |set: &[Numbers], f: fn(&Numbers) -> f64| {
             mean_sd(&set.iter().map(f).collect::<Vec<_>>())
         };
-        let both = |f: fn(&Numbers) -> f64| (stat(&mine, f), stat(&theirs, f));
+        // The compared means, and the reference's own seed scatter over all its seeds.
+        let both =
+            |f: fn(&Numbers) -> f64| (stat(&mine, f).0, stat(&theirs, f).0, stat(&everyone, f).1);
         let pct = |sd: Option<f64>, m: f64| sd.and_then(|s| relative(m + s, m));
-        let ((peak, _), (rpeak, rpeak_sd)) = both(|n| n.peak_mpa);
-        let ((disp, _), (rdisp, rdisp_sd)) = both(|n| n.disp_at_peak_mm);
-        let ((dil, _), (rdil, rdil_sd)) = both(|n| n.peak_dilation_deg);
-        let ((res, _), (rres, rres_sd)) = both(|n| n.residual_mpa);
-        let ((cr, _), (rcr, rcr_sd)) = both(|n| n.cracks);
-        let ((work, _), (rwork, _)) = both(|n| n.work);
-        let cost = |n: &Numbers| n.seconds + n.genesis_seconds;
-        let ((secs, _), (rsecs, _)) = (
-            mean_sd(&mine.iter().map(cost).collect::<Vec<_>>()),
-            mean_sd(&theirs.iter().map(cost).collect::<Vec<_>>()),
-        );
+        let se = |f: fn(&Numbers) -> f64, seed_sd: Option<f64>| -> Option<f64> {
+            match compared_with {
+                Comparison::SameSpecimens => {
+                    let d: Vec<f64> = mine.iter().zip(&theirs).map(|(a, b)| f(a) - f(b)).collect();
+                    let n = d.len() as f64;
+                    mean_sd(&d)
+                        .1
+                        .map(|sd| sd / n.sqrt())
+                        .or_else(|| seed_sd.map(|sd| sd * (2.0 / n).sqrt()))
+                }
+                Comparison::SeedMeans => seed_sd
+                    .map(|sd| sd * (1.0 / mine.len() as f64 + 1.0 / everyone.len() as f64).sqrt()),
+            }
+        };
+        let (peak, rpeak, rpeak_sd) = both(|n| n.peak_mpa);
+        let (disp, rdisp, rdisp_sd) = both(|n| n.disp_at_peak_mm);
+        let (dil, rdil, rdil_sd) = both(|n| n.peak_dilation_deg);
+        let (res, rres, rres_sd) = both(|n| n.residual_mpa);
+        let (cr, rcr, rcr_sd) = both(|n| n.cracks);
+        let (work, rwork, _) = both(|n| n.work);
+        let (secs, rsecs, _) = both(|n| n.seconds + n.genesis_seconds);
         out.push(CaseRow {
             variant: variant.to_string(),
             profile: k.0.clone(),
             method: k.1.clone(),
             normal_stress_mpa: f64::from_bits(k.2),
             seeds: mine.len(),
-            reference_seeds: theirs.len(),
+            reference_seeds: everyone.len(),
+            compared_with,
+            peak_error_se: se(|n| n.peak_mpa, rpeak_sd).map(|s| s / rpeak.abs()),
+            peak_dilation_error_se_deg: se(|n| n.peak_dilation_deg, rdil_sd),
             peak_shear_stress_mpa: peak,
             reference_peak_shear_stress_mpa: rpeak,
             reference_peak_scatter: pct(rpeak_sd, rpeak),
@@ -352,6 +388,7 @@ pub fn variant_row(
     let work = mean(|c| c.particle_steps_per_test);
     let reference_work = mean(|c| c.reference_particle_steps_per_test);
     let at_rate = |w: f64| rate.filter(|_| !cases.is_empty()).map(|r| w / r);
+    let verdict = within_bar(cases, planned_cases, bar);
     VariantRow {
         variant: name.to_string(),
         description: description.to_string(),
@@ -376,7 +413,8 @@ pub fn variant_row(
         residual_error: worst(cases.iter().map(|c| c.residual_error)),
         cracks_error: worst(cases.iter().map(|c| c.cracks_error)),
         planned_cases,
-        within_bar: within_bar(cases, planned_cases, bar),
+        within_bar: verdict.map(|v| v.within),
+        bar_certainty: verdict.map(|v| v.certainty),
     }
 }
 
@@ -399,32 +437,93 @@ mod tests {
         assert_eq!(relative(1.0, 0.0), None);
     }
 
+    /// Runs of a small plan with the numbers a test gives them: no physics, the
+    /// comparison's arithmetic is under test.
+    fn runs_of(variants: &str) -> Vec<PlannedRun> {
+        let text = format!(
+            "name = \"t\"\nquality = \"draft\"\nprofiles = [\"sawtooth15\"]\nmethods = [\"genesis\"]\nnormal_stresses_mpa = [1.0]\nseeds = [1, 2]\nmax_shear_mm = 0.5\n{variants}"
+        );
+        let spec = crate::study::StudySpec::parse(&text, "t.toml").unwrap();
+        crate::study::Plan::new(spec, "t.toml").unwrap().runs
+    }
+
+    fn result(run: &PlannedRun, peak: f64, dilation: f64, genesis_steps: u64) -> RunResult {
+        RunResult {
+            run: run.clone(),
+            summary: crate::labs::direct_shear::ShearSummary {
+                peak_shear_stress_mpa: peak,
+                peak_dilation_deg: dilation,
+                particles: 100,
+                ..Default::default()
+            },
+            history: Vec::new(),
+            genesis: vec![crate::genesis::GenesisReport {
+                steps: genesis_steps,
+                ..Default::default()
+            }],
+        }
+    }
+
     #[test]
-    fn the_bar_fails_on_one_case_and_holds_only_on_all() {
-        let bar = Bar {
-            peak: 0.05,
-            dilation_deg: 1.0,
+    fn a_test_only_variant_is_compared_on_its_own_specimens_and_others_on_seed_means() {
+        let plan = runs_of(
+            "[[variants]]\nname = \"ref\"\n[[variants]]\nname = \"slow\"\nset = [\"test.shear_velocity_m_s = 0.05\"]\n[[variants]]\nname = \"fine\"\nset = [\"specimen.dmin_mm = 0.7\"]",
+        );
+        let run = |variant: &str, seed: u64| {
+            plan.iter()
+                .find(|r| r.variant == variant && r.seed == seed)
+                .unwrap()
         };
-        let case = |peak_error: f64, dil: f64| CaseRow {
-            peak_error: Some(peak_error),
-            peak_dilation_error_deg: dil,
-            ..CaseRow::default()
-        };
-        // Within on both numbers, including the edges: yes only once all cases are in.
-        let good = [case(0.05, -1.0), case(-0.021, 0.3)];
-        assert_eq!(within_bar(&good, 2, bar), Some(true));
-        assert_eq!(within_bar(&good, 4, bar), None);
-        assert_eq!(within_bar(&[], 4, bar), None);
-        assert_eq!(within_bar(&[], 0, bar), None);
-        // One case outside on either number decides, whatever is still missing.
-        assert_eq!(within_bar(&[case(0.051, 0.0)], 4, bar), Some(false));
-        assert_eq!(within_bar(&[case(0.0, -1.01)], 4, bar), Some(false));
-        // A case whose error cannot be formed is not within.
-        let unknown = CaseRow {
-            peak_error: None,
-            ..CaseRow::default()
-        };
-        assert_eq!(within_bar(&[unknown], 1, bar), Some(false));
+        // The reference: seeds 1 and 2, peaks 1.0 and 1.2 MPa, dilations 10° and 11°
+        // (sample SDs 0.1414 MPa and 0.7071°).
+        let reference = [
+            result(run("ref", 1), 1.0, 10.0, 7),
+            result(run("ref", 2), 1.2, 11.0, 8),
+        ];
+        let reference: Vec<&RunResult> = reference.iter().collect();
+        // A slower shear on the same two specimens: +0.05 MPa on each, +0.5° and +1.5°.
+        let slow = [
+            result(run("slow", 1), 1.05, 10.5, 7),
+            result(run("slow", 2), 1.25, 12.5, 8),
+        ];
+        let c = &cases("slow", &slow.iter().collect::<Vec<_>>(), &reference)[0];
+        assert_eq!(c.compared_with, Comparison::SameSpecimens);
+        assert!((c.peak_error.unwrap() - 0.05 / 1.1).abs() < 1e-12, "{c:?}");
+        // The pairs' differences: peak 0.05 twice (SD 0, so SE 0), dilation 0.5 and 1.5
+        // (SD 0.7071, SE 0.7071/√2 = 0.5).
+        assert!(c.peak_error_se.unwrap().abs() < 1e-12, "{c:?}");
+        assert!(
+            (c.peak_dilation_error_se_deg.unwrap() - 0.5).abs() < 1e-12,
+            "{c:?}"
+        );
+        assert!((c.peak_dilation_error_deg - 1.0).abs() < 1e-12);
+        // One pair: the bound σ·√2 from the reference's seed SD.
+        let one = [result(run("slow", 1), 1.05, 10.5, 7)];
+        let c = &cases("slow", &one.iter().collect::<Vec<_>>(), &reference)[0];
+        assert_eq!(c.compared_with, Comparison::SameSpecimens);
+        assert!(
+            (c.reference_peak_dilation_deg - 10.0).abs() < 1e-12,
+            "{c:?}"
+        );
+        let sd = 0.5f64.sqrt();
+        assert!((c.peak_dilation_error_se_deg.unwrap() - sd * 2f64.sqrt()).abs() < 1e-12);
+        // A genesis that differs (another build, another count of steps) is no pair.
+        let other = [result(run("slow", 1), 1.05, 10.5, 9)];
+        let c = &cases("slow", &other.iter().collect::<Vec<_>>(), &reference)[0];
+        assert_eq!(c.compared_with, Comparison::SeedMeans);
+        // Other particles, other specimens: against the mean of both seeds, SE σ·√(1 + 1/2).
+        let fine = [result(run("fine", 1), 1.1, 12.0, 7)];
+        let c = &cases("fine", &fine.iter().collect::<Vec<_>>(), &reference)[0];
+        assert_eq!(c.compared_with, Comparison::SeedMeans);
+        assert!((c.peak_dilation_error_deg - 1.5).abs() < 1e-12);
+        let se = sd * 1.5f64.sqrt();
+        assert!(
+            (c.peak_dilation_error_se_deg.unwrap() - se).abs() < 1e-12,
+            "{c:?}"
+        );
+        // And against a reference of one seed there is no scatter to bound it by.
+        let c = &cases("fine", &fine.iter().collect::<Vec<_>>(), &reference[..1])[0];
+        assert_eq!(c.peak_dilation_error_se_deg, None);
     }
 
     #[test]

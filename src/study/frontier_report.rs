@@ -7,7 +7,10 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::analysis::{RunRow, run_row};
-use super::frontier::{Bar, CaseRow, VariantRow, case_keys, cases, fastest_rate, variant_row};
+use super::frontier::{
+    CaseRow, Comparison, VariantRow, case_keys, cases, fastest_rate, variant_row,
+};
+use super::frontier_bar::Bar;
 use super::plan::Plan;
 use super::report::{REPORT, StudyReport};
 use super::results::{self, RunResult};
@@ -193,14 +196,23 @@ pub fn variants_markdown(rows: &[VariantRow]) -> String {
                 .map_or("—".into(), |s| format!("{s:.2}")),
             pct(r.residual_error, 1),
             pct(r.cracks_error, 0),
-            match r.within_bar {
-                Some(true) => "yes",
-                Some(false) => "no",
-                None => "—",
-            },
+            verdict_cell(r),
         );
     }
     m
+}
+
+/// The bar column: the verdict, and how sure it is (`frontier_bar::Certainty`).
+fn verdict_cell(r: &VariantRow) -> String {
+    let word = match r.within_bar {
+        Some(true) => "yes",
+        Some(false) => "no",
+        None => return "—".into(),
+    };
+    match r.bar_certainty {
+        Some(c) => format!("{word} ({})", c.words()),
+        None => word.into(),
+    }
 }
 
 /// What the bar column says, in words: which variants keep within it on every case, and
@@ -228,9 +240,10 @@ fn bar_words(rows: &[VariantRow], bar: Bar) -> String {
         .filter_map(|r| r.speedup.map(|s| (r, s)))
         .max_by(|a, b| a.1.total_cmp(&b.1));
     let mut m = format!(
-        "**The bar**: peak strength within {}% and peak dilation within {}° of the reference on every case a variant runs (`[frontier]` `peak_tolerance_pct`, `dilation_tolerance_deg`). Within it: {}. Outside it on at least one case: {}. Not decided yet (cases without runs or references): {}.",
+        "**The bar**: peak strength within {}% and peak dilation within {}° of the reference on every case a variant runs (`[frontier]` `peak_tolerance_pct`, `dilation_tolerance_deg`); a verdict is sure when its error stands more than {} standard errors from the bar's edge (beyond 2 SE), not when nearer (within 2 SE), and unknown where no scatter was measured for the comparison (SE unknown; docs/frontier.md). Within it: {}. Outside it on at least one case: {}. Not decided yet (cases without runs or references): {}.",
         100.0 * bar.peak,
         bar.dilation_deg,
+        super::frontier_bar::STANDARD_ERRORS,
         list(names(Some(true))),
         list(names(Some(false))),
         list(names(None)),
@@ -239,8 +252,9 @@ fn bar_words(rows: &[VariantRow], bar: Bar) -> String {
         Some((r, s)) => {
             let _ = write!(
                 m,
-                " The cheapest within it: `{}`, {s:.2}× less work than the reference.",
-                r.variant
+                " The cheapest within it: `{}`, {s:.2}× less work than the reference ({}).",
+                r.variant,
+                r.bar_certainty.map_or("", |c| c.words())
             );
         }
         None => m.push_str(" No variant is within it on all its cases yet."),
@@ -251,25 +265,33 @@ fn bar_words(rows: &[VariantRow], bar: Bar) -> String {
 
 fn cases_markdown(rows: &[CaseRow]) -> String {
     let mut m = String::from(
-        "| variant | profile | method | σn MPa | seeds (ref) | τp MPa (ref) | err % | u at peak mm (ref) | dilation ° (ref) | residual MPa (ref) | cracks (ref) | G particle-steps/test (ref) | wall min/test as run (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| variant | profile | method | σn MPa | seeds (ref) | compared with | τp MPa (ref) | err % (± SE) | u at peak mm (ref) | dilation ° (ref) | err ° (± SE) | residual MPa (ref) | cracks (ref) | G particle-steps/test (ref) | wall min/test as run (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
+    let se = |v: Option<f64>, digits: usize| v.map_or("—".into(), |x| format!("{x:.digits$}"));
     for c in rows {
         let _ = writeln!(
             m,
-            "| {} | {} | {} | {} | {} ({}) | {:.3} ({:.3}) | {} | {:.3} ({:.3}) | {:.2} ({:.2}) | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) | {} ({}) |",
+            "| {} | {} | {} | {} | {} ({}) | {} | {:.3} ({:.3}) | {} (± {}) | {:.3} ({:.3}) | {:.2} ({:.2}) | {} (± {}) | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) | {} ({}) |",
             c.variant,
             c.profile,
             c.method,
             c.normal_stress_mpa,
             c.seeds,
             c.reference_seeds,
+            match c.compared_with {
+                Comparison::SameSpecimens => "the same specimens",
+                Comparison::SeedMeans => "the seed mean",
+            },
             c.peak_shear_stress_mpa,
             c.reference_peak_shear_stress_mpa,
             pct(c.peak_error, 1),
+            se(c.peak_error_se.map(|x| 100.0 * x), 1),
             c.shear_disp_at_peak_mm,
             c.reference_shear_disp_at_peak_mm,
             c.peak_dilation_deg,
             c.reference_peak_dilation_deg,
+            cell(Some(c.peak_dilation_error_deg), 2),
+            se(c.peak_dilation_error_se_deg, 2),
             c.residual_shear_stress_mpa,
             c.reference_residual_shear_stress_mpa,
             c.cracks,
@@ -446,7 +468,7 @@ fn markdown(
     let _ = writeln!(m, "\n## Variants\n");
     let _ = writeln!(
         m,
-        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper); a case compares seed means. The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. A test's cost is its work: its particle-steps and its genesis's (for a summary older than that count, its genesis's wall time at the rate the run itself stepped at). Speed-up is the reference's work per test over the variant's, which no machine or load changes; the minutes are that work at one rate, {}, the fastest any reference run stepped at (the nearest to the machine alone; the runs met different machines and loads: their wall times as run are in the cases' table and `frontier.csv`).\n",
+        "Each error is the worst case over the profiles and normal stresses, sign kept (positive: the variant is stronger, later, steeper). A case compares a variant that changes only the test with the reference's runs on the same specimens, whose scatter then cancels, and a variant with other specimens with the mean of the reference's seeds (the cases' table says which, with each error's standard error). The reference's seed scatter (sample SD) beside it is the floor below which an error cannot be read. A test's cost is its work: its particle-steps and its genesis's (for a summary older than that count, its genesis's wall time at the rate the run itself stepped at). Speed-up is the reference's work per test over the variant's, which no machine or load changes; the minutes are that work at one rate, {}, the fastest any reference run stepped at (the nearest to the machine alone; the runs met different machines and loads: their wall times as run are in the cases' table and `frontier.csv`).\n",
         rate_words(rate)
     );
     m.push_str(table);

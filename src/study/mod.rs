@@ -17,6 +17,7 @@ pub mod envelopes;
 pub mod figures;
 pub mod findings;
 pub mod frontier;
+pub mod frontier_bar;
 mod frontier_report;
 pub mod joint_calibration;
 pub mod lock;

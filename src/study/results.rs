@@ -7,6 +7,7 @@ use std::path::Path;
 use super::StudyError;
 use super::plan::{Plan, PlannedRun};
 use super::run_files;
+use crate::genesis::GenesisReport;
 use crate::labs::direct_shear::{ShearRecord, ShearSummary};
 
 #[derive(Clone, Debug)]
@@ -14,6 +15,9 @@ pub struct RunResult {
     pub run: PlannedRun,
     pub summary: ShearSummary,
     pub history: Vec<ShearRecord>,
+    /// The specimen's genesis reports, as its summary keeps them (empty in a summary
+    /// without them): what tells two runs on one specimen (`frontier::Comparison`).
+    pub genesis: Vec<GenesisReport>,
 }
 
 impl RunResult {
@@ -37,6 +41,7 @@ pub fn collect(plan: &Plan, out: &Path) -> Result<(Vec<RunResult>, Vec<String>),
                 run: run.clone(),
                 summary,
                 history: run_files::read_history(&dir)?,
+                genesis: run_files::read_genesis(&dir),
             }),
             None => missing.push(run.name.clone()),
         }

@@ -28,6 +28,19 @@ pub fn read_summary(dir: &Path) -> Option<ShearSummary> {
     verified_summary(dir).ok()
 }
 
+/// The genesis reports a summary in `dir` keeps beside its numbers (empty without them).
+pub fn read_genesis(dir: &Path) -> Vec<crate::genesis::GenesisReport> {
+    #[derive(serde::Deserialize)]
+    struct Head {
+        #[serde(default)]
+        genesis: Vec<crate::genesis::GenesisReport>,
+    }
+    std::fs::read_to_string(dir.join(SUMMARY))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Head>(&t).ok())
+        .map_or_else(Vec::new, |h| h.genesis)
+}
+
 /// The finished summary in `dir`, cross-checked against `history.csv`: the peak, its
 /// displacement, the peak dilation, the residual and the crack counts recomputed from the
 /// history must be the summary's (both files are written from one state and round-trip

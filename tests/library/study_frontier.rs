@@ -82,8 +82,17 @@ reference_study = "{}"
     assert_eq!(same.peak_error, Some(0.0));
     assert_eq!(same.peak_dilation_error_deg, Some(0.0));
     assert_eq!(same.disp_at_peak_error_mm, Some(0.0));
-    // Zero error on its one planned case: within the default bar (5%, 1°), decided.
+    // Zero error on its one planned case: within the default bar (5%, 1°), decided; how
+    // sure is unknown, as one reference seed measures no scatter.
     assert_eq!((same.planned_cases, same.within_bar), (1, Some(true)));
+    assert_eq!(
+        same.bar_certainty,
+        Some(shearbox::study::frontier_bar::Certainty::ScatterUnknown)
+    );
+    // Both variants change only the test, so each mounts the specimen the reference ran
+    // (its own study's copy, built again to the bit) and is compared with that run.
+    let cases = std::fs::read_to_string(out.join("frontier-cases.csv")).unwrap();
+    assert_eq!(cases.matches(",same_specimens,").count(), 2, "{cases}");
     // The fast variant's errors are its summary's numbers against the reference run's.
     let read = |dir: &Path| -> shearbox::labs::direct_shear::ShearSummary {
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
