@@ -231,8 +231,8 @@ pub fn run(args: StudyArgs) -> Result<()> {
     Ok(())
 }
 
-/// `--plan`: each run, finished or to run with the cost model's wall time on this
-/// machine (docs/cost.md), and the whole: what a call would run, and about how long it
+/// `--plan`: each run, finished or to run (in the order the runs will start) with the
+/// cost model's wall time on this machine (docs/cost.md), and the whole: what a call would run, and about how long it
 /// takes with the threads shared as the runner shares them (`--runs-at-once`).
 fn print_plan(
     plan: &Plan,
@@ -263,11 +263,13 @@ fn print_plan(
     let store = SpecimenStore::new(out);
     let mut built = std::collections::HashSet::new();
     let mut total_s = 0.0;
-    for (run, todo) in runs.iter().zip(to_run) {
-        if !todo {
-            outln!("{}\tfinished", run.name);
-            continue;
-        }
+    // The finished runs in the plan's order, then the others in the order they will start.
+    let (finished, todo): (Vec<_>, Vec<_>) = runs.iter().zip(to_run).partition(|(_, t)| !t);
+    for (run, _) in finished {
+        outln!("{}\tfinished", run.name);
+    }
+    let todo = todo.into_iter().map(|(r, _)| r).collect();
+    for run in shearbox::study::runner::run_order(plan, todo, workers) {
         // The first run of a specimen builds it, the others mount it.
         let first = built.insert(specimens::key(&run.spec.specimen));
         let ready = !first || store.is_ready(&run.spec.specimen);

@@ -63,7 +63,8 @@ impl Plan {
                         if variant.is_some_and(|v| !v.runs_case(profile, sn)) {
                             continue;
                         }
-                        for &seed in &spec.seeds {
+                        let seeds = variant.map_or(&spec.seeds[..], |v| v.seeds(&spec.seeds));
+                        for &seed in seeds {
                             let mut scene = scene_for(&spec, profile, method, sn, seed);
                             let mut name = run_name(profile, method, sn, seed);
                             // A variant's value out of range names the variant.

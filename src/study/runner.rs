@@ -163,18 +163,37 @@ impl Shared {
     }
 }
 
-/// The order the pending runs start in. Seed by seed (stably, so the plan's order holds
-/// within a seed): a study that takes several sessions gives every case its first seed
-/// before it repeats one, so its report covers the whole sweep early and later seeds add
-/// the scatter; a profile's runs at one seed stay together and share their genesis.
-/// With several workers the first run of every specimen then goes first, so the workers
-/// build different specimens side by side and the other runs find theirs ready.
+/// The order the pending runs of `plan` start in. Seed by seed (stably, so the plan's
+/// order holds within a seed): a study that takes several sessions gives every case its
+/// first seed before it repeats one, so its report covers the whole sweep early and later
+/// seeds add the scatter; a profile's runs at one seed stay together and share their
+/// genesis. A study of variants keeps its variants in the plan's order (the frontier lists
+/// them cheapest first) and goes seed by seed within each, so a cheap candidate's further
+/// seeds do not wait behind every costly variant's first. With several workers the first
+/// run of every specimen then goes first, so the workers build different specimens side
+/// by side and the other runs find theirs ready.
 pub fn run_order<'a>(
+    plan: &Plan,
     mut pending: Vec<&'a PlannedRun>,
-    seeds: &[u64],
     workers: usize,
 ) -> Vec<&'a PlannedRun> {
-    pending.sort_by_key(|r| seeds.iter().position(|&s| s == r.seed));
+    // Each run's (variant's place, seed's place among its case's runs), from the plan.
+    let mut variants: Vec<&str> = Vec::new();
+    let mut rank = std::collections::HashMap::new();
+    let mut seen: std::collections::HashMap<(&str, super::frontier::CaseKey), usize> =
+        std::collections::HashMap::new();
+    for r in &plan.runs {
+        if !variants.contains(&r.variant.as_str()) {
+            variants.push(&r.variant);
+        }
+        let v = variants.len() - 1;
+        let k = seen
+            .entry((r.variant.as_str(), super::frontier::case_key(r)))
+            .or_insert(0);
+        rank.insert(r.name.as_str(), (v, *k));
+        *k += 1;
+    }
+    pending.sort_by_key(|r| rank.get(r.name.as_str()).copied());
     if workers <= 1 {
         return pending;
     }
@@ -225,7 +244,7 @@ pub fn run_plan(
         opts.threads
     };
     let (workers, threads_per_run) = share_threads(cores, opts.runs_at_once, pending.len());
-    let pending = run_order(pending, &plan.spec.seeds, workers);
+    let pending = run_order(plan, pending, workers);
     let store = SpecimenStore::new(out);
     for run in &pending {
         store.expect(&run.spec.specimen);

@@ -189,21 +189,22 @@ impl StudySpec {
     /// the sweep before this counts them (`validate`).
     pub fn run_count(&self) -> usize {
         let all = self.profiles.len() * self.normal_stresses_mpa.len();
-        let cases: usize = if self.variants.is_empty() {
-            all
+        let runs: usize = if self.variants.is_empty() {
+            all * self.seeds.len()
         } else {
             self.variants
                 .iter()
                 .map(|v| {
-                    if v.cases.is_empty() {
+                    let cases = if v.cases.is_empty() {
                         all
                     } else {
                         v.cases.len()
-                    }
+                    };
+                    cases * v.seeds(&self.seeds).len()
                 })
                 .sum()
         };
-        cases * self.methods.len() * self.seeds.len()
+        runs * self.methods.len()
     }
 
     /// Checks the study's own fields; the scene fields are checked when the plan resolves

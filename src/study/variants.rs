@@ -25,6 +25,11 @@ pub struct Variant {
     /// rather than on every case of the sweep.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub cases: Vec<Case>,
+    /// The seeds this variant runs each of its cases on; empty, the study's. A candidate
+    /// for a preset runs more seeds than the study's one, as the bar's verdict on it can
+    /// only be sure once its own scatter is measured (docs/frontier.md, "The bar").
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub seeds: Vec<u64>,
 }
 
 /// One case of a study's sweep.
@@ -94,6 +99,15 @@ impl Variant {
                 .cases
                 .iter()
                 .any(|c| c.profile == profile && c.normal_stress_mpa == normal_stress_mpa)
+    }
+
+    /// The seeds the variant runs: its own, or the study's.
+    pub fn seeds<'a>(&'a self, study: &'a [u64]) -> &'a [u64] {
+        if self.seeds.is_empty() {
+            study
+        } else {
+            &self.seeds
+        }
     }
 
     /// Each `set` line as (path, value).
@@ -179,6 +193,15 @@ pub fn validate(
                 return Err(err(
                     field,
                     &format!("{} at {} MPa", c.profile, c.normal_stress_mpa),
+                    "is listed twice",
+                ));
+            }
+        }
+        for (j, seed) in v.seeds.iter().enumerate() {
+            if v.seeds[..j].contains(seed) {
+                return Err(err(
+                    format!("variants.{}.seeds[{j}]", v.name),
+                    &seed.to_string(),
                     "is listed twice",
                 ));
             }

@@ -372,7 +372,10 @@ fn the_frontier_preset_s_paper_variant_runs_the_study_s_genesis_size_with_fast_s
         p.runs.iter().filter(|r| r.variant == variant).collect()
     };
     let (paper, fast) = (of("paper_fast"), of("fast"));
-    assert_eq!((paper.len(), fast.len()), (4, 4));
+    // The candidate `fast` runs the references' three seeds; its paper twin the one.
+    assert_eq!((paper.len(), fast.len()), (4, 12));
+    assert_eq!(p.runs.len(), 66);
+    let fast: Vec<_> = fast.into_iter().filter(|r| r.seed == 1).collect();
     for (a, b) in paper.iter().zip(&fast) {
         let (sa, sb) = (&a.spec, &b.spec);
         assert_eq!(
@@ -392,4 +395,63 @@ fn the_frontier_preset_s_paper_variant_runs_the_study_s_genesis_size_with_fast_s
         assert_eq!(sa.record_every_mm, sb.record_every_mm);
         assert_eq!(sa.normal_stress_mpa, sb.normal_stress_mpa);
     }
+}
+
+#[test]
+fn a_candidate_variant_runs_its_own_seeds_and_they_start_before_later_variants() {
+    // The study's one seed for every variant but the candidate, which runs three: its
+    // runs are planned and counted so, and start variant by variant (the plan lists them
+    // cheapest first), each variant seed by seed.
+    let text = r#"
+name = "fr"
+quality = "draft"
+profiles = ["sawtooth15", "jrc10-12"]
+methods = ["genesis"]
+normal_stresses_mpa = [1.0]
+seeds = [1]
+max_shear_mm = 0.5
+[[variants]]
+name = "cheap"
+seeds = [1, 2, 3]
+[[variants]]
+name = "costly"
+set = ["test.shear_velocity_m_s = 0.05"]
+"#;
+    let spec = StudySpec::parse(text, "test.toml").unwrap();
+    assert_eq!(spec.run_count(), 2 * 3 + 2);
+    let p = Plan::new(spec, "test.toml").unwrap();
+    assert_eq!(p.runs.len(), 8);
+    let order: Vec<String> = shearbox::study::runner::run_order(&p, p.runs.iter().collect(), 1)
+        .iter()
+        .map(|r| r.name.clone())
+        .collect();
+    assert_eq!(
+        order,
+        [
+            "sawtooth15-genesis-sn1-seed1-cheap",
+            "jrc10-12-genesis-sn1-seed1-cheap",
+            "sawtooth15-genesis-sn1-seed2-cheap",
+            "jrc10-12-genesis-sn1-seed2-cheap",
+            "sawtooth15-genesis-sn1-seed3-cheap",
+            "jrc10-12-genesis-sn1-seed3-cheap",
+            "sawtooth15-genesis-sn1-seed1-costly",
+            "jrc10-12-genesis-sn1-seed1-costly",
+        ]
+    );
+    // Each run's scene has its own seed.
+    assert_eq!(p.runs[2].seed, 3);
+    assert_eq!(p.runs[2].scene.seed, 3);
+    // A seed listed twice is refused by name.
+    let e = StudySpec::parse(
+        &text.replace("seeds = [1, 2, 3]", "seeds = [1, 2, 1]"),
+        "test.toml",
+    )
+    .and_then(|s| Plan::new(s, "test.toml"))
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(
+        e.contains("variants.cheap.seeds[2]") && e.contains("twice"),
+        "{e}"
+    );
 }

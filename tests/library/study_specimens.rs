@@ -129,10 +129,9 @@ max_shear_mm = 0.5
 "#;
     let spec = shearbox::study::StudySpec::parse(text, "order.toml").unwrap();
     let plan = Plan::new(spec, "order.toml").unwrap();
-    let seeds = plan.spec.seeds.clone();
     let names = |workers: usize, skip: usize| -> Vec<String> {
         let pending = plan.runs.iter().skip(skip).collect();
-        shearbox::study::runner::run_order(pending, &seeds, workers)
+        shearbox::study::runner::run_order(&plan, pending, workers)
             .iter()
             .map(|r| r.name.clone())
             .collect()
