@@ -179,6 +179,20 @@ impl Default for Windows {
     }
 }
 
+/// The dilation angle (°) at shear displacement `at_mm` as the peak's is measured: the
+/// slope over the dilation window centred there where the record allows; near either end
+/// the window keeps its width and slides inside the record (a peak 0.2 mm into the shear
+/// is measured over the first window's width, not over half of it). The frontier reads a
+/// variant's curve at the reference's peak with it, apart from where its own peak fell.
+pub fn dilation_at_deg(c: &[CurvePoint], at_mm: f64, w: &Windows) -> Option<f64> {
+    let (first, last) = (c.first()?, c.last()?);
+    let width = w.dilation_window_mm.min(last.shear_mm - first.shear_mm);
+    let from = (at_mm - 0.5 * width)
+        .max(first.shear_mm)
+        .min(last.shear_mm - width);
+    dilation_slope(c, from, from + width).map(angle_deg)
+}
+
 /// Every number of a shear curve by the summary's definitions; all zero for an empty
 /// record.
 pub fn measure(c: &[CurvePoint]) -> CurveMetrics {
@@ -222,14 +236,7 @@ pub fn measure_with(c: &[CurvePoint], w: &Windows) -> CurveMetrics {
     let up = c[k].shear_mm;
     m.shear_disp_at_peak_mm = up;
     m.peak_at_end = last.shear_mm - up < 0.5 * peak_width.max(1e-12);
-    // Centred on the peak where the record allows; near either end the window keeps its
-    // width and slides inside the record (a peak 0.2 mm into the shear is measured over
-    // the first window's width, not over half of it).
-    let width = w.dilation_window_mm.min(last.shear_mm - first.shear_mm);
-    let from = (up - 0.5 * width)
-        .max(first.shear_mm)
-        .min(last.shear_mm - width);
-    m.peak_dilation_deg = dilation_slope(c, from, from + width).map_or(0.0, angle_deg);
+    m.peak_dilation_deg = dilation_at_deg(c, up, w).unwrap_or(0.0);
     let travelled = up - first.shear_mm;
     if travelled > 0.0 {
         m.mean_dilation_to_peak_deg = angle_deg((c[k].normal_mm - first.normal_mm) / travelled);
@@ -297,6 +304,30 @@ mod tests {
         );
         assert!((m.residual_shear_stress_mpa - 1.0).abs() < 2e-3);
         assert!((m.peak_friction_deg - 45.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_dilation_at_a_displacement_is_the_slope_of_the_window_centred_there() {
+        // Flat to 1 mm, then up a 20° face: a 1 mm window centred at 2 mm lies on the face
+        // (exact for a straight line); centred at 0.25 mm it slides to [0, 1] and is flat;
+        // centred at 1 mm it straddles the corner, and the least-squares slope over
+        // [0.5, 1.5] of f = t·max(x, 0), x = u − 1, is ∫x·f / ∫x² = t·(1/24)/(1/12) = t/2.
+        let t = 20f64.to_radians().tan();
+        let c = curve(401, 0.01, |u| (1.0, t * (u - 1.0).max(0.0)));
+        let w = Windows::default();
+        let at = |u: f64| dilation_at_deg(&c, u, &w).unwrap();
+        assert!((at(2.0) - 20.0).abs() < 1e-9, "{}", at(2.0));
+        assert!(at(0.25).abs() < 1e-9, "{}", at(0.25));
+        // Sampled every 0.01 mm the sums are the integrals to O(h²): 1e-3 of the slope.
+        let corner = (0.5 * t).atan().to_degrees();
+        assert!(
+            (at(1.0) - corner).abs() < 0.02,
+            "{} against {corner}",
+            at(1.0)
+        );
+        // Past the record's end the window slides back inside it.
+        assert_eq!(at(10.0), at(4.0 - 0.5));
+        assert_eq!(dilation_at_deg(&[], 1.0, &w), None);
     }
 
     #[test]

@@ -136,6 +136,10 @@ pub struct CaseRow {
     pub reference_peak_dilation_deg: f64,
     pub reference_dilation_scatter_deg: Option<f64>,
     pub peak_dilation_error_deg: f64,
+    /// The variant's dilation angle read where the reference's peak is (its curve's own
+    /// error, apart from where its peak fell; `dilation_at_reference_peak`), less the
+    /// reference's peak dilation.
+    pub dilation_at_reference_peak_error_deg: Option<f64>,
     pub residual_shear_stress_mpa: f64,
     pub reference_residual_shear_stress_mpa: f64,
     pub reference_residual_scatter: Option<f64>,
@@ -183,6 +187,7 @@ pub struct VariantRow {
     pub disp_at_peak_error_mm: Option<f64>,
     pub peak_dilation_error_deg: Option<f64>,
     pub reference_dilation_scatter_deg: Option<f64>,
+    pub dilation_at_reference_peak_error_deg: Option<f64>,
     pub residual_error: Option<f64>,
     pub cracks_error: Option<f64>,
     /// The cases the plan gives the variant (compared or not yet).
@@ -301,6 +306,20 @@ pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Ve
                     .map(|sd| sd * (1.0 / mine.len() as f64 + 1.0 / everyone.len() as f64).sqrt()),
             }
         };
+        // Each variant run's curve at its compared reference's peak: its pair's, or the
+        // seed mean's displacement at the peak.
+        let mean_up = stat(&theirs, |n| n.disp_at_peak_mm).0;
+        let at_their_peak: Option<Vec<f64>> = mine_runs
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let up = match &pairs {
+                    Some(p) => p[i].summary.shear_disp_at_peak_mm,
+                    None => mean_up,
+                };
+                dilation_at_reference_peak(m, up)
+            })
+            .collect();
         let (peak, rpeak, rpeak_sd) = both(|n| n.peak_mpa);
         let (disp, rdisp, rdisp_sd) = both(|n| n.disp_at_peak_mm);
         let (dil, rdil, rdil_sd) = both(|n| n.peak_dilation_deg);
@@ -330,6 +349,9 @@ pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Ve
             reference_peak_dilation_deg: rdil,
             reference_dilation_scatter_deg: rdil_sd,
             peak_dilation_error_deg: dil - rdil,
+            dilation_at_reference_peak_error_deg: at_their_peak
+                .map(|v| mean_sd(&v).0 - rdil)
+                .filter(|e| e.is_finite()),
             residual_shear_stress_mpa: res,
             reference_residual_shear_stress_mpa: rres,
             reference_residual_scatter: pct(rres_sd, rres),
@@ -347,6 +369,16 @@ pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Ve
         });
     }
     out
+}
+
+/// A run's dilation angle at shear displacement `up`, by the peak dilation's window
+/// (`shear_curve::dilation_at_deg`). Where a flat-topped curve's peak falls is a matter of
+/// per cent wiggles, and the dilation rate climbs through the peak region (JRC 10–12 at
+/// 1 MPa, about 6° a mm): a setting that moves the peak 0.2 mm earlier reads a degree
+/// less of peak dilation though its curve is the reference's. None without a history.
+fn dilation_at_reference_peak(r: &RunResult, up: f64) -> Option<f64> {
+    let c = crate::labs::direct_shear::curve_points(&r.history);
+    crate::measure::shear_curve::dilation_at_deg(&c, up, &Default::default())
 }
 
 /// The value of largest magnitude, sign kept.
@@ -409,6 +441,9 @@ pub fn variant_row(
         peak_dilation_error_deg: worst(cases.iter().map(|c| Some(c.peak_dilation_error_deg))),
         reference_dilation_scatter_deg: largest(
             cases.iter().map(|c| c.reference_dilation_scatter_deg),
+        ),
+        dilation_at_reference_peak_error_deg: worst(
+            cases.iter().map(|c| c.dilation_at_reference_peak_error_deg),
         ),
         residual_error: worst(cases.iter().map(|c| c.residual_error)),
         cracks_error: worst(cases.iter().map(|c| c.cracks_error)),

@@ -173,12 +173,12 @@ fn rate_words(rate: Option<f64>) -> String {
 
 pub fn variants_markdown(rows: &[VariantRow]) -> String {
     let mut m = String::from(
-        "| variant | cases | runs | particles | G particle-steps/test | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | residual err % | cracks err % | within the bar |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| variant | cases | runs | particles | G particle-steps/test | min/test | speed-up | peak err % (ref SD %) | disp. at peak err mm | peak dilation err ° (ref SD °) | dilation err at ref peak ° | residual err % | cracks err % | within the bar |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let _ = writeln!(
             m,
-            "| {} | {} of {} | {} | {:.0} | {} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} | {} |",
+            "| {} | {} of {} | {} | {:.0} | {} | {} | {} | {} ({}) | {} | {} ({}) | {} | {} | {} | {} |",
             r.variant,
             r.cases,
             r.planned_cases,
@@ -194,6 +194,7 @@ pub fn variants_markdown(rows: &[VariantRow]) -> String {
             cell(r.peak_dilation_error_deg, 2),
             r.reference_dilation_scatter_deg
                 .map_or("—".into(), |s| format!("{s:.2}")),
+            cell(r.dilation_at_reference_peak_error_deg, 2),
             pct(r.residual_error, 1),
             pct(r.cracks_error, 0),
             verdict_cell(r),
@@ -265,13 +266,13 @@ fn bar_words(rows: &[VariantRow], bar: Bar) -> String {
 
 fn cases_markdown(rows: &[CaseRow]) -> String {
     let mut m = String::from(
-        "| variant | profile | method | σn MPa | seeds (ref) | compared with | τp MPa (ref) | err % (± SE) | u at peak mm (ref) | dilation ° (ref) | err ° (± SE) | residual MPa (ref) | cracks (ref) | G particle-steps/test (ref) | wall min/test as run (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| variant | profile | method | σn MPa | seeds (ref) | compared with | τp MPa (ref) | err % (± SE) | u at peak mm (ref) | dilation ° (ref) | err ° (± SE) | err at ref peak ° | residual MPa (ref) | cracks (ref) | G particle-steps/test (ref) | wall min/test as run (ref) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     let se = |v: Option<f64>, digits: usize| v.map_or("—".into(), |x| format!("{x:.digits$}"));
     for c in rows {
         let _ = writeln!(
             m,
-            "| {} | {} | {} | {} | {} ({}) | {} | {:.3} ({:.3}) | {} (± {}) | {:.3} ({:.3}) | {:.2} ({:.2}) | {} (± {}) | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) | {} ({}) |",
+            "| {} | {} | {} | {} | {} ({}) | {} | {:.3} ({:.3}) | {} (± {}) | {:.3} ({:.3}) | {:.2} ({:.2}) | {} (± {}) | {} | {:.3} ({:.3}) | {:.0} ({:.0}) | {} ({}) | {} ({}) |",
             c.variant,
             c.profile,
             c.method,
@@ -292,6 +293,7 @@ fn cases_markdown(rows: &[CaseRow]) -> String {
             c.reference_peak_dilation_deg,
             cell(Some(c.peak_dilation_error_deg), 2),
             se(c.peak_dilation_error_se_deg, 2),
+            cell(c.dilation_at_reference_peak_error_deg, 2),
             c.residual_shear_stress_mpa,
             c.reference_residual_shear_stress_mpa,
             c.cracks,

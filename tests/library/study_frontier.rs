@@ -82,6 +82,7 @@ reference_study = "{}"
     assert_eq!(same.peak_error, Some(0.0));
     assert_eq!(same.peak_dilation_error_deg, Some(0.0));
     assert_eq!(same.disp_at_peak_error_mm, Some(0.0));
+    assert_eq!(same.dilation_at_reference_peak_error_deg, Some(0.0));
     // Zero error on its one planned case: within the default bar (5%, 1°), decided; how
     // sure is unknown, as one reference seed measures no scatter.
     assert_eq!((same.planned_cases, same.within_bar), (1, Some(true)));
