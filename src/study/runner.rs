@@ -326,8 +326,14 @@ pub fn run_plan(
                     }
                 };
                 // The packing rate of this worker's pool, measured while the others
-                // measure theirs, for the predictions of `only_what_fits`.
-                let fit = opts.time_limit.filter(|t| t.only_what_fits);
+                // measure theirs, for the predictions of `only_what_fits`; not when every
+                // pending run has a checkpoint, as those start unpredicted (the second it
+                // takes was once the whole of a short limit on a loaded machine).
+                let fit = opts.time_limit.filter(|t| t.only_what_fits).filter(|_| {
+                    pending
+                        .iter()
+                        .any(|r| !plan.run_dir(out, r).join(run_files::CHECKPOINT).exists())
+                });
                 // (A rate that cannot be measured predicts nothing: every run starts, and
                 // the limit still stops them.)
                 let rate = fit.and_then(|_| pool.install(|| crate::labs::cost::packing_rate(1000)));
