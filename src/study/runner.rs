@@ -177,23 +177,14 @@ pub fn run_order<'a>(
     mut pending: Vec<&'a PlannedRun>,
     workers: usize,
 ) -> Vec<&'a PlannedRun> {
-    // Each run's (variant's place, seed's place among its case's runs), from the plan.
-    let mut variants: Vec<&str> = Vec::new();
-    let mut rank = std::collections::HashMap::new();
-    let mut seen: std::collections::HashMap<(&str, super::frontier::CaseKey), usize> =
-        std::collections::HashMap::new();
-    for r in &plan.runs {
-        if !variants.contains(&r.variant.as_str()) {
-            variants.push(&r.variant);
-        }
-        let v = variants.len() - 1;
-        let k = seen
-            .entry((r.variant.as_str(), super::frontier::case_key(r)))
-            .or_insert(0);
-        rank.insert(r.name.as_str(), (v, *k));
-        *k += 1;
-    }
-    pending.sort_by_key(|r| rank.get(r.name.as_str()).copied());
+    // Each run's (variant's place in the file, seed's place in the variant's seeds).
+    let spec = &plan.spec;
+    let rank = |r: &PlannedRun| {
+        let variant = spec.variants.iter().position(|v| v.name == r.variant);
+        let seeds = variant.map_or(&spec.seeds[..], |k| spec.variants[k].seeds(&spec.seeds));
+        (variant, seeds.iter().position(|&s| s == r.seed))
+    };
+    pending.sort_by_key(|r| rank(r));
     if workers <= 1 {
         return pending;
     }
