@@ -164,6 +164,8 @@ pub struct CaseRow {
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct VariantRow {
     pub variant: String,
+    /// The quality preset the variant is (`Variant::preset`), "" for a knob.
+    pub preset: String,
     pub description: String,
     /// Cases compared (with runs on both sides) and runs finished.
     pub cases: usize,
@@ -423,6 +425,7 @@ pub fn variant_row(
     let verdict = within_bar(cases, planned_cases, bar);
     VariantRow {
         variant: name.to_string(),
+        preset: String::new(),
         description: description.to_string(),
         cases: cases.len(),
         runs,

@@ -26,7 +26,7 @@ pub struct Bar {
 }
 
 /// How far a verdict stands from the bar's edge, in the comparison's standard errors.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Certainty {
     /// More than `STANDARD_ERRORS` from the edge: another seed would not change it.

@@ -85,7 +85,7 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
         let mine: Vec<&RunResult> = results.iter().filter(|r| r.run.variant == v.name).collect();
         let c = cases(&v.name, &mine, &reference);
         let planned = case_keys(plan.runs.iter().filter(|r| r.variant == v.name));
-        variants.push(variant_row(
+        let mut row = variant_row(
             &v.name,
             &v.description,
             mine.len(),
@@ -93,7 +93,9 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
             planned.len(),
             bar,
             rate,
-        ));
+        );
+        row.preset = v.preset.map_or(String::new(), |q| q.name().to_string());
+        variants.push(row);
         all_cases.extend(c);
     }
     let mut files = vec![out.join(REPORT)];
@@ -115,9 +117,10 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
         files.push(out.join(name));
     }
     let table = format!(
-        "{}\n{}",
+        "{}\n{}\n{}",
         variants_markdown(&variants),
-        bar_words(&variants, bar)
+        bar_words(&variants, bar),
+        super::frontier_presets::presets_markdown(&variants)
     );
     output::atomic_write(&out.join("frontier.md"), table.as_bytes())?;
     files.push(out.join("frontier.md"));
@@ -147,16 +150,16 @@ pub fn write_frontier_report(plan: &Plan, out: &Path) -> Result<StudyReport, Stu
 }
 
 /// A fraction in %, signed.
-fn pct(v: Option<f64>, digits: usize) -> String {
+pub(super) fn pct(v: Option<f64>, digits: usize) -> String {
     cell(v.map(|x| 100.0 * x), digits)
 }
 
-fn cell(v: Option<f64>, digits: usize) -> String {
+pub(super) fn cell(v: Option<f64>, digits: usize) -> String {
     v.filter(|x| x.is_finite())
         .map_or("—".into(), |x| format!("{x:+.digits$}"))
 }
 
-fn minutes(s: f64) -> String {
+pub(super) fn minutes(s: f64) -> String {
     format!("{:.1}", s / 60.0)
 }
 
@@ -455,7 +458,13 @@ fn markdown(
             m,
             "- `{}`: {}{}",
             v.name,
-            if v.set.is_empty() {
+            if let Some(q) = v.preset {
+                format!(
+                    "the `{}` preset as `shearbox run --quality {}` gives it",
+                    q.name(),
+                    q.name()
+                )
+            } else if v.set.is_empty() {
                 "the study's own settings".to_string()
             } else {
                 v.set.join("; ")

@@ -18,6 +18,7 @@ pub mod figures;
 pub mod findings;
 pub mod frontier;
 pub mod frontier_bar;
+pub mod frontier_presets;
 mod frontier_report;
 pub mod joint_calibration;
 pub mod lock;

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use super::StudyError;
 use super::spec::StudySpec;
 use crate::labs::direct_shear::ShearSpec;
-use crate::scene::{OutputSection, Scene, presets};
+use crate::scene::{OutputSection, Quality, Scene, presets};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlannedRun {
@@ -65,7 +65,13 @@ impl Plan {
                         }
                         let seeds = variant.map_or(&spec.seeds[..], |v| v.seeds(&spec.seeds));
                         for &seed in seeds {
-                            let mut scene = scene_for(&spec, profile, method, sn, seed);
+                            // A preset variant's run is the scene as `shearbox run SCENE
+                            // --quality Q` gives it, none of the study's settings: its
+                            // error and cost are what a user of the preset gets.
+                            let mut scene = match variant.and_then(|v| v.preset) {
+                                Some(q) => swept_scene(&spec, profile, method, sn, seed, q),
+                                None => scene_for(&spec, profile, method, sn, seed),
+                            };
                             let mut name = run_name(profile, method, sn, seed);
                             // A variant's value out of range names the variant.
                             let mut source = file.to_string();
@@ -116,8 +122,16 @@ impl Plan {
     }
 }
 
-/// The embedded `<profile>-<method>` scene with the study's settings and overrides.
-fn scene_for(spec: &StudySpec, profile: &str, method: &str, sn: f64, seed: u64) -> Scene {
+/// The embedded `<profile>-<method>` scene at `quality` with the study's sweep (σn, seed,
+/// shear) and outputs, none of its settings.
+fn swept_scene(
+    spec: &StudySpec,
+    profile: &str,
+    method: &str,
+    sn: f64,
+    seed: u64,
+    quality: Quality,
+) -> Scene {
     let mut s = presets::preset(&group_name(profile, method))
         .expect("profiles and methods are checked against the preset lists");
     s.name = run_name(profile, method, sn, seed);
@@ -126,13 +140,19 @@ fn scene_for(spec: &StudySpec, profile: &str, method: &str, sn: f64, seed: u64) 
         spec.name
     );
     s.seed = seed;
-    s.quality = spec.quality();
+    s.quality = quality;
     s.test.normal_stress_mpa = sn;
     s.test.max_shear_mm = spec.max_shear_mm;
     s.output = OutputSection {
         checkpoint_every_mm: spec.checkpoint_every_mm,
         ..OutputSection::default()
     };
+    s
+}
+
+/// The embedded `<profile>-<method>` scene with the study's settings and overrides.
+fn scene_for(spec: &StudySpec, profile: &str, method: &str, sn: f64, seed: u64) -> Scene {
+    let mut s = swept_scene(spec, profile, method, sn, seed, spec.quality());
     // `set` for plain fields; an optional field keeps the scene's value unless overridden.
     let (sp, o) = (&mut s.specimen, &spec.specimen);
     set(&mut sp.length_mm, o.length_mm);

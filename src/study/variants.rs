@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::StudyError;
-use crate::scene::Scene;
+use crate::scene::{Quality, Scene};
 
 /// One setting: a name (it ends the runs' folder names) and the fields it sets.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -30,6 +30,13 @@ pub struct Variant {
     /// only be sure once its own scatter is measured (docs/frontier.md, "The bar").
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub seeds: Vec<u64>,
+    /// The quality preset this variant is, as `shearbox run --quality` gives it to a user:
+    /// its runs take the preset's own particle sizes, shear velocity and record interval,
+    /// none of the study's settings (only its sweep and outputs), and the variant sets
+    /// nothing. The report's "Quality presets" table, the README and `--help` read a
+    /// preset's measured error and cost from it (issue 16, item 7).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<Quality>,
 }
 
 /// One case of a study's sweep.
@@ -203,6 +210,26 @@ pub fn validate(
                     format!("variants.{}.seeds[{j}]", v.name),
                     &seed.to_string(),
                     "is listed twice",
+                ));
+            }
+        }
+        if let Some(q) = v.preset {
+            if !v.set.is_empty() {
+                return Err(err(
+                    format!("variants.{}.set", v.name),
+                    &format!("{:?}", v.set),
+                    &format!(
+                        "must be empty: the variant is the `{}` preset as a user runs it (preset = \"{}\"), so it changes nothing",
+                        q.name(),
+                        q.name()
+                    ),
+                ));
+            }
+            if let Some(o) = variants[..k].iter().find(|o| o.preset == Some(q)) {
+                return Err(err(
+                    format!("variants.{}.preset", v.name),
+                    &format!("{:?}", q.name()),
+                    &format!("is already the preset of variant {}", o.name),
                 ));
             }
         }

@@ -454,3 +454,34 @@ fn the_animation_flag_writes_a_gif_and_no_figures_means_none() {
         .collect();
     assert!(pictures.is_empty(), "--no-figures wrote {pictures:?}");
 }
+
+#[test]
+fn run_help_states_each_preset_s_measured_error_from_the_committed_frontier() {
+    // Issue 16, item 7: `--help` says what the frontier measured for draft, standard and
+    // paper, in the report's own sentences, read from the committed frontier.csv; a help
+    // that drifted from the report would fail here.
+    use shearbox::scene::Quality;
+    use shearbox::study::frontier_presets::{preset_sentence, read_presets};
+    let csv = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/studies/revision-1/frontier/frontier.csv"),
+    )
+    .unwrap();
+    let rows = read_presets(&csv).unwrap();
+    // The committed frontier marks the draft and standard presets' variants.
+    assert!(rows.iter().any(|r| r.preset == "draft"), "{rows:?}");
+    assert!(rows.iter().any(|r| r.preset == "standard"), "{rows:?}");
+    let o = Command::new(BIN).args(["run", "--help"]).output().unwrap();
+    assert!(o.status.success());
+    let help = String::from_utf8_lossy(&o.stdout);
+    for q in [Quality::Draft, Quality::Standard, Quality::Paper] {
+        let sentence = preset_sentence(q, &rows);
+        assert!(help.contains(&sentence), "help lacks {sentence:?}:\n{help}");
+    }
+    // The short help (-h) stays one line.
+    let o = Command::new(BIN).args(["run", "-h"]).output().unwrap();
+    let short = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        !short.contains("not measured") && !short.contains("min a test"),
+        "{short}"
+    );
+}

@@ -375,7 +375,7 @@ fn the_frontier_preset_s_paper_variant_runs_the_study_s_genesis_size_with_fast_s
     let (paper, fast) = (of("paper_fast"), of("fast"));
     // The candidate `fast` runs the references' three seeds; its paper twin the one.
     assert_eq!((paper.len(), fast.len()), (4, 12));
-    assert_eq!(p.runs.len(), 66);
+    assert_eq!(p.runs.len(), 78);
     let fast: Vec<_> = fast.into_iter().filter(|r| r.seed == 1).collect();
     for (a, b) in paper.iter().zip(&fast) {
         let (sa, sb) = (&a.spec, &b.spec);
@@ -455,4 +455,71 @@ set = ["test.shear_velocity_m_s = 0.05"]
         e.contains("variants.cheap.seeds[2]") && e.contains("twice"),
         "{e}"
     );
+}
+
+#[test]
+fn a_preset_variant_runs_the_preset_as_a_user_gets_it_and_sets_nothing() {
+    // The embedded frontier's `preset_draft` and `v0.2` are the draft and standard presets:
+    // each run's lab is the one `shearbox run SCENE --quality Q --normal-stress S --seed N`
+    // resolves, none of the study's 0.1 m/s and 0.01 mm records (which every knob keeps).
+    let spec = shearbox::study::presets::preset("frontier")
+        .unwrap()
+        .unwrap();
+    let p = Plan::new(spec, "frontier").unwrap();
+    for (variant, quality, runs) in [
+        ("preset_draft", shearbox::scene::Quality::Draft, 12),
+        ("v0.2", shearbox::scene::Quality::Standard, 4),
+    ] {
+        let mine: Vec<_> = p.runs.iter().filter(|r| r.variant == variant).collect();
+        assert_eq!(mine.len(), runs, "{variant}");
+        for r in mine {
+            let mut user =
+                shearbox::scene::presets::preset(&format!("{}-{}", r.profile, r.method)).unwrap();
+            user.quality = quality;
+            user.seed = r.seed;
+            user.test.normal_stress_mpa = r.normal_stress_mpa;
+            user.test.max_shear_mm = 5.0;
+            let lab = user.resolve("user").unwrap();
+            assert_eq!(r.spec, lab, "{}", r.name);
+            assert_eq!(lab.shear_velocity_m_s, quality.shear_velocity_m_s());
+            assert_eq!(lab.record_every_mm, quality.record_every_mm());
+        }
+    }
+    // A knob keeps the study's settings: `draft` is draft particles at 0.1 m/s.
+    let knob = p.runs.iter().find(|r| r.variant == "draft").unwrap();
+    assert_eq!(knob.spec.shear_velocity_m_s, 0.1);
+}
+
+#[test]
+fn a_preset_variant_that_sets_a_field_or_repeats_a_preset_is_refused_by_name() {
+    let base = r#"
+name = "fr"
+quality = "draft"
+profiles = ["sawtooth15"]
+methods = ["genesis"]
+normal_stresses_mpa = [1.0]
+seeds = [1]
+max_shear_mm = 0.5
+"#;
+    let refused = |variants: &str| {
+        let text = format!("{base}{variants}");
+        StudySpec::parse(&text, "fr.toml").unwrap_err().to_string()
+    };
+    let e =
+        refused("[[variants]]\nname = \"d\"\npreset = \"draft\"\nset = [\"test.damping = 0.5\"]\n");
+    assert!(
+        e.contains("variants.d.set") && e.contains("must be empty"),
+        "{e}"
+    );
+    let e = refused(
+        "[[variants]]\nname = \"a\"\npreset = \"standard\"\n[[variants]]\nname = \"b\"\npreset = \"standard\"\n",
+    );
+    assert!(
+        e.contains("variants.b.preset") && e.contains("variant a"),
+        "{e}"
+    );
+    // An unknown preset is the parser's error, naming the field and the allowed values.
+    let text = format!("{base}[[variants]]\nname = \"x\"\npreset = \"fine\"\n");
+    let e = StudySpec::parse(&text, "fr.toml").unwrap_err().to_string();
+    assert!(e.contains("fine") && e.contains("draft"), "{e}");
 }

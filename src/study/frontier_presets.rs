@@ -1,0 +1,184 @@
+//! The quality presets as a frontier measured them (issue 16, item 7): each preset's
+//! variant (`Variant::preset`), its error against the converged references and its cost,
+//! in one sentence that the report's "Quality presets" table, the README and
+//! `shearbox run --help` all print, so the three cannot disagree. The help reads the
+//! committed `frontier.csv` of the model revision's frontier, the report its own rows.
+
+use std::fmt::Write as _;
+
+use serde::Deserialize;
+
+use super::frontier::VariantRow;
+use super::frontier_bar::Certainty;
+use super::frontier_report::{cell, minutes, pct};
+use crate::scene::Quality;
+
+const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
+
+/// What a preset's sentence needs of its variant's row: the columns of `frontier.csv` it
+/// reads (the file has more).
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+pub struct PresetMeasure {
+    /// A table written before presets were marked has no such column: no presets.
+    #[serde(default)]
+    pub preset: String,
+    pub variant: String,
+    pub cases: usize,
+    pub planned_cases: usize,
+    pub runs: usize,
+    pub seconds_at_rate: Option<f64>,
+    pub speedup: Option<f64>,
+    pub peak_error: Option<f64>,
+    pub peak_dilation_error_deg: Option<f64>,
+    pub dilation_at_reference_peak_error_deg: Option<f64>,
+    pub within_bar: Option<bool>,
+    pub bar_certainty: Option<Certainty>,
+}
+
+impl From<&VariantRow> for PresetMeasure {
+    fn from(r: &VariantRow) -> Self {
+        PresetMeasure {
+            preset: r.preset.clone(),
+            variant: r.variant.clone(),
+            cases: r.cases,
+            planned_cases: r.planned_cases,
+            runs: r.runs,
+            seconds_at_rate: r.seconds_at_rate,
+            speedup: r.speedup,
+            peak_error: r.peak_error,
+            peak_dilation_error_deg: r.peak_dilation_error_deg,
+            dilation_at_reference_peak_error_deg: r.dilation_at_reference_peak_error_deg,
+            within_bar: r.within_bar,
+            bar_certainty: r.bar_certainty,
+        }
+    }
+}
+
+/// The preset rows of a `frontier.csv` (a study's report writes it), in file order.
+pub fn read_presets(csv_text: &str) -> Result<Vec<PresetMeasure>, csv::Error> {
+    let mut r = csv::Reader::from_reader(csv_text.as_bytes());
+    let mut rows = Vec::new();
+    for row in r.deserialize::<PresetMeasure>() {
+        let row = row?;
+        if !row.preset.is_empty() {
+            rows.push(row);
+        }
+    }
+    Ok(rows)
+}
+
+/// One preset in words: its cost, its worst-case errors and the bar's verdict, or why
+/// there is nothing to say yet.
+pub fn preset_sentence(quality: Quality, rows: &[PresetMeasure]) -> String {
+    let name = quality.name();
+    let Some(r) = rows.iter().find(|r| r.preset == name) else {
+        return format!("{name}: not measured by the frontier (no variant runs it)");
+    };
+    if r.cases == 0 {
+        return format!(
+            "{name}: not measured yet (variant `{}`, 0 of {} cases)",
+            r.variant, r.planned_cases
+        );
+    }
+    let mut m = format!(
+        "{name}: about {} min a test",
+        r.seconds_at_rate.map_or("—".into(), minutes)
+    );
+    if let Some(s) = r.speedup {
+        let _ = write!(m, " ({s:.1}× less work than the reference)");
+    }
+    let _ = write!(
+        m,
+        ", peak strength {}%, peak dilation {}° ({}° where the reference peaks), worst of {} of {} cases, {} run(s)",
+        pct(r.peak_error, 1),
+        cell(r.peak_dilation_error_deg, 2),
+        cell(r.dilation_at_reference_peak_error_deg, 2),
+        r.cases,
+        r.planned_cases,
+        r.runs
+    );
+    let verdict = match r.within_bar {
+        Some(true) => "within the bar",
+        Some(false) => "outside the bar",
+        None => "the bar not decided yet",
+    };
+    let _ = write!(m, "; {verdict}");
+    if let Some(c) = r.bar_certainty {
+        let _ = write!(m, " ({})", c.words());
+    }
+    m
+}
+
+/// The report's "Quality presets" paragraph: one line per preset, measured or not.
+pub fn presets_markdown(rows: &[VariantRow]) -> String {
+    let measures: Vec<PresetMeasure> = rows
+        .iter()
+        .filter(|r| !r.preset.is_empty())
+        .map(PresetMeasure::from)
+        .collect();
+    let mut m = String::from(
+        "**Quality presets** (the variants that run a preset as `shearbox run --quality` gives it, `preset = \"…\"`; errors are the worst case, sign kept):\n\n",
+    );
+    for q in QUALITIES {
+        let _ = writeln!(m, "- {}", preset_sentence(q, &measures));
+    }
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(preset: &str, cases: usize) -> VariantRow {
+        VariantRow {
+            variant: format!("p_{preset}"),
+            preset: preset.into(),
+            cases,
+            planned_cases: 4,
+            runs: 3 * cases,
+            seconds_at_rate: Some(90.0),
+            speedup: Some(19.67),
+            peak_error: Some(0.4157),
+            peak_dilation_error_deg: Some(-5.3646),
+            dilation_at_reference_peak_error_deg: Some(-2.4885),
+            within_bar: Some(false),
+            bar_certainty: Some(Certainty::BeyondScatter),
+            ..VariantRow::default()
+        }
+    }
+
+    #[test]
+    fn the_help_reads_from_frontier_csv_what_the_report_says() {
+        let rows = vec![
+            row("draft", 4),
+            row("standard", 0),
+            VariantRow {
+                variant: "v1".into(),
+                ..VariantRow::default()
+            },
+        ];
+        let dir = std::env::temp_dir().join(format!("shearbox-presets-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("frontier.csv");
+        crate::output::write_csv(&path, &rows).unwrap();
+        let read = read_presets(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        // The knob `v1` is no preset; the two presets come back as the report has them.
+        let direct: Vec<PresetMeasure> = rows[..2].iter().map(PresetMeasure::from).collect();
+        assert_eq!(read, direct);
+        let draft = preset_sentence(Quality::Draft, &read);
+        assert_eq!(
+            draft,
+            "draft: about 1.5 min a test (19.7× less work than the reference), peak strength +41.6%, peak dilation -5.36° (-2.49° where the reference peaks), worst of 4 of 4 cases, 12 run(s); outside the bar (beyond 2 SE)"
+        );
+        assert_eq!(
+            preset_sentence(Quality::Standard, &read),
+            "standard: not measured yet (variant `p_standard`, 0 of 4 cases)"
+        );
+        assert_eq!(
+            preset_sentence(Quality::Paper, &read),
+            "paper: not measured by the frontier (no variant runs it)"
+        );
+        assert!(presets_markdown(&rows).contains(&format!("- {draft}\n")));
+    }
+}
