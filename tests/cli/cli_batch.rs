@@ -456,7 +456,7 @@ fn the_animation_flag_writes_a_gif_and_no_figures_means_none() {
 }
 
 #[test]
-fn run_help_states_each_preset_s_measured_error_from_the_committed_frontier() {
+fn run_help_and_the_readme_state_each_preset_s_measured_error_from_the_committed_frontier() {
     // Issue 16, item 7: `--help` says what the frontier measured for draft, standard and
     // paper, in the report's own sentences, read from the committed frontier.csv; a help
     // that drifted from the report would fail here.
@@ -473,9 +473,16 @@ fn run_help_states_each_preset_s_measured_error_from_the_committed_frontier() {
     let o = Command::new(BIN).args(["run", "--help"]).output().unwrap();
     assert!(o.status.success());
     let help = String::from_utf8_lossy(&o.stdout);
+    // The README's "Quality presets" list says the same (rebuilt with the report).
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
     for q in [Quality::Draft, Quality::Standard, Quality::Paper] {
         let sentence = preset_sentence(q, &rows);
         assert!(help.contains(&sentence), "help lacks {sentence:?}:\n{help}");
+        assert!(
+            readme.contains(&format!("- {sentence}\n")),
+            "README.md lacks the line \"- {sentence}\""
+        );
     }
     // The short help (-h) stays one line.
     let o = Command::new(BIN).args(["run", "-h"]).output().unwrap();
