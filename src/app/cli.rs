@@ -328,20 +328,17 @@ fn parse_lab_kind(s: &str) -> Result<shearbox::labs::lab::LabKind, String> {
     })
 }
 
-/// The frontier of this model revision, as committed: `--help` states each preset's
-/// measured error and cost from it (`study::frontier_presets`).
-const FRONTIER_CSV: &str = include_str!("../../docs/studies/revision-1/frontier/frontier.csv");
-
 /// `--quality`'s long help: what each preset is and costs, and what the frontier measured.
 pub fn quality_long_help() -> String {
     use shearbox::scene::Quality;
-    use shearbox::study::frontier_presets::{preset_sentence, read_presets};
+    use shearbox::study::frontier_presets::{committed_presets, preset_sentence};
     let mut m = String::from(
         "Particle size and loading rate together: draft, standard or paper (default: the scene's own, `standard` for the presets).\n\n\
          What each costs for the 100 × 40 mm specimen and 5 mm of shear: draft, 0.8–1.2 mm disks at 0.5 m/s, about 4 200 disks and 85 000 steps; standard, the study's rock size 0.28–0.42 mm at 0.2 m/s, about 34 000 disks and 570 000 steps; paper, the study's genesis size 0.14–0.21 mm at 0.1 m/s, about 137 000 disks and over two million steps. `run --batch` prints its estimate in minutes on this machine before any work (docs/cost.md).\n\n\
          Measured against the converged references (standard particles at 0.1 m/s, JRC 10–12 and a 25° saw-tooth at 1 and 4 MPa; `shearbox study frontier`, docs/frontier.md; the minutes at the references' fastest rate on a 2-core machine). Paper is finer than the references, so what it gains over them is their own error, which the frontier's `paper_fast` less `fast` estimates:",
     );
-    match read_presets(FRONTIER_CSV) {
+    // The committed frontier of this model revision (`study::frontier_presets`).
+    match committed_presets() {
         Ok(rows) => {
             for q in [Quality::Draft, Quality::Standard, Quality::Paper] {
                 m.push_str("\n  ");

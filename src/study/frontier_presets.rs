@@ -54,6 +54,15 @@ impl From<&VariantRow> for PresetMeasure {
     }
 }
 
+/// The frontier of this model revision as committed, which `shearbox run --help` and the
+/// terminal workbench's form quote.
+const COMMITTED: &str = include_str!("../../docs/studies/revision-1/frontier/frontier.csv");
+
+/// The preset rows of the committed frontier (`COMMITTED`).
+pub fn committed_presets() -> Result<Vec<PresetMeasure>, csv::Error> {
+    read_presets(COMMITTED)
+}
+
 /// The preset rows of a `frontier.csv` (a study's report writes it), in file order.
 pub fn read_presets(csv_text: &str) -> Result<Vec<PresetMeasure>, csv::Error> {
     let mut r = csv::Reader::from_reader(csv_text.as_bytes());
@@ -70,18 +79,23 @@ pub fn read_presets(csv_text: &str) -> Result<Vec<PresetMeasure>, csv::Error> {
 /// One preset in words: its cost, its worst-case errors and the bar's verdict, or why
 /// there is nothing to say yet.
 pub fn preset_sentence(quality: Quality, rows: &[PresetMeasure]) -> String {
+    format!("{}: {}", quality.name(), preset_note(quality, rows))
+}
+
+/// `preset_sentence` without the preset's name, for where the name stands beside it.
+pub fn preset_note(quality: Quality, rows: &[PresetMeasure]) -> String {
     let name = quality.name();
     let Some(r) = rows.iter().find(|r| r.preset == name) else {
-        return format!("{name}: not measured by the frontier (no variant runs it)");
+        return "not measured by the frontier (no variant runs it)".into();
     };
     if r.cases == 0 {
         return format!(
-            "{name}: not measured yet (variant `{}`, 0 of {} cases)",
+            "not measured yet (variant `{}`, 0 of {} cases)",
             r.variant, r.planned_cases
         );
     }
     let mut m = format!(
-        "{name}: about {} min a test",
+        "about {} min a test",
         r.seconds_at_rate.map_or("—".into(), minutes)
     );
     if let Some(s) = r.speedup {

@@ -61,6 +61,10 @@ pub struct FieldSpec {
     /// Shown in the title of the run the form starts.
     #[serde(default)]
     pub in_title: bool,
+    /// For a choice: (option, a note on what choosing it gives), shown under the form
+    /// while that option is chosen (a quality's measured accuracy and cost).
+    #[serde(default)]
+    pub notes: Vec<(String, String)>,
 }
 
 /// Two float fields that must be ordered (Dmin ≤ Dmax).
@@ -145,6 +149,7 @@ impl FieldSpec {
             enabled_when: None,
             follows: None,
             in_title: false,
+            notes: Vec::new(),
         }
     }
 
@@ -161,6 +166,7 @@ impl FieldSpec {
             enabled_when: None,
             follows: None,
             in_title: false,
+            notes: Vec::new(),
         }
     }
 
@@ -178,7 +184,16 @@ impl FieldSpec {
             enabled_when: None,
             follows: None,
             in_title: false,
+            notes: Vec::new(),
         }
+    }
+
+    /// The note on the option `text` names, if the field has one for it.
+    pub fn note(&self, text: &str) -> Option<&str> {
+        self.notes
+            .iter()
+            .find(|(o, _)| o == text)
+            .map(|(_, n)| n.as_str())
     }
 
     /// The allowed values as text: `[0.05, 20] MPa`, `(0, 200] MPa`, or the options joined

@@ -442,3 +442,50 @@ fn a_long_notice_wraps_instead_of_being_cut() {
     let joined = format!("{} {}", bottom[1].trim(), bottom[0].trim());
     assert_eq!(joined.trim_end(), notice, "{screen}");
 }
+
+/// A choice's note (the binary gives each quality what the frontier measured for it) is
+/// shown under the form while that option is chosen, and follows the choice.
+#[test]
+fn the_chosen_quality_s_note_stands_under_the_form() {
+    let mut spec = common::shear_form::default_form_spec();
+    let q = spec.fields.iter().position(|f| f.key == "quality").unwrap();
+    let spec_len = |a: &App| a.params.form.spec.fields.len();
+    spec.fields[q].notes = vec![
+        (
+            "draft".into(),
+            "about 0.9 min a test, peak strength +25.7%".into(),
+        ),
+        ("standard".into(), "not measured yet".into()),
+    ];
+    let mut app = App::new(shearbox_ui::AppConfig {
+        presets: Vec::new(),
+        recent_runs: Vec::new(),
+        form: spec,
+        layout: common::shear_layout(),
+    });
+    app.open_params(None);
+    let screen = text(&render(&app, 100, 30));
+    assert!(
+        screen.contains("quality standard not measured yet"),
+        "{screen}"
+    );
+    assert!(!screen.contains("+25.7%"), "{screen}");
+    // Focus the quality row (disabled rows are skipped) and step its choice back to draft.
+    for _ in 0..spec_len(&app) {
+        if text(&render(&app, 100, 30)).contains("▶ quality") {
+            break;
+        }
+        press(&mut app, &[KeyCode::Down]);
+    }
+    press(&mut app, &[KeyCode::Left]);
+    let screen = text(&render(&app, 100, 30));
+    assert!(
+        screen.contains("quality draft about 0.9 min a test, peak strength +25.7%"),
+        "{screen}"
+    );
+    // Paper has no note: nothing stands there for it.
+    press(&mut app, &[KeyCode::Right, KeyCode::Right]);
+    let screen = text(&render(&app, 100, 30));
+    assert!(!screen.contains("quality paper"), "{screen}");
+    assert!(!screen.contains("not measured yet"), "{screen}");
+}

@@ -48,6 +48,21 @@ fn titled(f: FieldSpec) -> FieldSpec {
     }
 }
 
+/// The quality choice, each option noted with what the committed frontier measured for
+/// it (its minutes a test and its errors against the converged references, the lines of
+/// `shearbox run --help`), so a user picks a quality knowing what it costs and misses.
+fn quality_field(qualities: &[&str], default: &str) -> FieldSpec {
+    use shearbox::study::frontier_presets::{committed_presets, preset_note};
+    let rows = committed_presets().unwrap_or_default();
+    FieldSpec {
+        notes: QUALITIES
+            .iter()
+            .map(|&q| (q.name().to_string(), preset_note(q, &rows)))
+            .collect(),
+        ..choice("quality", "quality", qualities, default)
+    }
+}
+
 /// A field that takes `value(quality, method)` whenever either choice changes.
 fn follows_quality(f: FieldSpec, value: impl Fn(Quality, Method) -> f64) -> FieldSpec {
     let mut values = Vec::new();
@@ -129,7 +144,7 @@ pub fn form_spec() -> FormSpec {
                 d.test.loading.name(),
             )),
             cns,
-            choice("quality", "quality", &qualities, d.quality.name()),
+            quality_field(&qualities, d.quality.name()),
             follows_quality(
                 number(
                     "test.shear_velocity_m_s",
@@ -470,6 +485,21 @@ mod tests {
         req.values.0.remove("test.cns_stiffness_mpa_per_mm");
         let err = scene_from_request(&req).unwrap_err();
         assert!(err.contains("test.cns_stiffness_mpa_per_mm"), "{err}");
+    }
+
+    #[test]
+    fn each_quality_is_noted_with_what_the_committed_frontier_measured() {
+        // The form's notes are the `--help` lines less the name (issue 16, item 7).
+        use shearbox::study::frontier_presets::{committed_presets, preset_sentence};
+        let rows = committed_presets().unwrap();
+        let spec = form_spec();
+        let quality = spec.fields.iter().find(|f| f.key == "quality").unwrap();
+        for q in QUALITIES {
+            let note = quality.note(q.name()).unwrap();
+            assert_eq!(format!("{}: {note}", q.name()), preset_sentence(q, &rows));
+        }
+        // The draft preset has been measured: its note gives minutes and errors.
+        assert!(quality.note("draft").unwrap().contains("min a test"));
     }
 
     #[test]

@@ -47,6 +47,18 @@ impl Widget for &ParamsState {
                 Span::styled(e.clone(), Style::default().fg(Color::Cyan)),
             ]));
         }
+        // What the chosen options give (a quality's measured accuracy), field by field.
+        for (field, text) in form.spec.fields.iter().zip(&form.texts) {
+            if let Some(note) = field.note(text) {
+                messages.push(Line::from(vec![
+                    Span::styled(
+                        format!("{} {text} ", field.label),
+                        Style::default().add_modifier(Modifier::BOLD),
+                    ),
+                    Span::styled(note.to_string(), Style::default().fg(Color::Gray)),
+                ]));
+            }
+        }
         let errors = form.errors();
         // The focused field's error first (it is the one being typed), then the others.
         let mut ordered: Vec<_> = errors.iter().filter(|(i, _)| *i == form.focus).collect();
