@@ -160,8 +160,10 @@ pub struct CaseRow {
 }
 
 /// One variant over all its cases: the worst case of each error (signed), the largest
-/// reference scatter beside it, and the mean cost of a test.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+/// reference scatter beside it, and the mean cost of a test. Read back from `frontier.csv`
+/// too (`frontier_presets`): a column a table lacks (one written before it) is its default.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct VariantRow {
     pub variant: String,
     /// The quality preset the variant is (`Variant::preset`), "" for a knob.

@@ -6,68 +6,26 @@
 
 use std::fmt::Write as _;
 
-use serde::Deserialize;
-
 use super::frontier::VariantRow;
-use super::frontier_bar::Certainty;
 use super::frontier_report::{cell, minutes, pct};
 use crate::scene::Quality;
 
 const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
-
-/// What a preset's sentence needs of its variant's row: the columns of `frontier.csv` it
-/// reads (the file has more).
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-pub struct PresetMeasure {
-    /// A table written before presets were marked has no such column: no presets.
-    #[serde(default)]
-    pub preset: String,
-    pub variant: String,
-    pub cases: usize,
-    pub planned_cases: usize,
-    pub runs: usize,
-    pub seconds_at_rate: Option<f64>,
-    pub speedup: Option<f64>,
-    pub peak_error: Option<f64>,
-    pub peak_dilation_error_deg: Option<f64>,
-    pub dilation_at_reference_peak_error_deg: Option<f64>,
-    pub within_bar: Option<bool>,
-    pub bar_certainty: Option<Certainty>,
-}
-
-impl From<&VariantRow> for PresetMeasure {
-    fn from(r: &VariantRow) -> Self {
-        PresetMeasure {
-            preset: r.preset.clone(),
-            variant: r.variant.clone(),
-            cases: r.cases,
-            planned_cases: r.planned_cases,
-            runs: r.runs,
-            seconds_at_rate: r.seconds_at_rate,
-            speedup: r.speedup,
-            peak_error: r.peak_error,
-            peak_dilation_error_deg: r.peak_dilation_error_deg,
-            dilation_at_reference_peak_error_deg: r.dilation_at_reference_peak_error_deg,
-            within_bar: r.within_bar,
-            bar_certainty: r.bar_certainty,
-        }
-    }
-}
 
 /// The frontier of this model revision as committed, which `shearbox run --help` and the
 /// terminal workbench's form quote.
 const COMMITTED: &str = include_str!("../../docs/studies/revision-1/frontier/frontier.csv");
 
 /// The preset rows of the committed frontier (`COMMITTED`).
-pub fn committed_presets() -> Result<Vec<PresetMeasure>, csv::Error> {
+pub fn committed_presets() -> Result<Vec<VariantRow>, csv::Error> {
     read_presets(COMMITTED)
 }
 
 /// The preset rows of a `frontier.csv` (a study's report writes it), in file order.
-pub fn read_presets(csv_text: &str) -> Result<Vec<PresetMeasure>, csv::Error> {
+pub fn read_presets(csv_text: &str) -> Result<Vec<VariantRow>, csv::Error> {
     let mut r = csv::Reader::from_reader(csv_text.as_bytes());
     let mut rows = Vec::new();
-    for row in r.deserialize::<PresetMeasure>() {
+    for row in r.deserialize::<VariantRow>() {
         let row = row?;
         if !row.preset.is_empty() {
             rows.push(row);
@@ -78,12 +36,12 @@ pub fn read_presets(csv_text: &str) -> Result<Vec<PresetMeasure>, csv::Error> {
 
 /// One preset in words: its cost, its worst-case errors and the bar's verdict, or why
 /// there is nothing to say yet.
-pub fn preset_sentence(quality: Quality, rows: &[PresetMeasure]) -> String {
+pub fn preset_sentence(quality: Quality, rows: &[VariantRow]) -> String {
     format!("{}: {}", quality.name(), preset_note(quality, rows))
 }
 
 /// `preset_sentence` without the preset's name, for where the name stands beside it.
-pub fn preset_note(quality: Quality, rows: &[PresetMeasure]) -> String {
+pub fn preset_note(quality: Quality, rows: &[VariantRow]) -> String {
     let name = quality.name();
     let Some(r) = rows.iter().find(|r| r.preset == name) else {
         return "not measured by the frontier (no variant runs it)".into();
@@ -125,16 +83,11 @@ pub fn preset_note(quality: Quality, rows: &[PresetMeasure]) -> String {
 
 /// The report's "Quality presets" paragraph: one line per preset, measured or not.
 pub fn presets_markdown(rows: &[VariantRow]) -> String {
-    let measures: Vec<PresetMeasure> = rows
-        .iter()
-        .filter(|r| !r.preset.is_empty())
-        .map(PresetMeasure::from)
-        .collect();
     let mut m = String::from(
         "**Quality presets** (the variants that run a preset as `shearbox run --quality` gives it, `preset = \"…\"`; errors are the worst case, sign kept):\n\n",
     );
     for q in QUALITIES {
-        let _ = writeln!(m, "- {}", preset_sentence(q, &measures));
+        let _ = writeln!(m, "- {}", preset_sentence(q, rows));
     }
     m
 }
@@ -142,6 +95,7 @@ pub fn presets_markdown(rows: &[VariantRow]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::frontier_bar::Certainty;
 
     fn row(preset: &str, cases: usize) -> VariantRow {
         VariantRow {
@@ -178,8 +132,7 @@ mod tests {
         let read = read_presets(&std::fs::read_to_string(&path).unwrap()).unwrap();
         let _ = std::fs::remove_dir_all(&dir);
         // The knob `v1` is no preset; the two presets come back as the report has them.
-        let direct: Vec<PresetMeasure> = rows[..2].iter().map(PresetMeasure::from).collect();
-        assert_eq!(read, direct);
+        assert_eq!(read, rows[..2]);
         let draft = preset_sentence(Quality::Draft, &read);
         assert_eq!(
             draft,

@@ -361,14 +361,19 @@ fn a_study_of_several_seeds_reports_each_case_s_mean_and_sample_deviation() {
     let _ = std::fs::remove_dir_all(&one);
 }
 
+/// The plan of the embedded `shearbox study frontier`.
+fn embedded_frontier() -> Plan {
+    let spec = shearbox::study::presets::preset("frontier")
+        .unwrap()
+        .unwrap();
+    Plan::new(spec, "frontier").unwrap()
+}
+
 #[test]
 fn the_frontier_preset_s_paper_variant_runs_the_study_s_genesis_size_with_fast_s_settings() {
     // The embedded frontier: `paper_fast` is `fast` with the study's genesis particle size
     // at the joint, and keeps the reference's record interval, like every variant.
-    let spec = shearbox::study::presets::preset("frontier")
-        .unwrap()
-        .unwrap();
-    let p = Plan::new(spec, "frontier").unwrap();
+    let p = embedded_frontier();
     let of = |variant: &str| -> Vec<&shearbox::study::PlannedRun> {
         p.runs.iter().filter(|r| r.variant == variant).collect()
     };
@@ -462,10 +467,7 @@ fn a_preset_variant_runs_the_preset_as_a_user_gets_it_and_sets_nothing() {
     // The embedded frontier's `preset_draft` and `v0.2` are the draft and standard presets:
     // each run's lab is the one `shearbox run SCENE --quality Q --normal-stress S --seed N`
     // resolves, none of the study's 0.1 m/s and 0.01 mm records (which every knob keeps).
-    let spec = shearbox::study::presets::preset("frontier")
-        .unwrap()
-        .unwrap();
-    let p = Plan::new(spec, "frontier").unwrap();
+    let p = embedded_frontier();
     for (variant, quality, runs) in [
         ("preset_draft", shearbox::scene::Quality::Draft, 12),
         ("v0.2", shearbox::scene::Quality::Standard, 4),
