@@ -380,7 +380,7 @@ pub fn cases(variant: &str, runs: &[&RunResult], reference: &[&RunResult]) -> Ve
 /// per cent wiggles, and the dilation rate climbs through the peak region (JRC 10–12 at
 /// 1 MPa, about 6° a mm): a setting that moves the peak 0.2 mm earlier reads a degree
 /// less of peak dilation though its curve is the reference's. None without a history.
-fn dilation_at_reference_peak(r: &RunResult, up: f64) -> Option<f64> {
+pub(super) fn dilation_at_reference_peak(r: &RunResult, up: f64) -> Option<f64> {
     let c = crate::labs::direct_shear::curve_points(&r.history);
     crate::measure::shear_curve::dilation_at_deg(&c, up, &Default::default())
 }

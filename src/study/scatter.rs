@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
-use super::frontier::{Numbers, case_key, case_keys, mean_sd};
+use super::frontier::{Numbers, case_key, case_keys, dilation_at_reference_peak, mean_sd};
 use super::results::RunResult;
 
 /// One case over its seeds. Standard deviations are empty below two seeds.
@@ -24,6 +24,13 @@ pub struct ScatterRow {
     pub shear_disp_at_peak_sd_mm: Option<f64>,
     pub peak_dilation_deg: f64,
     pub peak_dilation_sd_deg: Option<f64>,
+    /// Each seed's dilation angle read at the seeds' mean displacement at peak, by the
+    /// peak dilation's window (`frontier::dilation_at_reference_peak`), over the seeds:
+    /// the dilation's scatter apart from where each flat-topped peak fell, which is what
+    /// a frontier's error at the reference's peak reads against.
+    /// None where no seed's history could be read there.
+    pub dilation_at_mean_peak_deg: Option<f64>,
+    pub dilation_at_mean_peak_sd_deg: Option<f64>,
     pub residual_shear_stress_mpa: f64,
     pub residual_shear_stress_sd_mpa: Option<f64>,
     pub cracks: f64,
@@ -35,15 +42,22 @@ pub fn scatter(results: &[RunResult]) -> Vec<ScatterRow> {
     let keys = case_keys(results.iter().map(|r| &r.run));
     keys.into_iter()
         .map(|k| {
-            let runs: Vec<Numbers> = results
-                .iter()
-                .filter(|r| case_key(&r.run) == k)
-                .map(Numbers::of)
-                .collect();
+            let mine: Vec<&RunResult> = results.iter().filter(|r| case_key(&r.run) == k).collect();
+            let runs: Vec<Numbers> = mine.iter().map(|r| Numbers::of(r)).collect();
             let stat = |f: fn(&Numbers) -> f64| mean_sd(&runs.iter().map(f).collect::<Vec<_>>());
             let (peak, peak_sd) = stat(|n| n.peak_mpa);
             let (disp, disp_sd) = stat(|n| n.disp_at_peak_mm);
             let (dil, dil_sd) = stat(|n| n.peak_dilation_deg);
+            let at_mean: Vec<f64> = mine
+                .iter()
+                .filter_map(|r| dilation_at_reference_peak(r, disp))
+                .collect();
+            let (dil_at, dil_at_sd) = if at_mean.is_empty() {
+                (None, None)
+            } else {
+                let (m, sd) = mean_sd(&at_mean);
+                (Some(m), sd)
+            };
             let (res, res_sd) = stat(|n| n.residual_mpa);
             let (cracks, cracks_sd) = stat(|n| n.cracks);
             ScatterRow {
@@ -57,6 +71,8 @@ pub fn scatter(results: &[RunResult]) -> Vec<ScatterRow> {
                 shear_disp_at_peak_sd_mm: disp_sd,
                 peak_dilation_deg: dil,
                 peak_dilation_sd_deg: dil_sd,
+                dilation_at_mean_peak_deg: dil_at,
+                dilation_at_mean_peak_sd_deg: dil_at_sd,
                 residual_shear_stress_mpa: res,
                 residual_shear_stress_sd_mpa: res_sd,
                 cracks,
@@ -79,12 +95,12 @@ fn pm(mean: f64, sd: Option<f64>, digits: usize, relative: bool) -> String {
 
 pub fn scatter_markdown(rows: &[ScatterRow]) -> String {
     let mut m = String::from(
-        "| case | seeds | τp MPa | u at peak mm | peak dilation ° | τr MPa | cracks |\n|---|---|---|---|---|---|---|\n",
+        "| case | seeds | τp MPa | u at peak mm | peak dilation ° | dilation ° at the mean peak | τr MPa | cracks |\n|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let _ = writeln!(
             m,
-            "| {}-{} at {} MPa | {} | {} | {} | {} | {} | {} |",
+            "| {}-{} at {} MPa | {} | {} | {} | {} | {} | {} | {} |",
             r.profile,
             r.method,
             r.normal_stress_mpa,
@@ -97,6 +113,12 @@ pub fn scatter_markdown(rows: &[ScatterRow]) -> String {
                 false
             ),
             pm(r.peak_dilation_deg, r.peak_dilation_sd_deg, 2, false),
+            r.dilation_at_mean_peak_deg.map_or("—".into(), |m| pm(
+                m,
+                r.dilation_at_mean_peak_sd_deg,
+                2,
+                false
+            )),
             pm(
                 r.residual_shear_stress_mpa,
                 r.residual_shear_stress_sd_mpa,

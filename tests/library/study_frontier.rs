@@ -346,6 +346,19 @@ fn a_study_of_several_seeds_reports_each_case_s_mean_and_sample_deviation() {
     assert!((col("peak_shear_stress_mpa") - 0.5 * (a + b)).abs() < 1e-12);
     let sd = (a - b).abs() / 2f64.sqrt();
     assert!((col("peak_shear_stress_sd_mpa") - sd).abs() < 1e-12 * sd.max(1.0));
+    // Each seed's dilation read at the two seeds' mean displacement at peak, by the peak
+    // dilation's window, then their mean: the summary's own definitions, recomputed here.
+    let at_mean = col("shear_disp_at_peak_mm");
+    let dilation_there = |k: usize| {
+        let dir = p.run_dir(&out, &p.runs[k]);
+        let h = shearbox::study::run_files::read_history(&dir).unwrap();
+        let c = shearbox::labs::direct_shear::curve_points(&h);
+        shearbox::measure::shear_curve::dilation_at_deg(&c, at_mean, &Default::default()).unwrap()
+    };
+    let (da, db) = (dilation_there(0), dilation_there(1));
+    assert!((col("dilation_at_mean_peak_deg") - 0.5 * (da + db)).abs() < 1e-9);
+    let dsd = (da - db).abs() / 2f64.sqrt();
+    assert!((col("dilation_at_mean_peak_sd_deg") - dsd).abs() < 1e-9 * dsd.max(1.0));
     let md = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
     assert!(
         md.contains("## Seed scatter") && md.contains("sawtooth15-genesis at 1 MPa | 2 |"),
