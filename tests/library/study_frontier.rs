@@ -507,17 +507,8 @@ fn a_preset_variant_runs_the_preset_as_a_user_gets_it_and_sets_nothing() {
 
 #[test]
 fn a_preset_variant_that_sets_a_field_or_repeats_a_preset_is_refused_by_name() {
-    let base = r#"
-name = "fr"
-quality = "draft"
-profiles = ["sawtooth15"]
-methods = ["genesis"]
-normal_stresses_mpa = [1.0]
-seeds = [1]
-max_shear_mm = 0.5
-"#;
     let refused = |variants: &str| {
-        let text = format!("{base}{variants}");
+        let text = spec_text("fr", variants);
         StudySpec::parse(&text, "fr.toml").unwrap_err().to_string()
     };
     let e =
@@ -534,7 +525,7 @@ max_shear_mm = 0.5
         "{e}"
     );
     // An unknown preset is the parser's error, naming the field and the allowed values.
-    let text = format!("{base}[[variants]]\nname = \"x\"\npreset = \"fine\"\n");
+    let text = spec_text("fr", "[[variants]]\nname = \"x\"\npreset = \"fine\"\n");
     let e = StudySpec::parse(&text, "fr.toml").unwrap_err().to_string();
     assert!(e.contains("fine") && e.contains("draft"), "{e}");
 }
