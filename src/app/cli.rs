@@ -340,7 +340,7 @@ pub fn quality_long_help() -> String {
     // The committed frontier of this model revision (`study::frontier_presets`).
     match committed_presets() {
         Ok(rows) => {
-            for q in [Quality::Draft, Quality::Standard, Quality::Paper] {
+            for q in Quality::ALL {
                 m.push_str("\n  ");
                 m.push_str(&preset_sentence(q, &rows));
             }

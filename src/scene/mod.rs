@@ -31,6 +31,9 @@ pub enum Quality {
 }
 
 impl Quality {
+    /// Every quality, coarsest first.
+    pub const ALL: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
+
     pub fn parse(s: &str) -> Option<Quality> {
         match s {
             "draft" => Some(Quality::Draft),

@@ -10,8 +10,6 @@ use super::frontier::VariantRow;
 use super::frontier_report::{cell, minutes, pct};
 use crate::scene::Quality;
 
-const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
-
 /// The frontier of this model revision as committed, which `shearbox run --help` and the
 /// terminal workbench's form quote.
 const COMMITTED: &str = include_str!("../../docs/studies/revision-1/frontier/frontier.csv");
@@ -86,7 +84,7 @@ pub fn presets_markdown(rows: &[VariantRow]) -> String {
     let mut m = String::from(
         "**Quality presets** (the variants that run a preset as `shearbox run --quality` gives it, `preset = \"…\"`; errors are the worst case, sign kept):\n\n",
     );
-    for q in QUALITIES {
+    for q in Quality::ALL {
         let _ = writeln!(m, "- {}", preset_sentence(q, rows));
     }
     m

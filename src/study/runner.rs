@@ -184,7 +184,7 @@ pub fn run_order<'a>(
         let seeds = variant.map_or(&spec.seeds[..], |k| spec.variants[k].seeds(&spec.seeds));
         (variant, seeds.iter().position(|&s| s == r.seed))
     };
-    pending.sort_by_key(|r| rank(r));
+    pending.sort_by_cached_key(|r| rank(r));
     if workers <= 1 {
         return pending;
     }

@@ -476,7 +476,7 @@ fn run_help_and_the_readme_state_each_preset_s_measured_error_from_the_committed
     // The README's "Quality presets" list says the same (rebuilt with the report).
     let readme =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
-    for q in [Quality::Draft, Quality::Standard, Quality::Paper] {
+    for q in Quality::ALL {
         let sentence = preset_sentence(q, &rows);
         assert!(help.contains(&sentence), "help lacks {sentence:?}:\n{help}");
         assert!(

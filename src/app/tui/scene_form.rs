@@ -15,8 +15,6 @@ use shearbox_ui::{
     ParamValues, Preset, RunLayout, RunRequest,
 };
 
-const QUALITIES: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
-
 /// A numeric field with the schema's label, unit and range (`hi` replacing an upper end
 /// that depends on the specimen).
 fn number(path: &str, hi: Option<f64>, default: f64) -> FieldSpec {
@@ -55,7 +53,7 @@ fn quality_field(qualities: &[&str], default: &str) -> FieldSpec {
     use shearbox::study::frontier_presets::{committed_presets, preset_note};
     let rows = committed_presets().unwrap_or_default();
     FieldSpec {
-        notes: QUALITIES
+        notes: Quality::ALL
             .iter()
             .map(|&q| (q.name().to_string(), preset_note(q, &rows)))
             .collect(),
@@ -66,7 +64,7 @@ fn quality_field(qualities: &[&str], default: &str) -> FieldSpec {
 /// A field that takes `value(quality, method)` whenever either choice changes.
 fn follows_quality(f: FieldSpec, value: impl Fn(Quality, Method) -> f64) -> FieldSpec {
     let mut values = Vec::new();
-    for q in QUALITIES {
+    for q in Quality::ALL {
         for m in Method::ALL {
             values.push((
                 vec![q.name().to_string(), m.name().to_string()],
@@ -109,7 +107,7 @@ pub fn form_spec() -> FormSpec {
     let profiles = builtin_names();
     let methods: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
     let loadings: Vec<&str> = Loading::ALL.iter().map(|l| l.name()).collect();
-    let qualities: Vec<&str> = QUALITIES.iter().map(|q| q.name()).collect();
+    let qualities: Vec<&str> = Quality::ALL.iter().map(|q| q.name()).collect();
     let (dmin, dmax) = d.quality.particle_size_mm(d.joint.method);
     let cns = FieldSpec {
         enabled_when: Some(EnabledWhen {
@@ -494,7 +492,7 @@ mod tests {
         let rows = committed_presets().unwrap();
         let spec = form_spec();
         let quality = spec.fields.iter().find(|f| f.key == "quality").unwrap();
-        for q in QUALITIES {
+        for q in Quality::ALL {
             let note = quality.note(q.name()).unwrap();
             assert_eq!(format!("{}: {note}", q.name()), preset_sentence(q, &rows));
         }
