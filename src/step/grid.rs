@@ -10,6 +10,8 @@ pub struct CellGrid {
     pub ny: usize,
     pub cell_start: Vec<u32>,
     pub items: Vec<u32>,
+    /// Each particle's cell at the last build, kept for its allocation.
+    cell_of: Vec<u32>,
 }
 
 impl CellGrid {
@@ -39,11 +41,33 @@ impl CellGrid {
         self.nx = (span[0] / cell) as usize + 1;
         self.ny = (span[1] / cell) as usize + 1;
         let cells = self.nx * self.ny;
+        // Each particle's cell once, in parallel chunks (two divisions a particle, which
+        // the counting sort below would otherwise make twice, on one thread).
+        let mut cell_of = std::mem::take(&mut self.cell_of);
+        cell_of.clear();
+        cell_of.resize(n, 0);
+        let chunk = super::parallel::chunk();
+        let grid = &*self;
+        if super::parallel::serial(n) {
+            for (c, p) in cell_of.iter_mut().zip(pos) {
+                *c = grid.cell_index(*p) as u32;
+            }
+        } else {
+            use rayon::prelude::*;
+            cell_of
+                .par_chunks_mut(chunk)
+                .zip(pos.par_chunks(chunk))
+                .with_min_len(super::parallel::min_chunks_per_task())
+                .for_each(|(cs, ps)| {
+                    for (c, p) in cs.iter_mut().zip(ps) {
+                        *c = grid.cell_index(*p) as u32;
+                    }
+                });
+        }
         self.cell_start.clear();
         self.cell_start.resize(cells + 1, 0);
-        for p in pos {
-            let c = self.cell_index(*p);
-            self.cell_start[c + 1] += 1;
+        for &c in &cell_of {
+            self.cell_start[c as usize + 1] += 1;
         }
         for c in 0..cells {
             self.cell_start[c + 1] += self.cell_start[c];
@@ -51,11 +75,11 @@ impl CellGrid {
         self.items.clear();
         self.items.resize(n, 0);
         let mut fill: Vec<u32> = self.cell_start[..cells].to_vec();
-        for (k, p) in pos.iter().enumerate() {
-            let c = self.cell_index(*p);
-            self.items[fill[c] as usize] = k as u32;
-            fill[c] += 1;
+        for (k, &c) in cell_of.iter().enumerate() {
+            self.items[fill[c as usize] as usize] = k as u32;
+            fill[c as usize] += 1;
         }
+        self.cell_of = cell_of;
     }
 
     #[inline]

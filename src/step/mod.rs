@@ -268,9 +268,15 @@ impl Simulation {
 
     fn reindex(&mut self) {
         let n = self.particles.len();
-        self.pipe.contact_index =
-            PairIndex::build(n, self.contacts.contacts.iter().map(|c| (c.i, c.j)));
-        self.pipe.bond_index = PairIndex::build(n, self.bonds.bonds.iter().map(|b| (b.i, b.j)));
+        let contacts = || PairIndex::build(n, self.contacts.contacts.iter().map(|c| (c.i, c.j)));
+        let bonds = || PairIndex::build(n, self.bonds.bonds.iter().map(|b| (b.i, b.j)));
+        // Two counting sorts of the same size in a bonded specimen: one a thread.
+        (self.pipe.contact_index, self.pipe.bond_index) =
+            if parallel::serial(self.contacts.len().min(self.bonds.bonds.len())) {
+                (contacts(), bonds())
+            } else {
+                rayon::join(contacts, bonds)
+            };
         self.pipe.indexed = true;
     }
 
@@ -286,6 +292,8 @@ impl Simulation {
             } else {
                 &self.config.joints
             },
+            &self.pipe.contact_index,
+            &self.pipe.bond_index,
         );
         let safety = match self.config.timestep {
             TimeStep::Auto { safety } => safety,

@@ -70,40 +70,73 @@ pub fn pair_table(p: &ParticleSet) -> Vec<PairProps> {
 
 /// The contact list for the new candidate pairs: state carried over by key, persistent
 /// contacts (bonded ones) kept even when they left the skin, side tables compacted.
+///
+/// The merge runs in parallel chunks of pairs, each with the old contacts whose keys fall
+/// from its first pair's to the next chunk's first pair's (the first chunk from the start,
+/// the last to the end): what a single pass in key order would have written there, so
+/// the list is the same whatever the chunks.
 pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -> ContactSet {
+    const MERGE_CHUNK: usize = 4096;
     let nm = p.materials.len();
+    // Materials may have changed since the contact formed (a joint band's friction).
     let class = |i: u32, j: u32| {
         (p.material[i as usize] as usize * nm + p.material[j as usize] as usize) as u16
     };
-    let make = |i: u32, j: u32| Contact {
-        i,
-        j,
-        fs: 0.0,
-        law: Law::Open,
-        class: class(i, j),
-        slot: 0,
-    };
-    let mut out = Vec::with_capacity(pairs.len() + 16);
     let oc = &old.contacts;
-    let mut k = 0;
-    for &(i, j) in pairs {
-        let key = pair_key(i, j);
-        while k < oc.len() && oc[k].key() < key {
-            if oc[k].is_persistent() {
-                out.push(oc[k]);
-            }
-            k += 1;
-        }
-        if k < oc.len() && oc[k].key() == key {
-            out.push(oc[k]);
-            k += 1;
+    let key_of = |&(i, j): &(u32, u32)| pair_key(i, j);
+    let merge = |c: usize| {
+        let (a, b) = (c * MERGE_CHUNK, ((c + 1) * MERGE_CHUNK).min(pairs.len()));
+        let first = if c == 0 {
+            0
         } else {
-            out.push(make(i, j));
+            let from = key_of(&pairs[a]);
+            oc.partition_point(|x| x.key() < from)
+        };
+        let end = match pairs.get(b) {
+            Some(next) => {
+                let to = key_of(next);
+                oc.partition_point(|x| x.key() < to)
+            }
+            None => oc.len(),
+        };
+        let mut out = Vec::with_capacity(b - a + 16);
+        let mut k = first;
+        for pair in &pairs[a..b] {
+            let key = key_of(pair);
+            while k < end && oc[k].key() < key {
+                if oc[k].is_persistent() {
+                    out.push(oc[k]);
+                }
+                k += 1;
+            }
+            if k < end && oc[k].key() == key {
+                out.push(oc[k]);
+                k += 1;
+            } else {
+                out.push(Contact {
+                    i: pair.0,
+                    j: pair.1,
+                    fs: 0.0,
+                    law: Law::Open,
+                    class: 0,
+                    slot: 0,
+                });
+            }
         }
-    }
-    out.extend(oc[k..].iter().filter(|c| c.is_persistent()).copied());
+        out.extend(oc[k..end].iter().filter(|c| c.is_persistent()).copied());
+        for c in &mut out {
+            c.class = class(c.i, c.j);
+        }
+        out
+    };
+    let chunks = pairs.len().div_ceil(MERGE_CHUNK).max(1);
+    let parts: Vec<Vec<Contact>> = if super::parallel::serial(pairs.len()) {
+        (0..chunks).map(merge).collect()
+    } else {
+        (0..chunks).into_par_iter().map(merge).collect()
+    };
     let mut cs = ContactSet {
-        contacts: out,
+        contacts: parts.concat(),
         pair_props: pair_table(p),
         smooth_joints: Vec::new(),
         contact_bonds: Vec::new(),
@@ -111,8 +144,6 @@ pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -
         rolling_sorted: 0,
     };
     for (idx, c) in cs.contacts.iter_mut().enumerate() {
-        // Materials may have changed since the contact formed (a joint band's friction).
-        c.class = class(c.i, c.j);
         match c.law {
             Law::SmoothJoint => relink(&old.smooth_joints, &mut cs.smooth_joints, c, idx),
             Law::ContactBond => relink(&old.contact_bonds, &mut cs.contact_bonds, c, idx),
@@ -270,6 +301,117 @@ pub fn remap_contacts(c: &mut ContactSet, new_of_old: &[u32]) {
                 e.key = key;
             }
             Law::Open | Law::Linear => {}
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::contacts::ContactBondState;
+
+    /// The merge in one pass in key order, as it was before it ran in chunks.
+    fn merged_in_one_pass(old: &[Contact], pairs: &[(u32, u32)]) -> Vec<(u64, Law, u64)> {
+        let mut out = Vec::new();
+        let mut k = 0;
+        for &(i, j) in pairs {
+            let key = pair_key(i, j);
+            while k < old.len() && old[k].key() < key {
+                if old[k].is_persistent() {
+                    out.push(old[k]);
+                }
+                k += 1;
+            }
+            if k < old.len() && old[k].key() == key {
+                out.push(old[k]);
+                k += 1;
+            } else {
+                out.push(Contact {
+                    i,
+                    j,
+                    fs: 0.0,
+                    law: Law::Open,
+                    class: 0,
+                    slot: 0,
+                });
+            }
+        }
+        out.extend(old[k..].iter().filter(|c| c.is_persistent()).copied());
+        out.iter()
+            .map(|c| (c.key(), c.law, c.fs.to_bits()))
+            .collect()
+    }
+
+    /// Contacts carried over, new ones, and bonded ones that left the skin, across many
+    /// chunks of the merge and at their edges: the same list as one pass writes, on two
+    /// threads and on one.
+    #[test]
+    fn the_chunked_merge_writes_the_list_of_one_pass_in_key_order() {
+        let sim = crate::bench::dense_packing(6000, 3);
+        let mut p = sim.particles.clone();
+        let mut grid = CellGrid::default();
+        grid.build(&p.pos, 2.0 * p.max_radius() + 3e-4);
+        let wide = ball_pairs(&grid, &p, 3e-4);
+        // The old list: every pair of a wider skin (second neighbours too) but one in five, each fourth one in
+        // contact with a shear force, each ninth bonded.
+        let mut old = ContactSet::default();
+        for (n, &(i, j)) in wide.iter().enumerate().filter(|(n, _)| n % 5 != 2) {
+            let mut c = Contact {
+                i,
+                j,
+                fs: 0.0,
+                law: Law::Open,
+                class: 0,
+                slot: 0,
+            };
+            if n % 4 == 0 {
+                c.law = Law::Linear;
+                c.fs = n as f64 * 1e-3;
+            }
+            if n % 9 == 0 {
+                c.law = Law::ContactBond;
+                c.slot = old.contact_bonds.len() as u32;
+                old.contact_bonds.push(SideEntry {
+                    key: c.key(),
+                    contact: old.contacts.len() as u32,
+                    alive: true,
+                    state: ContactBondState {
+                        fs: 0.0,
+                        tensile_strength_n: 1.0,
+                        shear_strength_n: 1.0,
+                    },
+                });
+            }
+            old.contacts.push(c);
+        }
+        // The new pairs: a narrower skin after the disks moved.
+        for (k, x) in p.pos.iter_mut().enumerate() {
+            x[0] += 3e-6 * ((k % 7) as f64 - 3.0);
+        }
+        grid.build(&p.pos, 2.0 * p.max_radius() + 5e-6);
+        let pairs = ball_pairs(&grid, &p, 5e-6);
+        assert!(
+            pairs.len() > 4 * 4096,
+            "{} pairs: too few chunks",
+            pairs.len()
+        );
+        let expected = merged_in_one_pass(&old.contacts, &pairs);
+        let persistent_gone = expected.len() - pairs.len();
+        assert!(persistent_gone > 0, "no bonded contact left the skin");
+        for threads in [1, 2] {
+            let merged = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| merge_contacts(&old, &pairs, &p));
+            let got: Vec<_> = merged
+                .contacts
+                .iter()
+                .map(|c| (c.key(), c.law, c.fs.to_bits()))
+                .collect();
+            assert_eq!(got, expected, "{threads} thread(s)");
+            let bonded = expected.iter().filter(|c| c.1 == Law::ContactBond).count();
+            assert_eq!(merged.contact_bonds.len(), bonded);
         }
     }
 }

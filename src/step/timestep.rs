@@ -2,7 +2,8 @@
 //! √(m/k_t) and √(I/k_r), the stiffnesses summed over every pair a particle may touch
 //! (PFC's estimate, conservative by about a factor of two against 2/ω_max).
 
-use crate::state::{BondSet, ContactSet, ParticleSet, WallContact, WallSet};
+use super::pair_index::PairIndex;
+use crate::state::{BondSet, Contact, ContactSet, ParallelBond, ParticleSet, WallContact, WallSet};
 
 pub struct Stiffness {
     pub translational: Vec<f64>,
@@ -11,6 +12,15 @@ pub struct Stiffness {
 
 /// `joints`: smooth-joint properties any contact may take (a joint rule can turn any
 /// new contact into one), counted where stiffer than the pair's own springs.
+///
+/// Each particle gathers its own sums through the pair indices (`PairIndex`), in parallel
+/// chunks, in the order a pass over the lists would add them: its contacts in list order
+/// (those where it is `j` come first, since a list sorted by (i, j) puts every (i, q) with
+/// i < q before the (q, j)), then its bonds likewise, then its wall contacts. So the sums,
+/// and the time step, have the same bits as that sequential pass's, at any thread count;
+/// the pass was a tenth of a dense packing's two-thread step, its rebuilds every 20 steps
+/// (`shearbox bench`, the README's "Speed").
+#[allow(clippy::too_many_arguments)]
 pub fn stiffness_sums(
     p: &ParticleSet,
     cs: &ContactSet,
@@ -18,38 +28,70 @@ pub fn stiffness_sums(
     wcs: &[WallContact],
     walls: &WallSet,
     joints: &[crate::laws::SmoothJointProps],
+    contact_index: &PairIndex,
+    bond_index: &PairIndex,
 ) -> Stiffness {
     let n = p.len();
     let mut kt = vec![0.0; n];
     let mut kr = vec![0.0; n];
-    for c in &cs.contacts {
+    let chunk = super::parallel::chunk();
+    let radius = &p.radius;
+    // A contact's translational stiffness is the same for both its disks; the rotational
+    // terms take each disk's own radius.
+    let contact_k = |c: &Contact| {
         let (i, j) = (c.i as usize, c.j as usize);
         let pp = cs.props(c);
         let mut k = pp.kn.max(pp.ks);
         for sj in joints {
-            let a = sj.area(p.radius[i], p.radius[j]);
+            let a = sj.area(radius[i], radius[j]);
             k = k.max(sj.kn_per_area.max(sj.ks_per_area) * a);
         }
-        kt[i] += k;
-        kt[j] += k;
-        kr[i] += pp.ks * p.radius[i] * p.radius[i];
-        kr[j] += pp.ks * p.radius[j] * p.radius[j];
+        (k, pp)
+    };
+    let add_contact = |c: &Contact, r: f64, t: &mut f64, rot: &mut f64| {
+        let (k, pp) = contact_k(c);
+        *t += k;
+        *rot += pp.ks * r * r;
         if pp.rolling_friction > 0.0 {
             // The rolling spring on each disk's rotation (`laws::rolling`).
-            let k_roll = crate::laws::rolling::stiffness(pp.ks, p.radius[i], p.radius[j]);
-            kr[i] += k_roll;
-            kr[j] += k_roll;
+            *rot +=
+                crate::laws::rolling::stiffness(pp.ks, radius[c.i as usize], radius[c.j as usize]);
         }
-    }
-    for b in bs.bonds.iter().filter(|b| !b.broken) {
-        let (i, j) = (b.i as usize, b.j as usize);
+    };
+    let add_bond = |b: &ParallelBond, r: f64, t: &mut f64, rot: &mut f64| {
+        if b.broken {
+            return;
+        }
         let ka = b.kn.max(b.ks) * b.area();
         let krot = b.kn * b.second_moment();
-        kt[i] += ka;
-        kt[j] += ka;
-        kr[i] += krot + b.ks * b.area() * p.radius[i] * p.radius[i];
-        kr[j] += krot + b.ks * b.area() * p.radius[j] * p.radius[j];
-    }
+        *t += ka;
+        *rot += krot + b.ks * b.area() * r * r;
+    };
+    let work = |(ci, (kt, kr)): (usize, (&mut [f64], &mut [f64]))| {
+        let base = ci * chunk;
+        let len = kt.len();
+        let contacts = contact_index.chunk(base, len);
+        let bonds = bond_index.chunk(base, len);
+        for k in 0..len {
+            let r = radius[base + k];
+            let (mut t, mut rot) = (0.0, 0.0);
+            for &c in contacts.as_j(k) {
+                add_contact(&cs.contacts[c as usize], r, &mut t, &mut rot);
+            }
+            for c in &cs.contacts[contacts.as_i(k)] {
+                add_contact(c, r, &mut t, &mut rot);
+            }
+            for &b in bonds.as_j(k) {
+                add_bond(&bs.bonds[b as usize], r, &mut t, &mut rot);
+            }
+            for b in &bs.bonds[bonds.as_i(k)] {
+                add_bond(b, r, &mut t, &mut rot);
+            }
+            kt[k] = t;
+            kr[k] = rot;
+        }
+    };
+    super::parallel::map_pair_chunks(&mut kt, &mut kr, work);
     for wc in wcs {
         let b = wc.ball as usize;
         let m = &p.materials[p.material[b] as usize];
@@ -60,46 +102,78 @@ pub fn stiffness_sums(
         kr[b] += ks * p.radius[b] * p.radius[b];
     }
     // A particle with no neighbour yet will meet one: assume at least its own stiffness.
-    for k in 0..n {
-        let m = &p.materials[p.material[k] as usize];
-        kt[k] = kt[k].max(m.kn.max(m.ks));
-        kr[k] = kr[k].max(m.ks * p.radius[k] * p.radius[k]);
-    }
+    super::parallel::map_pair_chunks(&mut kt, &mut kr, |(ci, (kt, kr))| {
+        for (k, (t, rot)) in kt.iter_mut().zip(kr.iter_mut()).enumerate() {
+            let q = ci * chunk + k;
+            let m = &p.materials[p.material[q] as usize];
+            *t = t.max(m.kn.max(m.ks));
+            *rot = rot.max(m.ks * radius[q] * radius[q]);
+        }
+    });
     Stiffness {
         translational: kt,
         rotational: kr,
     }
 }
 
-/// The critical step and the particle that sets it (None when nothing moves).
+/// The critical step and the particle that sets it (None when nothing moves): the first
+/// particle with the smallest step, as a pass in particle order finds it, whatever the
+/// chunks (each chunk's first smallest, then the chunks in order, strictly smaller wins).
 pub fn critical(p: &ParticleSet, s: &Stiffness, rotation: bool) -> Option<(f64, usize)> {
-    let mut best: Option<(f64, usize)> = None;
-    for k in 0..p.len() {
-        if p.inv_mass[k] == 0.0 {
-            continue;
+    let chunk = super::parallel::chunk();
+    let n = p.len();
+    let first_smallest = |c: usize| {
+        let mut best: Option<(f64, usize)> = None;
+        for k in c * chunk..((c + 1) * chunk).min(n) {
+            if p.inv_mass[k] == 0.0 {
+                continue;
+            }
+            let mut dt = (1.0 / (p.inv_mass[k] * s.translational[k])).sqrt();
+            if rotation && p.inv_inertia[k] > 0.0 {
+                dt = dt.min((1.0 / (p.inv_inertia[k] * s.rotational[k])).sqrt());
+            }
+            if best.is_none_or(|(b, _)| dt < b) {
+                best = Some((dt, k));
+            }
         }
-        let mut dt = (1.0 / (p.inv_mass[k] * s.translational[k])).sqrt();
-        if rotation && p.inv_inertia[k] > 0.0 {
-            dt = dt.min((1.0 / (p.inv_inertia[k] * s.rotational[k])).sqrt());
-        }
+        best
+    };
+    let chunks = n.div_ceil(chunk);
+    let bests: Vec<Option<(f64, usize)>> = if super::parallel::serial(n) {
+        (0..chunks).map(first_smallest).collect()
+    } else {
+        use rayon::prelude::*;
+        (0..chunks)
+            .into_par_iter()
+            .with_min_len(super::parallel::min_chunks_per_task())
+            .map(first_smallest)
+            .collect()
+    };
+    bests.into_iter().flatten().fold(None, |best, (dt, k)| {
         if best.is_none_or(|(b, _)| dt < b) {
-            best = Some((dt, k));
+            Some((dt, k))
+        } else {
+            best
         }
-    }
-    best
+    })
 }
 
 /// Raises inertial masses so each particle's critical step is at least `target`.
 pub fn scale_densities(p: &mut ParticleSet, s: &Stiffness, target: f64, rotation: bool) {
-    for k in 0..p.len() {
-        if p.inv_mass[k] == 0.0 {
-            continue;
+    let chunk = super::parallel::chunk();
+    let (mass, inertia) = (&p.mass, &p.inertia);
+    super::parallel::map_pair_chunks(&mut p.inv_mass, &mut p.inv_inertia, |(ci, (im, ii))| {
+        for (k, (inv_mass, inv_inertia)) in im.iter_mut().zip(ii.iter_mut()).enumerate() {
+            let q = ci * chunk + k;
+            if *inv_mass == 0.0 {
+                continue;
+            }
+            let m_need = s.translational[q] * target * target;
+            *inv_mass = 1.0 / mass[q].max(m_need);
+            if rotation {
+                let i_need = s.rotational[q] * target * target;
+                *inv_inertia = 1.0 / inertia[q].max(i_need);
+            }
         }
-        let m_need = s.translational[k] * target * target;
-        p.inv_mass[k] = 1.0 / p.mass[k].max(m_need);
-        if rotation {
-            let i_need = s.rotational[k] * target * target;
-            p.inv_inertia[k] = 1.0 / p.inertia[k].max(i_need);
-        }
-    }
+    });
 }

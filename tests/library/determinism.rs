@@ -239,3 +239,142 @@ fn the_wide_copy_of_the_hot_loops_matches_the_baseline_to_the_bit() {
     assert_eq!(base.sim.particles.omega, wide.sim.particles.omega);
     assert_eq!(base.sim.energy, wide.sim.energy);
 }
+
+/// The critical step's stiffness sums of the particles of `t`, as one pass over the pair
+/// lists in order adds them: the sequential code the per-particle gather replaced
+/// (`step::timestep::stiffness_sums`), kept here as the reference it must match.
+fn stiffness_in_list_order(sim: &shearbox::step::Simulation) -> (Vec<f64>, Vec<f64>) {
+    let p = &sim.particles;
+    let joints: &[_] = if sim.config.joint_rules.is_empty() {
+        &[]
+    } else {
+        &sim.config.joints
+    };
+    let (mut kt, mut kr) = (vec![0.0; p.len()], vec![0.0; p.len()]);
+    for c in &sim.contacts.contacts {
+        let (i, j) = (c.i as usize, c.j as usize);
+        let pp = sim.contacts.props(c);
+        let mut k = pp.kn.max(pp.ks);
+        for sj in joints {
+            k = k.max(sj.kn_per_area.max(sj.ks_per_area) * sj.area(p.radius[i], p.radius[j]));
+        }
+        kt[i] += k;
+        kt[j] += k;
+        kr[i] += pp.ks * p.radius[i] * p.radius[i];
+        kr[j] += pp.ks * p.radius[j] * p.radius[j];
+    }
+    for b in sim.bonds.bonds.iter().filter(|b| !b.broken) {
+        let (i, j) = (b.i as usize, b.j as usize);
+        let ka = b.kn.max(b.ks) * b.area();
+        let krot = b.kn * b.second_moment();
+        kt[i] += ka;
+        kt[j] += ka;
+        kr[i] += krot + b.ks * b.area() * p.radius[i] * p.radius[i];
+        kr[j] += krot + b.ks * b.area() * p.radius[j] * p.radius[j];
+    }
+    for wc in &sim.wall_contacts {
+        let b = wc.ball as usize;
+        let m = &p.materials[p.material[b] as usize];
+        let w = &sim.walls.walls[wc.wall as usize];
+        let kn = shearbox::laws::linear::series(m.kn, w.kn);
+        let ks = shearbox::laws::linear::series(m.ks, w.ks);
+        kt[b] += kn.max(ks);
+        kr[b] += ks * p.radius[b] * p.radius[b];
+    }
+    for k in 0..p.len() {
+        let m = &p.materials[p.material[k] as usize];
+        kt[k] = kt[k].max(m.kn.max(m.ks));
+        kr[k] = kr[k].max(m.ks * p.radius[k] * p.radius[k]);
+    }
+    (kt, kr)
+}
+
+/// The time step is re-estimated at every neighbour rebuild from each particle's summed
+/// stiffnesses, gathered per particle in parallel chunks; a step whose last bit moved
+/// would change every number after it. So the sums must have the bits of one pass over the
+/// lists in order, at any thread count: checked mid-shear on the cracking saw-tooth (its
+/// bonds, some broken since the last rebuild, its walls) and on a smooth joint on a plane
+/// (its joint properties enter every contact's stiffness).
+#[test]
+fn the_time_step_s_stiffness_sums_have_the_bits_of_a_pass_over_the_pair_lists() {
+    use shearbox::step::{pair_index::PairIndex, timestep};
+    let check = |sim: &shearbox::step::Simulation, what: &str| {
+        let n = sim.particles.len();
+        let contacts = PairIndex::build(n, sim.contacts.contacts.iter().map(|c| (c.i, c.j)));
+        let bonds = PairIndex::build(n, sim.bonds.bonds.iter().map(|b| (b.i, b.j)));
+        let joints: &[_] = if sim.config.joint_rules.is_empty() {
+            &[]
+        } else {
+            &sim.config.joints
+        };
+        let s = timestep::stiffness_sums(
+            &sim.particles,
+            &sim.contacts,
+            &sim.bonds,
+            &sim.wall_contacts,
+            &sim.walls,
+            joints,
+            &contacts,
+            &bonds,
+        );
+        let (kt, kr) = stiffness_in_list_order(sim);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(&s.translational),
+            bits(&kt),
+            "{what}: translational sums"
+        );
+        assert_eq!(bits(&s.rotational), bits(&kr), "{what}: rotational sums");
+        // The particle that sets the step: the first with the smallest, as a pass finds it.
+        let reference = timestep::Stiffness {
+            translational: kt,
+            rotational: kr,
+        };
+        let p = &sim.particles;
+        let mut first: Option<(f64, usize)> = None;
+        for k in 0..n {
+            if p.inv_mass[k] == 0.0 {
+                continue;
+            }
+            let mut dt = (1.0 / (p.inv_mass[k] * reference.translational[k])).sqrt();
+            if sim.config.rotation && p.inv_inertia[k] > 0.0 {
+                dt = dt.min((1.0 / (p.inv_inertia[k] * reference.rotational[k])).sqrt());
+            }
+            if first.is_none_or(|(b, _)| dt < b) {
+                first = Some((dt, k));
+            }
+        }
+        let got = timestep::critical(p, &s, sim.config.rotation).unwrap();
+        assert_eq!(
+            (got.0.to_bits(), got.1),
+            (first.unwrap().0.to_bits(), first.unwrap().1)
+        );
+        assert!(
+            !sim.bonds.bonds.is_empty() || what.contains("smooth"),
+            "{what}: no bonds"
+        );
+    };
+    in_pool(2, || {
+        let mut t = small_shear();
+        while t.sim.cracks.cracks.is_empty() || t.sim.bonds.bonds.iter().all(|b| !b.broken) {
+            assert_ne!(t.advance(2_000).unwrap(), Phase::Finished, "no bond broke");
+        }
+        check(&t.sim, "saw-tooth mid-shear");
+        let mut s = presets::preset("planar-smooth-joint").unwrap();
+        s.quality = Quality::Draft;
+        s.specimen.length_mm = 30.0;
+        s.specimen.height_mm = 12.0;
+        s.test.max_shear_mm = 0.2;
+        let spec = s.resolve("test").unwrap();
+        let specimen = shearbox::specimens::build(&spec.specimen).unwrap();
+        let mut j = DirectShear::mount(spec, specimen).unwrap();
+        while j.phase != Phase::Shearing {
+            j.advance(2_000).unwrap();
+        }
+        assert!(
+            !j.sim.config.joint_rules.is_empty(),
+            "the scene has no joint rule"
+        );
+        check(&j.sim, "smooth joint on a plane");
+    });
+}
