@@ -105,14 +105,19 @@ fn a_shear_test_is_identical_on_one_and_two_threads() {
     assert_eq!(c1, c2);
 }
 
-#[test]
-fn one_genesis_serves_several_tests_exactly_as_fresh_ones() {
-    let mut s = presets::preset("planar-genesis").unwrap();
+/// A preset at draft on a 30 × 12 mm specimen, 0.2 mm of shear: a few hundred disks.
+fn small_draft_spec(preset: &str) -> shearbox::labs::direct_shear::ShearSpec {
+    let mut s = presets::preset(preset).unwrap();
     s.quality = Quality::Draft;
     s.specimen.length_mm = 30.0;
     s.specimen.height_mm = 12.0;
     s.test.max_shear_mm = 0.2;
-    let spec = s.resolve("reuse").unwrap();
+    s.resolve("test").unwrap()
+}
+
+#[test]
+fn one_genesis_serves_several_tests_exactly_as_fresh_ones() {
+    let spec = small_draft_spec("planar-genesis");
     let specimen = shearbox::specimens::build(&spec.specimen).unwrap();
     let finish = |mut t: DirectShear| {
         while t.advance(100_000).unwrap() != Phase::Finished {}
@@ -360,12 +365,7 @@ fn the_time_step_s_stiffness_sums_have_the_bits_of_a_pass_over_the_pair_lists() 
             assert_ne!(t.advance(2_000).unwrap(), Phase::Finished, "no bond broke");
         }
         check(&t.sim, "saw-tooth mid-shear");
-        let mut s = presets::preset("planar-smooth-joint").unwrap();
-        s.quality = Quality::Draft;
-        s.specimen.length_mm = 30.0;
-        s.specimen.height_mm = 12.0;
-        s.test.max_shear_mm = 0.2;
-        let spec = s.resolve("test").unwrap();
+        let spec = small_draft_spec("planar-smooth-joint");
         let specimen = shearbox::specimens::build(&spec.specimen).unwrap();
         let mut j = DirectShear::mount(spec, specimen).unwrap();
         while j.phase != Phase::Shearing {
