@@ -172,45 +172,74 @@ fn engine(args: &BenchArgs) -> Result<()> {
         "per core",
         "ns/particle"
     );
-    let mut rows: Vec<EngineBench> = Vec::new();
-    let mut baseline_ratio: Vec<(usize, usize, f64)> = Vec::new();
-    for &n in &args.sizes {
-        for &threads in &args.thread_counts {
-            let steps = (args.work / n as u64).clamp(20, 100_000);
-            let mut base_time = None;
-            for &wide in copies {
-                simd::set_wide(wide);
-                let b = bench::engine_rolling(n, threads, steps, args.rolling_friction)
-                    .map_err(|e| anyhow::anyhow!("{n} disks on {threads} threads: {e}"))?;
-                outln!(
-                    "{:>9} {:>7} {:>9} {:>11.3} {:>13.1} {:>13.1} {:>14.1}  {}",
-                    b.particles,
-                    b.threads,
-                    b.touching_contacts,
-                    b.seconds_per_step * 1e3,
-                    b.contact_updates_per_s / 1e6,
-                    b.per_core() / 1e6,
-                    b.seconds_per_step_per_particle() * 1e9,
-                    b.code
-                );
-                match base_time {
-                    None => base_time = Some(b.seconds_per_step),
-                    Some(t) => baseline_ratio.push((n, threads, t / b.seconds_per_step)),
-                }
-                // The scaling lines below compare what a run uses.
-                if wide == chosen || copies.len() == 1 {
-                    rows.push(b);
+    // Every round's rows; the summary reads each configuration's median time.
+    let mut runs: Vec<(bool, EngineBench)> = Vec::new();
+    for round in 1..=args.rounds {
+        if args.rounds > 1 {
+            outln!("round {round} of {}", args.rounds);
+        }
+        for &n in &args.sizes {
+            for &threads in &args.thread_counts {
+                let steps = (args.work / n as u64).clamp(20, 100_000);
+                for &wide in copies {
+                    simd::set_wide(wide);
+                    let b = bench::engine_rolling(n, threads, steps, args.rolling_friction)
+                        .map_err(|e| anyhow::anyhow!("{n} disks on {threads} threads: {e}"))?;
+                    outln!(
+                        "{:>9} {:>7} {:>9} {:>11.3} {:>13.1} {:>13.1} {:>14.1}  {}",
+                        b.particles,
+                        b.threads,
+                        b.touching_contacts,
+                        b.seconds_per_step * 1e3,
+                        b.contact_updates_per_s / 1e6,
+                        b.per_core() / 1e6,
+                        b.seconds_per_step_per_particle() * 1e9,
+                        b.code
+                    );
+                    runs.push((wide, b));
                 }
             }
         }
     }
     simd::set_wide(chosen);
-    for (n, t, r) in baseline_ratio {
-        outln!(
-            "AVX2 + FMA over baseline at {n}, {t} thread{}: {r:.2}×",
-            if t > 1 { "s" } else { "" }
-        );
+    let of_rounds = if args.rounds > 1 {
+        format!(", median of {} rounds", args.rounds)
+    } else {
+        String::new()
+    };
+    // The median time a step of one configuration (of an even count, the faster of the
+    // middle two), and the run whose time it is.
+    let median = |n: usize, t: usize, wide: bool| -> Option<EngineBench> {
+        let mut same: Vec<&EngineBench> = runs
+            .iter()
+            .filter(|(w, b)| *w == wide && b.particles == n && b.threads == t)
+            .map(|(_, b)| b)
+            .collect();
+        same.sort_by(|a, b| a.seconds_per_step.total_cmp(&b.seconds_per_step));
+        same.get(same.len().saturating_sub(1) / 2)
+            .map(|b| (*b).clone())
+    };
+    if copies.len() == 2 {
+        for &n in &args.sizes {
+            for &t in &args.thread_counts {
+                if let (Some(a), Some(b)) = (median(n, t, false), median(n, t, true)) {
+                    outln!(
+                        "AVX2 + FMA over baseline at {n}, {t} thread{}: {:.2}×{of_rounds}",
+                        if t > 1 { "s" } else { "" },
+                        a.seconds_per_step / b.seconds_per_step
+                    );
+                }
+            }
+        }
     }
+    // The scaling lines below compare what a run uses.
+    let used = if copies.len() == 1 { copies[0] } else { chosen };
+    let rows: Vec<EngineBench> = args
+        .sizes
+        .iter()
+        .flat_map(|&n| args.thread_counts.iter().map(move |&t| (n, t)))
+        .filter_map(|(n, t)| median(n, t, used))
+        .collect();
     let per_particle = |n: usize, t: usize| {
         rows.iter()
             .find(|b| b.particles == n && b.threads == t)
@@ -229,7 +258,7 @@ fn engine(args: &BenchArgs) -> Result<()> {
     }
     for &n in &args.sizes {
         if let (Some(a), Some(b)) = (per_particle(n, 1), per_particle(n, 2)) {
-            outln!("speed-up 1 → 2 threads at {n}: {:.2}×", a / b);
+            outln!("speed-up 1 → 2 threads at {n}: {:.2}×{of_rounds}", a / b);
         }
     }
     Ok(())

@@ -169,6 +169,11 @@ pub struct BenchArgs {
     /// (docs/model.md, "Rolling resistance"); 0, the default, is the model without it.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub rolling_friction: f64,
+    /// Rounds of the engine bench, each every size, thread count and copy in turn; the
+    /// ratios and speed-ups at the end are of the rounds' median times. On a shared
+    /// machine whose load comes and goes, several rounds give a ratio one round cannot.
+    #[arg(long, default_value_t = 1)]
+    pub rounds: u32,
 }
 
 /// The copies of the hot loops `shearbox bench` times.

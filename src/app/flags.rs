@@ -225,6 +225,7 @@ impl BenchArgs {
             count("--thread-counts", t as u64, 1, 1024)?;
         }
         count("--work", self.work, 1, 1_000_000_000_000)?;
+        count("--rounds", self.rounds as u64, 1, 100)?;
         if !(self.rolling_friction.is_finite() && (0.0..=1.0).contains(&self.rolling_friction)) {
             bail!(
                 "--rolling-friction {}: must lie in [0, 1]",

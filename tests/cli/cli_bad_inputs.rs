@@ -135,6 +135,7 @@ fn lab_bench_profiles_and_threads_refuse_nonsense() {
         &["--thread-counts", "[1, 1024]"],
     );
     refused(&["bench", "--code", "avx512"], &["avx512", "both"]);
+    refused(&["bench", "--rounds", "0"], &["--rounds 0", "[1, 100]"]);
     refused(
         &["bench", "--rolling-friction", "-0.5"],
         &["--rolling-friction -0.5", "[0, 1]"],
