@@ -492,3 +492,43 @@ fn run_help_and_the_readme_state_each_preset_s_measured_error_from_the_committed
         "{short}"
     );
 }
+
+/// `bench --rounds` runs every configuration once a round and reads its ratios from the
+/// rounds' median times: each round's rows are there, and the summary says what it is of.
+#[test]
+fn the_engine_bench_in_rounds_prints_each_round_and_the_medians() {
+    let o = Command::new(BIN)
+        .args([
+            "bench",
+            "--what",
+            "engine",
+            "--sizes",
+            "300",
+            "--work",
+            "6000",
+            "--rounds",
+            "3",
+            "--code",
+            "baseline",
+            "--thread-counts",
+            "1,2",
+        ])
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{out}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for r in 1..=3 {
+        assert!(out.contains(&format!("round {r} of 3")), "{out}");
+    }
+    let rows = out
+        .lines()
+        .filter(|l| l.trim_start().starts_with("300 "))
+        .count();
+    assert_eq!(rows, 6, "three rounds of two thread counts: {out}");
+    assert!(out.contains("speed-up 1 → 2 threads at 300: "), "{out}");
+    assert!(out.contains("median of 3 rounds"), "{out}");
+}
