@@ -17,9 +17,9 @@ pub struct Stiffness {
 /// chunks, in the order a pass over the lists would add them: its contacts in list order
 /// (those where it is `j` come first, since a list sorted by (i, j) puts every (i, q) with
 /// i < q before the (q, j)), then its bonds likewise, then its wall contacts. So the sums,
-/// and the time step, have the same bits as that sequential pass's, at any thread count;
-/// the pass was a tenth of a dense packing's two-thread step, its rebuilds every 20 steps
-/// (`shearbox bench`, the README's "Speed").
+/// and the time step, have the same bits as that sequential pass's, at any thread count.
+/// The pass ran at every neighbour rebuild on one thread, the rebuild 13% of a jiggling
+/// dense packing's two-thread step (a rebuild every 20 steps; the README's "Speed").
 #[allow(clippy::too_many_arguments)]
 pub fn stiffness_sums(
     p: &ParticleSet,
