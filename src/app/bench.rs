@@ -209,15 +209,14 @@ fn engine(args: &BenchArgs) -> Result<()> {
     };
     // The median time a step of one configuration (of an even count, the faster of the
     // middle two), and the run whose time it is.
-    let median = |n: usize, t: usize, wide: bool| -> Option<EngineBench> {
+    let median = |n: usize, t: usize, wide: bool| -> Option<&EngineBench> {
         let mut same: Vec<&EngineBench> = runs
             .iter()
             .filter(|(w, b)| *w == wide && b.particles == n && b.threads == t)
             .map(|(_, b)| b)
             .collect();
         same.sort_by(|a, b| a.seconds_per_step.total_cmp(&b.seconds_per_step));
-        same.get(same.len().saturating_sub(1) / 2)
-            .map(|b| (*b).clone())
+        same.get(same.len().saturating_sub(1) / 2).copied()
     };
     if copies.len() == 2 {
         for &n in &args.sizes {
@@ -234,17 +233,8 @@ fn engine(args: &BenchArgs) -> Result<()> {
     }
     // The scaling lines below compare what a run uses.
     let used = if copies.len() == 1 { copies[0] } else { chosen };
-    let rows: Vec<EngineBench> = args
-        .sizes
-        .iter()
-        .flat_map(|&n| args.thread_counts.iter().map(move |&t| (n, t)))
-        .filter_map(|(n, t)| median(n, t, used))
-        .collect();
-    let per_particle = |n: usize, t: usize| {
-        rows.iter()
-            .find(|b| b.particles == n && b.threads == t)
-            .map(|b| b.seconds_per_step_per_particle())
-    };
+    let per_particle =
+        |n: usize, t: usize| median(n, t, used).map(|b| b.seconds_per_step_per_particle());
     if let (Some(&lo), Some(&hi)) = (args.sizes.iter().min(), args.sizes.iter().max()) {
         for t in [1, 2] {
             if let (Some(a), Some(b)) = (per_particle(lo, t), per_particle(hi, t)) {

@@ -35,12 +35,7 @@ impl Quality {
     pub const ALL: [Quality; 3] = [Quality::Draft, Quality::Standard, Quality::Paper];
 
     pub fn parse(s: &str) -> Option<Quality> {
-        match s {
-            "draft" => Some(Quality::Draft),
-            "standard" => Some(Quality::Standard),
-            "paper" => Some(Quality::Paper),
-            _ => None,
-        }
+        Quality::ALL.into_iter().find(|q| q.name() == s)
     }
 
     pub fn name(self) -> &'static str {

@@ -115,9 +115,9 @@ struct Pipeline {
     frames: Vec<[f64; 2]>,
     indexed: bool,
     /// The Verlet skin as `Simulation::skin` computes it for the radii of the last
-    /// rebuild, in their order: the Verlet test of every step reads it (a pass over all
+    /// indexing, in their order: the Verlet test of every step reads it (a pass over all
     /// radii, a serial chain of additions, cost 1–3% of a step). Radii change only where
-    /// `invalidate` follows, and a rebuild follows that, which resets it.
+    /// `invalidate` follows, so before a rebuild, which indexes anew.
     skin: Option<f64>,
     times: StageTimes,
 }
@@ -210,7 +210,6 @@ impl Simulation {
     /// Call after changing particles, radii, bonds or walls from outside the step.
     pub fn invalidate(&mut self) {
         self.needs_rebuild = true;
-        self.pipe.skin = None;
     }
 
     pub fn stage_times(&self) -> StageTimes {
@@ -219,9 +218,6 @@ impl Simulation {
 
     /// A skin no smaller than a fifth of the mean radius unless the scene set one.
     fn skin(&self) -> f64 {
-        if let Some(s) = self.pipe.skin {
-            return s;
-        }
         if self.config.skin > 0.0 {
             return self.config.skin;
         }
@@ -240,8 +236,6 @@ impl Simulation {
     /// critical step and checks the configured one against it.
     pub fn rebuild(&mut self) -> Result<(), StepError> {
         let t0 = Instant::now();
-        // The radii of now, whatever asked for the rebuild.
-        self.pipe.skin = None;
         let skin = self.skin();
         let min_cell = 2.0 * self.particles.max_radius() + skin;
         self.pipe.grid.build(&self.particles.pos, min_cell);
@@ -272,9 +266,6 @@ impl Simulation {
         // unchecked time step.
         self.update_timestep()?;
         self.needs_rebuild = false;
-        // After the resort: the skin of the radii in the order the steps will sum them.
-        self.pipe.skin = None;
-        self.pipe.skin = Some(self.skin());
         self.pipe.times.neighbours += t0.elapsed();
         self.pipe.times.rebuilds += 1;
         Ok(())
@@ -291,6 +282,8 @@ impl Simulation {
             } else {
                 rayon::join(contacts, bonds)
             };
+        // After a rebuild's resort: the radii in the order the steps would sum them.
+        self.pipe.skin = Some(self.skin());
         self.pipe.indexed = true;
     }
 
@@ -388,16 +381,9 @@ impl Simulation {
         self.wall_contacts.sort_unstable_by_key(|w| w.key());
     }
 
-    fn verlet_expired(&mut self, max_disp2: f64) -> bool {
-        let skin = match self.pipe.skin {
-            Some(s) => s,
-            None => {
-                let s = self.skin();
-                self.pipe.skin = Some(s);
-                s
-            }
-        };
-        let half = 0.5 * skin;
+    fn verlet_expired(&self, max_disp2: f64) -> bool {
+        // Every step indexes first (a rebuild or a checkpoint's reindex), which sets it.
+        let half = 0.5 * self.pipe.skin.unwrap_or_else(|| self.skin());
         let wall_disp = self
             .walls
             .walls

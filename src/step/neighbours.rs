@@ -1,8 +1,6 @@
 //! Verlet-list rebuild: candidate ball–ball pairs and ball–segment pairs within the skin,
 //! merged with the previous lists so every surviving contact keeps its law state.
 
-use rayon::prelude::*;
-
 use super::grid::CellGrid;
 use crate::laws::linear::series;
 use crate::state::contacts::SideEntry;
@@ -43,12 +41,7 @@ pub fn ball_pairs(grid: &CellGrid, p: &ParticleSet, skin: f64) -> Vec<(u32, u32)
         }
         out
     };
-    let chunks: Vec<Vec<(u32, u32)>> = if super::parallel::serial(n) {
-        (0..n.div_ceil(CHUNK)).map(work).collect()
-    } else {
-        (0..n.div_ceil(CHUNK)).into_par_iter().map(work).collect()
-    };
-    chunks.concat()
+    super::parallel::map_chunks(n, n.div_ceil(CHUNK), work).concat()
 }
 
 /// The material-pair table: stiffnesses in series, the smaller friction (PFC2D rules).
@@ -130,13 +123,8 @@ pub fn merge_contacts(old: &ContactSet, pairs: &[(u32, u32)], p: &ParticleSet) -
         out
     };
     let chunks = pairs.len().div_ceil(MERGE_CHUNK).max(1);
-    let parts: Vec<Vec<Contact>> = if super::parallel::serial(pairs.len()) {
-        (0..chunks).map(merge).collect()
-    } else {
-        (0..chunks).into_par_iter().map(merge).collect()
-    };
     let mut cs = ContactSet {
-        contacts: parts.concat(),
+        contacts: super::parallel::map_chunks(pairs.len(), chunks, merge).concat(),
         pair_props: pair_table(p),
         smooth_joints: Vec::new(),
         contact_bonds: Vec::new(),

@@ -48,6 +48,25 @@ pub fn serial(items: usize) -> bool {
         || rayon::current_num_threads() <= 1
 }
 
+/// `work(c)` for each chunk index `c` of a stage over `items` cut into `chunks`, the results
+/// in chunk order: in parallel, or as a plain loop where `serial` says.
+pub fn map_chunks<R: Send>(
+    items: usize,
+    chunks: usize,
+    work: impl Fn(usize) -> R + Sync + Send,
+) -> Vec<R> {
+    use rayon::prelude::*;
+    if serial(items) {
+        (0..chunks).map(work).collect()
+    } else {
+        (0..chunks)
+            .into_par_iter()
+            .with_min_len(min_chunks_per_task())
+            .map(work)
+            .collect()
+    }
+}
+
 /// `work` over the chunks of a pair list and its output array side by side, chunk index
 /// first, the results in chunk order: in parallel, or as a plain loop where `serial` says.
 pub fn map_pair_chunks<A: Send, B: Send, R: Send>(

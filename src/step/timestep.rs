@@ -37,8 +37,8 @@ pub fn stiffness_sums(
     let chunk = super::parallel::chunk();
     let radius = &p.radius;
     // A contact's translational stiffness is the same for both its disks; the rotational
-    // terms take each disk's own radius.
-    let contact_k = |c: &Contact| {
+    // terms take each disk's own radius `r`.
+    let add_contact = |c: &Contact, r: f64, t: &mut f64, rot: &mut f64| {
         let (i, j) = (c.i as usize, c.j as usize);
         let pp = cs.props(c);
         let mut k = pp.kn.max(pp.ks);
@@ -46,16 +46,11 @@ pub fn stiffness_sums(
             let a = sj.area(radius[i], radius[j]);
             k = k.max(sj.kn_per_area.max(sj.ks_per_area) * a);
         }
-        (k, pp)
-    };
-    let add_contact = |c: &Contact, r: f64, t: &mut f64, rot: &mut f64| {
-        let (k, pp) = contact_k(c);
         *t += k;
         *rot += pp.ks * r * r;
         if pp.rolling_friction > 0.0 {
             // The rolling spring on each disk's rotation (`laws::rolling`).
-            *rot +=
-                crate::laws::rolling::stiffness(pp.ks, radius[c.i as usize], radius[c.j as usize]);
+            *rot += crate::laws::rolling::stiffness(pp.ks, radius[i], radius[j]);
         }
     };
     let add_bond = |b: &ParallelBond, r: f64, t: &mut f64, rot: &mut f64| {
@@ -138,24 +133,16 @@ pub fn critical(p: &ParticleSet, s: &Stiffness, rotation: bool) -> Option<(f64, 
         }
         best
     };
-    let chunks = n.div_ceil(chunk);
-    let bests: Vec<Option<(f64, usize)>> = if super::parallel::serial(n) {
-        (0..chunks).map(first_smallest).collect()
-    } else {
-        use rayon::prelude::*;
-        (0..chunks)
-            .into_par_iter()
-            .with_min_len(super::parallel::min_chunks_per_task())
-            .map(first_smallest)
-            .collect()
-    };
-    bests.into_iter().flatten().fold(None, |best, (dt, k)| {
-        if best.is_none_or(|(b, _)| dt < b) {
-            Some((dt, k))
-        } else {
-            best
-        }
-    })
+    super::parallel::map_chunks(n, n.div_ceil(chunk), first_smallest)
+        .into_iter()
+        .flatten()
+        .fold(None, |best, (dt, k)| {
+            if best.is_none_or(|(b, _)| dt < b) {
+                Some((dt, k))
+            } else {
+                best
+            }
+        })
 }
 
 /// Raises inertial masses so each particle's critical step is at least `target`.
